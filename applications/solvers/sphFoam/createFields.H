@@ -1,0 +1,15 @@
+// The SPH model of the case: constant/sphProperties, constant/g and the
+// particles of the start time, checked before the first step
+autoPtr<SPH::sphSystem> sph(SPH::sphSystem::New(runTime));
+sph->initialise();
+
+const bool adjustTimeStep =
+    runTime.controlDict().getOrDefault<bool>("adjustTimeStep", true);
+
+if (!adjustTimeStep && runTime.deltaTValue() > sph->stableDeltaT())
+{
+    WarningInFunction
+        << "Fixed deltaT " << runTime.deltaTValue()
+        << " exceeds the stable time step " << sph->stableDeltaT()
+        << " (set adjustTimeStep yes)" << endl;
+}

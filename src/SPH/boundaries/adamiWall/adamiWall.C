@@ -1,0 +1,39 @@
+#include "adamiWall.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace wallBoundaries
+{
+    defineTypeNameAndDebug(adamiWall, 0);
+    addToRunTimeSelectionTable(wallBoundary, adamiWall, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
+:
+    wallBoundary(dict)
+{
+    const word slip(dict.getOrDefault<word>("slip", "noSlip"));
+    if (slip == "noSlip")
+    {
+        noSlip_ = true;
+    }
+    else if (slip == "freeSlip")
+    {
+        noSlip_ = false;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'slip' must be noSlip or freeSlip, found " << slip
+            << exit(FatalIOError);
+    }
+}

@@ -1,0 +1,21 @@
+#include "wallBoundary.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+    defineTypeNameAndDebug(wallBoundary, 0);
+    defineRunTimeSelectionTable(wallBoundary, dictionary);
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::wallBoundary::wallBoundary(const dictionary& dict)
+:
+    dict_(dict),
+    noSlip_(true)
+{}

@@ -1,0 +1,103 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::wallBoundary
+
+Description
+    Solid wall model for the fixed wall particles (several layers covering the
+    kernel support).
+
+Usage
+    Dictionary \c walls of constant/sphProperties:
+    \verbatim
+    walls { type adami; slip noSlip; }
+    \endverbatim
+    \table
+        Property | Description                           | Required | Default
+        type     | adami or dynamic                      | no       | adami
+        slip     | noSlip or freeSlip (adami)            | no       | noSlip
+    \endtable
+
+SourceFiles
+    wallBoundary.C
+    wallBoundaryNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_wallBoundary_H
+#define SPH_wallBoundary_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+//- Identities used for the compile-time dispatch of the pair loops
+enum class wallKind
+{
+    adami,
+    dynamic
+};
+
+
+class wallBoundary
+{
+protected:
+
+    //- The model's dictionary (kept for error messages)
+    const dictionary& dict_;
+
+    //- No-slip (true) or free-slip (false) viscous condition
+    bool noSlip_;
+
+public:
+
+    //- Runtime type information
+    TypeName("wallBoundary");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        wallBoundary,
+        dictionary,
+        (const dictionary& dict),
+        (dict)
+    );
+
+
+    // Constructors
+
+        explicit wallBoundary(const dictionary& dict);
+
+        //- Select from the 'type' entry of dict; an unknown name is a
+        //  FatalIOError listing the valid names
+        static autoPtr<wallBoundary> New(const dictionary& dict);
+
+
+    virtual ~wallBoundary() = default;
+
+
+    // Member Functions
+
+        //- Identity for the compile-time dispatch
+        virtual wallKind kind() const = 0;
+
+        const dictionary& dict() const { return dict_; }
+
+
+        //- No-slip viscous condition?
+        bool noSlip() const { return noSlip_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,23 @@
+#include "antuono.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace densityDiffusions
+{
+    defineTypeNameAndDebug(antuono, 0);
+    addToRunTimeSelectionTable(densityDiffusion, antuono, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::densityDiffusions::antuono::antuono(const dictionary& dict)
+:
+    densityDiffusion(dict)
+{}

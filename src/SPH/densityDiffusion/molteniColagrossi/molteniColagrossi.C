@@ -1,0 +1,23 @@
+#include "molteniColagrossi.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace densityDiffusions
+{
+    defineTypeNameAndDebug(molteniColagrossi, 0);
+    addToRunTimeSelectionTable(densityDiffusion, molteniColagrossi, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::densityDiffusions::molteniColagrossi::molteniColagrossi(const dictionary& dict)
+:
+    densityDiffusion(dict)
+{}

@@ -1,0 +1,23 @@
+#include "noDiffusion.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace densityDiffusions
+{
+    defineTypeNameAndDebug(noDiffusion, 0);
+    addToRunTimeSelectionTable(densityDiffusion, noDiffusion, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::densityDiffusions::noDiffusion::noDiffusion(const dictionary& dict)
+:
+    densityDiffusion(dict)
+{}

@@ -1,0 +1,51 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::densityDiffusions::noDiffusion
+
+Description
+    No density diffusion (the standard scheme of the notes).
+
+Usage
+    densityDiffusion { type none; }
+
+SourceFiles
+    noDiffusion.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_densityDiffusions_noDiffusion_H
+#define SPH_densityDiffusions_noDiffusion_H
+
+#include "densityDiffusion.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace densityDiffusions
+{
+
+class noDiffusion
+:
+    public densityDiffusion
+{
+
+
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+    explicit noDiffusion(const dictionary& dict);
+
+    virtual diffusionKind kind() const { return diffusionKind::none; }
+
+};
+
+} // End namespace densityDiffusions
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

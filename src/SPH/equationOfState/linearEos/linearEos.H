@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::equationsOfState::linearEos
+
+Description
+    Linear equation of state p = c0^2 (rho - rho0) + pb.
+
+Usage
+    equationOfState { type linear; c0 20; }
+
+SourceFiles
+    linearEos.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_equationsOfState_linearEos_H
+#define SPH_equationsOfState_linearEos_H
+
+#include "equationOfState.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace equationsOfState
+{
+
+class linearEos
+:
+    public equationOfState
+{
+
+
+public:
+
+    //- Runtime type information
+    TypeName("linear");
+
+    explicit linearEos(const dictionary& dict);
+
+    virtual eosKind kind() const { return eosKind::linear; }
+
+    virtual scalar pressure(const scalar rho) const
+    {
+        return c0_*c0_*(rho - rho0_) + pb_;
+    }
+
+    virtual scalar density(const scalar p) const
+    {
+        return rho0_ + (p - pb_)/(c0_*c0_);
+    }
+
+    virtual void correct
+    (
+        const std::vector<double>& rho,
+        std::vector<double>& p,
+        const label n
+    ) const
+    {
+        const double c2 = c0_*c0_, r0 = rho0_, pb = pb_;
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i) p[i] = c2*(rho[i] - r0) + pb;
+    }
+};
+
+} // End namespace equationsOfState
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,31 @@
+#include "taitEos.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace equationsOfState
+{
+    defineTypeNameAndDebug(taitEos, 0);
+    addToRunTimeSelectionTable(equationOfState, taitEos, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::equationsOfState::taitEos::taitEos(const dictionary& dict)
+:
+    equationOfState(dict),
+    gamma_(dict.getOrDefault<scalar>("gamma", 7))
+{
+    if (!(gamma_ >= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'gamma' must be >= 1, found " << gamma_
+            << exit(FatalIOError);
+    }
+}

@@ -1,0 +1,202 @@
+#include "cloudIO.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include <cstdio>
+#include <unistd.h>
+
+// * * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
+
+Foam::fileName Foam::SPH::cloudIO::cloudDir(const word& cloudName)
+{
+    return fileName("lagrangian")/cloudName;
+}
+
+
+Foam::vectorField Foam::SPH::cloudIO::readPositions(const fileName& file)
+{
+    IFstream is(file);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "Cannot open particle positions file " << file << nl
+            << "    (write the initial particles first, e.g. with"
+            << " sphSetParticles)"
+            << exit(FatalError);
+    }
+
+    // Skip the FoamFile header
+    token t(is);
+    if (t.isWord() && t.wordToken() == "FoamFile")
+    {
+        dictionary header(is);
+        if (header.getOrDefault<word>("format", "ascii") != "ascii")
+        {
+            FatalIOErrorInFunction(is)
+                << "Only ascii legacy positions files are supported"
+                << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        is.putBack(t);
+    }
+
+    const label n = readLabel(is);
+    vectorField pos(n);
+    is.readBegin("positions");
+    for (label i = 0; i < n; ++i)
+    {
+        label celli;
+        is >> pos[i] >> celli;
+    }
+    is.readEnd("positions");
+    is.check(FUNCTION_NAME);
+    return pos;
+}
+
+
+void Foam::SPH::cloudIO::writePositions
+(
+    const fileName& file,
+    const vectorField& positions,
+    const word& location
+)
+{
+    OFstream os(file);
+    os.precision(17);
+    os  << "FoamFile\n{\n"
+        << "    version     2.0;\n"
+        << "    format      ascii;\n"
+        << "    class       Cloud<passiveParticle>;\n"
+        << "    location    \"" << location << "\";\n"
+        << "    object      positions;\n"
+        << "}\n\n";
+    os  << positions.size() << nl << token::BEGIN_LIST << nl;
+    for (const vector& p : positions)
+    {
+        os  << token::BEGIN_LIST << p.x() << token::SPACE << p.y()
+            << token::SPACE << p.z() << token::END_LIST << " -1" << nl;
+    }
+    os  << token::END_LIST << nl;
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Failed writing " << file << exit(FatalError);
+    }
+}
+
+
+bool Foam::SPH::cloudIO::found
+(
+    const Time& runTime,
+    const word& instance,
+    const word& cloudName,
+    const word& name
+)
+{
+    return isFile(runTime.path()/instance/cloudDir(cloudName)/name);
+}
+
+
+void Foam::SPH::cloudIO::writeCloud
+(
+    const Time& runTime,
+    const fileName& instance,
+    const word& timeName,
+    const word& cloudName,
+    const vectorField& positions,
+    const vectorField& U,
+    const scalarField& rho,
+    const scalarField& p,
+    const scalarField& mass,
+    const labelField& type,
+    const labelField& origId
+)
+{
+    mkDir(runTime.path()/instance/cloudDir(cloudName));
+    writePositions
+    (
+        runTime.path()/instance/cloudDir(cloudName)/"positions",
+        positions,
+        timeName/cloudDir(cloudName)
+    );
+    writeField(runTime, instance, cloudName, "U", U);
+    writeField(runTime, instance, cloudName, "rho", rho);
+    writeField(runTime, instance, cloudName, "p", p);
+    writeField(runTime, instance, cloudName, "mass", mass);
+    writeField(runTime, instance, cloudName, "type", type);
+    writeField(runTime, instance, cloudName, "origId", origId);
+}
+
+
+Foam::fileName Foam::SPH::cloudIO::writingDir
+(
+    const Time& runTime,
+    const word& timeName
+)
+{
+    return "." + timeName + ".writing";
+}
+
+
+void Foam::SPH::cloudIO::writeTimeDict
+(
+    const Time& runTime,
+    const fileName& dir,
+    const scalar value,
+    const word& timeName,
+    const label timeIndex,
+    const scalar deltaT
+)
+{
+    mkDir(runTime.path()/dir/"uniform");
+    OFstream os(runTime.path()/dir/"uniform"/"time");
+    os.precision(17);
+    os  << "FoamFile\n{\n"
+        << "    version     2.0;\n"
+        << "    format      ascii;\n"
+        << "    class       dictionary;\n"
+        << "    location    \"" << timeName << "/uniform\";\n"
+        << "    object      time;\n"
+        << "}\n\n"
+        << "value           " << value << ";\n"
+        << "name            \"" << timeName << "\";\n"
+        << "index           " << timeIndex << ";\n"
+        << "deltaT          " << deltaT << ";\n"
+        << "deltaT0         " << deltaT << ";\n";
+}
+
+
+void Foam::SPH::cloudIO::commit(const Time& runTime, const word& timeName)
+{
+    const fileName from(runTime.path()/writingDir(runTime, timeName));
+    const fileName to(runTime.path()/timeName);
+
+    // Flush the files to disk before they become visible
+    ::sync();
+
+    if (isDir(to))
+    {
+        // Keep the previous version until the new one is in place
+        const fileName old(runTime.path()/("." + timeName + ".old"));
+        rmDir(old);
+        if (std::rename(to.c_str(), old.c_str()) != 0)
+        {
+            FatalErrorInFunction
+                << "Cannot move " << to << " aside" << exit(FatalError);
+        }
+        if (std::rename(from.c_str(), to.c_str()) != 0)
+        {
+            FatalErrorInFunction
+                << "Cannot rename " << from << " to " << to
+                << exit(FatalError);
+        }
+        rmDir(old);
+    }
+    else if (std::rename(from.c_str(), to.c_str()) != 0)
+    {
+        FatalErrorInFunction
+            << "Cannot rename " << from << " to " << to << exit(FatalError);
+    }
+}

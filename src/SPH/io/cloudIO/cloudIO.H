@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::SPH::cloudIO
+
+Description
+    Reading and writing of the particle fields of a time directory in the
+    layout of OpenFOAM's lagrangian clouds, <time>/lagrangian/<cloud>/:
+
+        positions   legacy Cloud<passiveParticle> format, always ascii with
+                    17 significant digits (read by ParaView's OpenFOAM reader
+                    and by foamToVTK; exact for restart):
+                        N ( (x y z) celli ... )
+        U, rho, ... IOField<scalar|vector|label> in the run's writeFormat
+                    (ascii or binary) and writePrecision.
+
+    A time directory is written into a hidden sibling (.<time>.writing) and
+    renamed into place when complete, so that a run killed while writing
+    never leaves a half-written time directory behind.
+
+SourceFiles
+    cloudIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_cloudIO_H
+#define SPH_cloudIO_H
+
+#include "Time.H"
+#include "IOField.H"
+#include "vectorField.H"
+#include "labelField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace cloudIO
+{
+
+//- Directory of the cloud relative to a time directory
+fileName cloudDir(const word& cloudName);
+
+//- Read the legacy positions file; FatalIOError if it is missing or bad
+vectorField readPositions(const fileName& file);
+
+//- Write a legacy positions file (ascii, 17 digits)
+void writePositions
+(
+    const fileName& file,
+    const vectorField& positions,
+    const word& location
+);
+
+//- Does <instance>/lagrangian/<cloud>/<name> exist?
+bool found
+(
+    const Time& runTime,
+    const word& instance,
+    const word& cloudName,
+    const word& name
+);
+
+//- Read an IOField of the cloud at instance; FatalError naming the file if
+//  it is missing and required; returns false if missing and not required
+template<class Type>
+bool readField
+(
+    const Time& runTime,
+    const word& instance,
+    const word& cloudName,
+    const word& name,
+    Field<Type>& field,
+    const label expectedSize,
+    const bool required
+);
+
+//- Write an IOField of the cloud into directory 'instance' (a path relative
+//  to the case, such as the hidden writing directory)
+template<class Type>
+void writeField
+(
+    const Time& runTime,
+    const fileName& instance,
+    const word& cloudName,
+    const word& name,
+    const Field<Type>& field
+);
+
+//- Write the basic fields of a cloud (positions, U, rho, p, mass, type,
+//  origId) into directory 'instance' (relative to the case) for timeName
+void writeCloud
+(
+    const Time& runTime,
+    const fileName& instance,
+    const word& timeName,
+    const word& cloudName,
+    const vectorField& positions,
+    const vectorField& U,
+    const scalarField& rho,
+    const scalarField& p,
+    const scalarField& mass,
+    const labelField& type,
+    const labelField& origId
+);
+
+//- Name of the hidden directory a time directory is written into
+fileName writingDir(const Time& runTime, const word& timeName);
+
+//- Write <dir>/uniform/time for a restart from this time
+void writeTimeDict
+(
+    const Time& runTime,
+    const fileName& dir,
+    const scalar value,
+    const word& timeName,
+    const label timeIndex,
+    const scalar deltaT
+);
+
+//- Move the completed hidden directory into place as <case>/<timeName>
+void commit(const Time& runTime, const word& timeName);
+
+} // End namespace cloudIO
+} // End namespace SPH
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "cloudIOTemplates.C"
+#endif
+
+#endif

@@ -1,0 +1,93 @@
+#include "cloudIO.H"
+
+// * * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
+
+template<class Type>
+bool Foam::SPH::cloudIO::readField
+(
+    const Time& runTime,
+    const word& instance,
+    const word& cloudName,
+    const word& name,
+    Field<Type>& field,
+    const label expectedSize,
+    const bool required
+)
+{
+    if (!found(runTime, instance, cloudName, name))
+    {
+        if (required)
+        {
+            FatalErrorInFunction
+                << "Missing particle field "
+                << runTime.path()/instance/cloudDir(cloudName)/name
+                << exit(FatalError);
+        }
+        return false;
+    }
+
+    IOField<Type> f
+    (
+        IOobject
+        (
+            name,
+            instance,
+            cloudDir(cloudName),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+
+    if (f.size() != expectedSize)
+    {
+        FatalErrorInFunction
+            << "Field " << f.objectPath() << " has " << f.size()
+            << " values but there are " << expectedSize << " particles"
+            << exit(FatalError);
+    }
+    field.transfer(f);
+    return true;
+}
+
+
+template<class Type>
+void Foam::SPH::cloudIO::writeField
+(
+    const Time& runTime,
+    const fileName& instance,
+    const word& cloudName,
+    const word& name,
+    const Field<Type>& field
+)
+{
+    IOField<Type> f
+    (
+        IOobject
+        (
+            name,
+            instance,
+            cloudDir(cloudName),
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        field
+    );
+    if
+    (
+        !f.writeObject
+        (
+            runTime.writeFormat(),
+            IOstream::currentVersion,
+            IOstream::UNCOMPRESSED,
+            true
+        )
+    )
+    {
+        FatalErrorInFunction
+            << "Failed writing " << f.objectPath() << exit(FatalError);
+    }
+}

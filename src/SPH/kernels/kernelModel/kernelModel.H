@@ -1,0 +1,110 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::kernelEval
+
+Description
+    Inline evaluator of a kernel shape function for a fixed smoothing length
+    h and compile-time dimension D.  Function supplies:
+        qMax            support radius over h
+        sigma<D>()      normalisation of the shape for h = 1
+        w(q)            shape,            W(r) = sigma/h^D w(r/h)
+        dwdqOverQ(q)    (1/q) dw/dq, so that grad_i W_ij = F(r) (x_i - x_j)
+                        with F = sigma/h^(D+2) dwdqOverQ(q), no division by r
+    Pair loops test r^2 < R^2 before evaluating anything.
+
+    Foam::SPH::kernelModel<Function> implements the virtual interface of
+    Foam::SPH::kernel with the same shape, so that set-up code and tests see
+    exactly what the hot loops use.
+
+SourceFiles
+    (header only)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_kernelModel_H
+#define SPH_kernelModel_H
+
+#include "kernel.H"
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+template<class Function, int D>
+struct kernelEval
+{
+    double h, invH, R, R2, aW, aF;
+
+    explicit kernelEval(const double hh)
+    :
+        h(hh),
+        invH(1.0/hh),
+        R(Function::qMax*hh),
+        R2(R*R),
+        aW(Function::template sigma<D>()/std::pow(hh, D)),
+        aF(Function::template sigma<D>()/std::pow(hh, D + 2))
+    {}
+
+    //- W(r)
+    inline double W(const double r) const
+    {
+        return aW*Function::w(r*invH);
+    }
+
+    //- (1/r) dW/dr: grad_i W_ij = F(r) (x_i - x_j)
+    inline double F(const double r) const
+    {
+        return aF*Function::dwdqOverQ(r*invH);
+    }
+
+    //- W(0)
+    inline double W0() const
+    {
+        return aW*Function::w(0);
+    }
+};
+
+
+template<class Function>
+class kernelModel
+:
+    public kernel
+{
+public:
+
+    kernelModel(const dictionary& dict, const label dim)
+    :
+        kernel(dict, dim)
+    {}
+
+    virtual kernelKind kind() const { return Function::kind; }
+
+    virtual scalar qMax() const { return Function::qMax; }
+
+    virtual scalar W(const scalar r, const scalar h) const
+    {
+        const double s =
+            dim_ == 2 ? Function::template sigma<2>() : Function::template sigma<3>();
+        return s/std::pow(h, dim_)*Function::w(r/h);
+    }
+
+    virtual scalar dWdr(const scalar r, const scalar h) const
+    {
+        const double s =
+            dim_ == 2 ? Function::template sigma<2>() : Function::template sigma<3>();
+        const double q = r/h;
+        return s/std::pow(h, dim_ + 1)*q*Function::dwdqOverQ(q);
+    }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,14 @@
+#include "wendlandC2.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace SPH
+{
+namespace kernels
+{
+    defineTypeNameAndDebug(wendlandC2, 0);
+    addToRunTimeSelectionTable(kernel, wendlandC2, dictionary);
+}
+}
+}

@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::kernels::wendlandC2
+
+Description
+    Wendland C2 kernel, the default: smooth, positive Fourier transform (no pairing instability at large h/dx).
+
+        W(r; h) = sigma_D / h^D  w(q),   q = r/h,   support q < 2.0
+
+        w(q)  = (1 - q/2)^4 (2q + 1);  sigma_2 = 7/(4 pi), sigma_3 = 21/(16 pi)
+
+    Reference:
+        H. Wendland, Adv. Comput. Math. 4 (1995) 389-396; normalisation as in Dehnen & Aly, MNRAS 425 (2012) 1068.
+
+Usage
+    \verbatim
+    kernel { type wendlandC2; hdx 1.3; }
+    \endverbatim
+    See Foam::SPH::kernel for the entries.
+
+SourceFiles
+    wendlandC2.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_kernels_wendlandC2_H
+#define SPH_kernels_wendlandC2_H
+
+#include "kernelModel.H"
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+//- Shape function of the wendlandC2 kernel (see kernelModel.H for the interface)
+struct wendlandC2Function
+{
+    static constexpr kernelKind kind = kernelKind::wendlandC2;
+    static constexpr double qMax = 2.0;
+
+    template<int D>
+    static inline double sigma()
+    {
+        return D == 2 ? 7.0/(4.0*M_PI) : 21.0/(16.0*M_PI);
+    }
+
+    static inline double w(const double q)
+    {
+        if (q >= 2.0) return 0;
+        const double a = 1.0 - 0.5*q;
+        const double a2 = a*a;
+        return a2*a2*(2.0*q + 1.0);
+    }
+
+    static inline double dwdqOverQ(const double q)
+    {
+        // dw/dq = -5 q (1 - q/2)^3
+        if (q >= 2.0) return 0;
+        const double a = 1.0 - 0.5*q;
+        return -5.0*a*a*a;
+    }
+};
+
+
+namespace kernels
+{
+
+class wendlandC2
+:
+    public kernelModel<wendlandC2Function>
+{
+public:
+
+    TypeName("wendlandC2");
+
+    wendlandC2(const dictionary& dict, const label dim)
+    :
+        kernelModel<wendlandC2Function>(dict, dim)
+    {}
+};
+
+} // End namespace kernels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,14 @@
+#include "wendlandC4.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace SPH
+{
+namespace kernels
+{
+    defineTypeNameAndDebug(wendlandC4, 0);
+    addToRunTimeSelectionTable(kernel, wendlandC4, dictionary);
+}
+}
+}

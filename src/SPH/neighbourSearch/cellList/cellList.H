@@ -1,0 +1,224 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::cellList
+
+Description
+    Cell-linked list for neighbour search: the bounding box of the points is
+    cut into cells whose side is at least the support radius R, the points
+    are counting-sorted by cell (two passes, O(N)), and the neighbours of a
+    point are the points of the 3^D cells around its own with r^2 < R^2.
+    No neighbour list is stored: pair loops gather over the cells directly,
+    so memory stays O(N) and OpenMP needs no atomics.
+
+    order() is the cell order of the points; a particleSet permuted with it
+    has every cell contiguous in memory (call markSorted() afterwards).
+    Periodic directions are handled by halo images (periodicHalos.H) appended
+    to the points before build().
+
+SourceFiles
+    (header only)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_cellList_H
+#define SPH_cellList_H
+
+#include "sphVector.H"
+#include "label.H"
+#include <vector>
+#include <algorithm>
+#include <limits>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+template<int D>
+class cellList
+{
+public:
+
+    typedef Vec<D> vec;
+
+private:
+
+    double R_ = 0;
+    vec lo_;
+    vec invSize_;
+    int nc_[D];
+    label nCells_ = 0;
+    std::vector<label> cellStart_;
+    std::vector<label> order_;
+    std::vector<label> cellOf_;
+
+public:
+
+    //- Build for points x[0..n) and support radius R
+    void build(const std::vector<vec>& x, const label n, const double R)
+    {
+        R_ = R;
+        vec lo, hi;
+        for (int d = 0; d < D; ++d)
+        {
+            lo[d] = std::numeric_limits<double>::max();
+            hi[d] = -lo[d];
+        }
+        for (label i = 0; i < n; ++i)
+        {
+            for (int d = 0; d < D; ++d)
+            {
+                lo[d] = std::min(lo[d], x[i][d]);
+                hi[d] = std::max(hi[d], x[i][d]);
+            }
+        }
+        if (n == 0)
+        {
+            lo = vec::zero();
+            hi = vec::zero();
+        }
+
+        // Cells of side >= R; a box too sparse for that count is coarsened
+        // so that the cell array stays O(N)
+        double cellSide = R;
+        for (int pass = 0; pass < 64; ++pass)
+        {
+            double total = 1;
+            for (int d = 0; d < D; ++d)
+            {
+                nc_[d] = std::max(1, int((hi[d] - lo[d])/cellSide));
+                total *= nc_[d];
+            }
+            if (total <= 8.0*n + 64) break;
+            cellSide *= 1.25;
+        }
+
+        nCells_ = 1;
+        for (int d = 0; d < D; ++d)
+        {
+            const double side = (hi[d] - lo[d])/nc_[d];
+            invSize_[d] = side > 0 ? 1.0/side : 0.0;
+            lo_[d] = lo[d];
+            nCells_ *= nc_[d];
+        }
+
+        // Counting sort
+        cellOf_.resize(n);
+        cellStart_.assign(nCells_ + 1, 0);
+        for (label i = 0; i < n; ++i)
+        {
+            const label c = cellIndex(x[i]);
+            cellOf_[i] = c;
+            ++cellStart_[c + 1];
+        }
+        for (label c = 0; c < nCells_; ++c)
+        {
+            cellStart_[c + 1] += cellStart_[c];
+        }
+        order_.resize(n);
+        std::vector<label> fill(cellStart_.begin(), cellStart_.end() - 1);
+        for (label i = 0; i < n; ++i)
+        {
+            order_[fill[cellOf_[i]]++] = i;
+        }
+    }
+
+    //- Points in cell order: entry k of the sorted set is point order()[k]
+    const std::vector<label>& order() const { return order_; }
+
+    //- After the points have been permuted with order()
+    void markSorted()
+    {
+        for (label k = 0; k < label(order_.size()); ++k) order_[k] = k;
+    }
+
+    label nCells() const { return nCells_; }
+
+    double R() const { return R_; }
+
+    //- Cell coordinate of x along d (clamped into the box)
+    inline int cellCoord(const vec& x, const int d) const
+    {
+        const int c = int((x[d] - lo_[d])*invSize_[d]);
+        return std::min(std::max(c, 0), nc_[d] - 1);
+    }
+
+    inline label cellIndex(const vec& x) const
+    {
+        label c = 0;
+        for (int d = D - 1; d >= 0; --d)
+        {
+            c = c*nc_[d] + cellCoord(x, d);
+        }
+        return c;
+    }
+
+    //- Call f(j) for every point j in the cells around x (candidates; the
+    //  caller tests r^2 < R^2, x itself included)
+    template<class Func>
+    inline void forCandidates(const vec& x, Func&& f) const
+    {
+        int c0[D], c1[D];
+        for (int d = 0; d < D; ++d)
+        {
+            const int c = cellCoord(x, d);
+            c0[d] = std::max(c - 1, 0);
+            c1[d] = std::min(c + 1, nc_[d] - 1);
+        }
+        if (D == 2)
+        {
+            for (int cy = c0[1]; cy <= c1[1]; ++cy)
+            {
+                const label row = label(cy)*nc_[0];
+                const label b = cellStart_[row + c0[0]];
+                const label e = cellStart_[row + c1[0] + 1];
+                for (label k = b; k < e; ++k) f(order_[k]);
+            }
+        }
+        else
+        {
+            for (int cz = c0[D - 1]; cz <= c1[D - 1]; ++cz)
+            {
+                for (int cy = c0[1]; cy <= c1[1]; ++cy)
+                {
+                    const label row = (label(cz)*nc_[1] + cy)*nc_[0];
+                    const label b = cellStart_[row + c0[0]];
+                    const label e = cellStart_[row + c1[0] + 1];
+                    for (label k = b; k < e; ++k) f(order_[k]);
+                }
+            }
+        }
+    }
+
+    //- Call f(j, rij, r2) for every point j with |x - x_j| < R
+    template<class Func>
+    inline void forNeighbours
+    (
+        const vec& x,
+        const std::vector<vec>& pts,
+        Func&& f
+    ) const
+    {
+        const double R2 = R_*R_;
+        forCandidates
+        (
+            x,
+            [&](const label j)
+            {
+                const vec rij = x - pts[j];
+                const double r2 = magSqr(rij);
+                if (r2 < R2) f(j, rij, r2);
+            }
+        );
+    }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,232 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::particleSet
+
+Description
+    Structure-of-arrays storage of the particles of one run, dimension D a
+    compile-time constant.  One contiguous array per field:
+
+        x      position [m]                 U       velocity [m/s]
+        rho    density [kg/m^3]             p       pressure [Pa]
+        m      mass [kg] (constant)         type    fluid / wall
+        id     global id (origId)           Uw      velocity seen by the
+                                                    viscous term (walls)
+
+    plus named extra scalar and vector fields registered at run time (rates,
+    diagnostics).  Volumes are V = m/rho.  Entries [0, nOwned) are owned
+    particles; entries [nOwned, size) are halo copies (periodic images, and
+    later MPI halos) appended after them, each with the index of its source in
+    haloSource, so that one pair loop serves owned and halo neighbours.
+
+    permute() reorders every field together (space-filling order for cache
+    locality); halos are dropped by it and rebuilt afterwards.
+
+SourceFiles
+    (header only)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_particleSet_H
+#define SPH_particleSet_H
+
+#include "sphVector.H"
+#include "label.H"
+#include "word.H"
+#include <vector>
+#include <map>
+#include <cstdint>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+//- Particle kinds
+enum particleType : std::uint8_t
+{
+    fluidParticle = 0,
+    wallParticle = 1
+};
+
+
+template<int D>
+class particleSet
+{
+public:
+
+    typedef Vec<D> vec;
+
+    std::vector<vec> x, U, Uw;
+    std::vector<double> rho, p, m;
+    std::vector<std::uint8_t> type;
+    std::vector<label> id;
+
+    //- Extra fields, permuted and haloed with the rest
+    std::map<word, std::vector<double>> scalars;
+    std::map<word, std::vector<vec>> vectors;
+
+    //- Number of owned particles; halos follow
+    label nOwned = 0;
+
+    //- Source (owned index) of each halo entry, size() - nOwned long
+    std::vector<label> haloSource;
+
+    //- Shift added to the source position of each halo entry
+    std::vector<vec> haloShift;
+
+
+    // Member Functions
+
+        label size() const { return label(x.size()); }
+
+        std::vector<double>& extraScalar(const word& name)
+        {
+            std::vector<double>& f = scalars[name];
+            f.resize(x.size(), 0.0);
+            return f;
+        }
+
+        std::vector<vec>& extraVector(const word& name)
+        {
+            std::vector<vec>& f = vectors[name];
+            f.resize(x.size(), vec::zero());
+            return f;
+        }
+
+        //- Resize every field (new entries zero)
+        void resize(const label n)
+        {
+            x.resize(n, vec::zero());
+            U.resize(n, vec::zero());
+            Uw.resize(n, vec::zero());
+            rho.resize(n, 0.0);
+            p.resize(n, 0.0);
+            m.resize(n, 0.0);
+            type.resize(n, fluidParticle);
+            id.resize(n, -1);
+            for (auto& f : scalars) f.second.resize(n, 0.0);
+            for (auto& f : vectors) f.second.resize(n, vec::zero());
+        }
+
+        //- Drop halos
+        void clearHalos()
+        {
+            resize(nOwned);
+            haloSource.clear();
+            haloShift.clear();
+        }
+
+        //- Append a halo copy of owned particle i shifted by s
+        void addHalo(const label i, const vec& s)
+        {
+            const label k = size();
+            resize(k + 1);
+            copyEntry(k, i);
+            x[k] = x[i] + s;
+            haloSource.push_back(i);
+            haloShift.push_back(s);
+        }
+
+        //- Copy every field of entry i into entry k
+        void copyEntry(const label k, const label i)
+        {
+            x[k] = x[i]; U[k] = U[i]; Uw[k] = Uw[i];
+            rho[k] = rho[i]; p[k] = p[i]; m[k] = m[i];
+            type[k] = type[i]; id[k] = id[i];
+            for (auto& f : scalars) f.second[k] = f.second[i];
+            for (auto& f : vectors) f.second[k] = f.second[i];
+        }
+
+        //- Append a halo copy of entry e (owned or halo) shifted by s
+        void addHaloOf(const label e, const vec& s)
+        {
+            if (e < nOwned)
+            {
+                addHalo(e, s);
+            }
+            else
+            {
+                const label src = haloSource[e - nOwned];
+                const vec total = haloShift[e - nOwned] + s;
+                addHalo(src, total);
+            }
+        }
+
+        //- Refresh the halo entries from their sources (positions shifted)
+        void updateHalos()
+        {
+            const label nh = label(haloSource.size());
+            #pragma omp parallel for schedule(static)
+            for (label k = 0; k < nh; ++k)
+            {
+                const label i = haloSource[k];
+                copyEntry(nOwned + k, i);
+                x[nOwned + k] = x[i] + haloShift[k];
+            }
+        }
+
+        //- Reorder the owned particles: new entry k is old entry order[k].
+        //  Halos are dropped (rebuild them after).
+        void permute(const std::vector<label>& order)
+        {
+            clearHalos();
+            permuteField(x, order); permuteField(U, order);
+            permuteField(Uw, order); permuteField(rho, order);
+            permuteField(p, order); permuteField(m, order);
+            permuteField(type, order); permuteField(id, order);
+            for (auto& f : scalars) permuteField(f.second, order);
+            for (auto& f : vectors) permuteField(f.second, order);
+            nOwned = label(order.size());
+        }
+
+        //- Keep only the owned entries with keep[i] true; returns the count
+        //  removed
+        label compact(const std::vector<bool>& keep)
+        {
+            clearHalos();
+            std::vector<label> order;
+            order.reserve(nOwned);
+            for (label i = 0; i < nOwned; ++i)
+            {
+                if (keep[i]) order.push_back(i);
+            }
+            const label removed = nOwned - label(order.size());
+            if (removed) permute(order);
+            return removed;
+        }
+
+        //- Number of owned fluid particles
+        label nFluid() const
+        {
+            label n = 0;
+            for (label i = 0; i < nOwned; ++i) n += (type[i] == fluidParticle);
+            return n;
+        }
+
+
+private:
+
+        template<class T>
+        static void permuteField
+        (
+            std::vector<T>& f,
+            const std::vector<label>& order
+        )
+        {
+            std::vector<T> g(order.size());
+            const label n = label(order.size());
+            #pragma omp parallel for schedule(static)
+            for (label k = 0; k < n; ++k) g[k] = f[order[k]];
+            f.swap(g);
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

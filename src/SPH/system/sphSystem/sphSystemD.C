@@ -1,0 +1,1022 @@
+#include "sphSystemD.H"
+#include "cloudIO.H"
+#include "kernelDispatch.H"
+#include <Eigen/Dense>
+#include "IOdictionary.H"
+#include "OSspecific.H"
+#include <cmath>
+#include <limits>
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<int D>
+Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
+:
+    sphSystem(runTime),
+    dx_(0),
+    h_(0),
+    logInterval_(100),
+    maxDensityVariation_(0.5),
+    userDomain_(false),
+    zPlane_(0),
+    adjustTimeStep_(true),
+    maxCo_(0.2),
+    maxDeltaT_(GREAT),
+    backupTime_(0),
+    ratesFromRestart_(false),
+    step_(0),
+    nRemoved_(0),
+    particleSteps_(0),
+    lastReportWall_(0),
+    lastReportParticleSteps_(0),
+    startTime_(runTime.value()),
+    startWall_(0),
+    machWarned_(false)
+{
+    readSettings();
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::readSettings()
+{
+    const dictionary& dict = dict_;
+
+    dx_ = dict.get<scalar>("dx");
+    if (!(dx_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'dx' (particle spacing) must be positive, found "
+            << dx_ << exit(FatalIOError);
+    }
+
+    cloudName_ = dict.getOrDefault<word>("cloudName", "particles");
+    logInterval_ = dict.getOrDefault<label>("logInterval", 100);
+    if (logInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'logInterval' must be >= 1, found " << logInterval_
+            << exit(FatalIOError);
+    }
+    maxDensityVariation_ =
+        dict.getOrDefault<scalar>("maxDensityVariation", 0.5);
+
+    const dictionary emptyDict;
+
+    kernel_ = kernel::New
+    (
+        dict.found("kernel") ? dict.subDict("kernel") : emptyDict,
+        D
+    );
+    h_ = kernel_->hdx()*dx_;
+
+    const dictionary& fluid = dict.subDict("fluid");
+    eos_ = equationOfState::New(fluid.subDict("equationOfState"));
+    viscosity_ = viscosityModel::New(fluid.subDict("viscosity"));
+
+    if (dict.found("densityDiffusion"))
+    {
+        diffusion_ = densityDiffusion::New(dict.subDict("densityDiffusion"));
+    }
+    else
+    {
+        dictionary d;
+        d.add("type", "none");
+        diffusion_ = densityDiffusion::New(d);
+    }
+
+    if (dict.found("walls"))
+    {
+        walls_ = wallBoundary::New(dict.subDict("walls"));
+    }
+    else
+    {
+        dictionary d;
+        d.add("type", "adami");
+        walls_ = wallBoundary::New(d);
+    }
+
+    if (dict.found("timeScheme"))
+    {
+        timeScheme_ = timeScheme::New(dict.subDict("timeScheme"));
+    }
+    else
+    {
+        dictionary d;
+        d.add("type", "kickDriftKick");
+        timeScheme_ = timeScheme::New(d);
+    }
+
+    // Gravity, OpenFOAM's constant/g
+    g_ = vec::zero();
+    {
+        IOobject gIO
+        (
+            "g",
+            runTime_.constant(),
+            runTime_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (gIO.typeHeaderOk<IOdictionary>(false))
+        {
+            IOdictionary gDict(gIO);
+            const vector g(gDict.get<vector>("value"));
+            for (int d = 0; d < D; ++d) g_[d] = g[d];
+            if (D == 2 && std::abs(g.z()) > 0)
+            {
+                FatalIOErrorInFunction(gDict)
+                    << "A 2D case needs g in the x-y plane, found " << g
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    // Domain and periodic directions
+    for (int d = 0; d < D; ++d) box_.periodic[d] = false;
+    if (dict.found("domain"))
+    {
+        const dictionary& dd = dict.subDict("domain");
+        const vector lo(dd.get<vector>("min"));
+        const vector hi(dd.get<vector>("max"));
+        for (int d = 0; d < D; ++d)
+        {
+            box_.lo[d] = lo[d];
+            box_.hi[d] = hi[d];
+            if (!(hi[d] > lo[d]))
+            {
+                FatalIOErrorInFunction(dd)
+                    << "Entry 'max' must exceed 'min' in every direction: "
+                    << lo << " " << hi << exit(FatalIOError);
+            }
+        }
+        const wordList periodic
+        (
+            dd.getOrDefault<wordList>("periodic", wordList())
+        );
+        for (const word& w : periodic)
+        {
+            const int d = (w == "x" ? 0 : w == "y" ? 1 : w == "z" ? 2 : -1);
+            if (d < 0 || d >= D)
+            {
+                FatalIOErrorInFunction(dd)
+                    << "Entry 'periodic': unknown direction " << w
+                    << " (valid: x y" << (D == 3 ? " z" : "") << ")"
+                    << exit(FatalIOError);
+            }
+            box_.periodic[d] = true;
+        }
+        userDomain_ = true;
+    }
+
+    // Time-step controls from system/controlDict
+    const dictionary& cd = runTime_.controlDict();
+    adjustTimeStep_ = cd.getOrDefault<bool>("adjustTimeStep", true);
+    maxCo_ = cd.getOrDefault<scalar>("maxCo", 0.2);
+    maxDeltaT_ = cd.getOrDefault<scalar>("maxDeltaT", GREAT);
+    if (!(maxCo_ > 0))
+    {
+        FatalIOErrorInFunction(cd)
+            << "Entry 'maxCo' must be positive, found " << maxCo_
+            << exit(FatalIOError);
+    }
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::readParticles()
+{
+    const word instance(runTime_.timeName());
+    const fileName dir(runTime_.path()/instance/cloudIO::cloudDir(cloudName_));
+
+    const vectorField pos(cloudIO::readPositions(dir/"positions"));
+    const label n = pos.size();
+
+    ps_.resize(n);
+    ps_.nOwned = n;
+
+    for (label i = 0; i < n; ++i)
+    {
+        for (int d = 0; d < D; ++d) ps_.x[i][d] = pos[i][d];
+    }
+    if (D == 2 && n)
+    {
+        zPlane_ = pos[0].z();
+        for (label i = 0; i < n; ++i)
+        {
+            if (std::abs(pos[i].z() - zPlane_) > 1e-9*std::max(1.0, std::abs(zPlane_)))
+            {
+                FatalErrorInFunction
+                    << "A 2D case needs every particle in one z plane, but "
+                    << dir/"positions" << " has z = " << zPlane_
+                    << " and z = " << pos[i].z() << exit(FatalError);
+            }
+        }
+    }
+
+    const scalar rho0 = eos_->rho0();
+
+    labelField type;
+    if (cloudIO::readField(runTime_, instance, cloudName_, "type", type, n, false))
+    {
+        for (label i = 0; i < n; ++i)
+        {
+            if (type[i] != fluidParticle && type[i] != wallParticle)
+            {
+                FatalErrorInFunction
+                    << "Field " << dir/"type" << ": particle " << i
+                    << " has type " << type[i]
+                    << " (0 = fluid, 1 = wall)" << exit(FatalError);
+            }
+            ps_.type[i] = std::uint8_t(type[i]);
+        }
+    }
+
+    scalarField rho;
+    if (cloudIO::readField(runTime_, instance, cloudName_, "rho", rho, n, false))
+    {
+        for (label i = 0; i < n; ++i) ps_.rho[i] = rho[i];
+    }
+    else
+    {
+        for (label i = 0; i < n; ++i) ps_.rho[i] = rho0;
+    }
+
+    scalarField mass;
+    if (cloudIO::readField(runTime_, instance, cloudName_, "mass", mass, n, false))
+    {
+        for (label i = 0; i < n; ++i) ps_.m[i] = mass[i];
+    }
+    else
+    {
+        const scalar V = std::pow(dx_, D);
+        for (label i = 0; i < n; ++i) ps_.m[i] = ps_.rho[i]*V;
+    }
+
+    vectorField U;
+    if (cloudIO::readField(runTime_, instance, cloudName_, "U", U, n, false))
+    {
+        for (label i = 0; i < n; ++i)
+        {
+            for (int d = 0; d < D; ++d) ps_.U[i][d] = U[i][d];
+        }
+    }
+
+    labelField id;
+    if (cloudIO::readField(runTime_, instance, cloudName_, "origId", id, n, false))
+    {
+        for (label i = 0; i < n; ++i) ps_.id[i] = id[i];
+    }
+    else
+    {
+        for (label i = 0; i < n; ++i) ps_.id[i] = i;
+    }
+
+    // Rates of the last step, for an exact restart of kickDriftKick
+    ps_.extraVector("dUdt");
+    ps_.extraScalar("dRhodt");
+    if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
+    {
+        vectorField a;
+        scalarField dr;
+        if
+        (
+            cloudIO::readField(runTime_, instance, cloudName_, "dUdt", a, n, false)
+         && cloudIO::readField(runTime_, instance, cloudName_, "dRhodt", dr, n, false)
+        )
+        {
+            auto& av = ps_.extraVector("dUdt");
+            auto& rv = ps_.extraScalar("dRhodt");
+            for (label i = 0; i < n; ++i)
+            {
+                for (int d = 0; d < D; ++d) av[i][d] = a[i][d];
+                rv[i] = dr[i];
+            }
+            ratesFromRestart_ = true;
+        }
+    }
+
+    for (label i = 0; i < n; ++i) ps_.Uw[i] = ps_.U[i];
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::checkInput()
+{
+    const fileName dir
+    (
+        runTime_.path()/runTime_.timeName()/cloudIO::cloudDir(cloudName_)
+    );
+    const label n = ps_.nOwned;
+    const label nf = ps_.nFluid();
+
+    if (nf == 0)
+    {
+        FatalErrorInFunction
+            << "No fluid particles in " << dir << exit(FatalError);
+    }
+
+    for (label i = 0; i < n; ++i)
+    {
+        if (!(ps_.m[i] > 0) || !(ps_.rho[i] > 0))
+        {
+            FatalErrorInFunction
+                << "Particle " << ps_.id[i] << " in " << dir
+                << " has a non-positive mass or density" << exit(FatalError);
+        }
+    }
+
+    // Default domain: the particles' box grown by 25 % of its extent
+    if (!userDomain_)
+    {
+        for (int d = 0; d < D; ++d)
+        {
+            double lo = GREAT, hi = -GREAT;
+            for (label i = 0; i < n; ++i)
+            {
+                lo = std::min(lo, ps_.x[i][d]);
+                hi = std::max(hi, ps_.x[i][d]);
+            }
+            const double ext = std::max(hi - lo, 10*dx_);
+            box_.lo[d] = lo - 0.25*ext;
+            box_.hi[d] = hi + 0.25*ext;
+        }
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        for (int d = 0; d < D; ++d)
+        {
+            if (ps_.x[i][d] < box_.lo[d] || ps_.x[i][d] > box_.hi[d])
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "Particle " << ps_.id[i] << " lies outside the domain"
+                    << " given in " << dict_.name() << exit(FatalIOError);
+            }
+        }
+    }
+
+    // Fluid particles must not sit inside the wall: none may be closer than
+    // dx/2 to a wall particle
+    {
+        cellList<D> cl;
+        cl.build(ps_.x, n, dx_);
+        for (label i = 0; i < n; ++i)
+        {
+            if (ps_.type[i] != fluidParticle) continue;
+            cl.forNeighbours
+            (
+                ps_.x[i], ps_.x,
+                [&](const label j, const vec&, const double r2)
+                {
+                    if
+                    (
+                        ps_.type[j] == wallParticle
+                     && r2 < 0.25*dx_*dx_*(1 - 1e-9)
+                    )
+                    {
+                        FatalErrorInFunction
+                            << "Fluid particle " << ps_.id[i]
+                            << " lies inside the wall (closer than dx/2 to"
+                            << " wall particle " << ps_.id[j] << ") in "
+                            << dir << exit(FatalError);
+                    }
+                }
+            );
+        }
+    }
+
+    setSoundSpeed();
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::setSoundSpeed()
+{
+    const scalar gMag = mag(g_);
+
+    // Fluid height along g and the initial largest speed
+    scalar H = 0;
+    scalar U0 = 0;
+    {
+        double lo = GREAT, hi = -GREAT;
+        for (label i = 0; i < ps_.nOwned; ++i)
+        {
+            if (ps_.type[i] != fluidParticle) continue;
+            if (gMag > 0)
+            {
+                const double s = -dot(ps_.x[i], g_)/gMag;
+                lo = std::min(lo, s);
+                hi = std::max(hi, s);
+            }
+            U0 = std::max(U0, mag(ps_.U[i]));
+        }
+        if (gMag > 0) H = hi - lo + dx_;
+    }
+
+    eos_->resolveSoundSpeed(gMag, H, U0);
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::updateNeighbours()
+{
+    const double R = kernel_->support(h_);
+
+    if (box_.any()) wrapPeriodic(ps_, box_);
+
+    // Reorder the owned particles in cell order, then add the halos
+    ps_.clearHalos();
+    cells_.build(ps_.x, ps_.nOwned, R);
+    ps_.permute(cells_.order());
+    if (box_.any())
+    {
+        makePeriodicHalos(ps_, box_, R);
+        cells_.build(ps_.x, ps_.size(), R);
+    }
+    else
+    {
+        cells_.markSorted();
+    }
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::updateState()
+{
+    eos_->correct(ps_.rho, ps_.p, ps_.nOwned);
+
+    const label n = ps_.nOwned;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps_.type[i] == fluidParticle) ps_.Uw[i] = ps_.U[i];
+    }
+    if (ps_.size() > ps_.nOwned) ps_.updateHalos();
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::prePass()
+{
+    const bool adami =
+        walls_->kind() == wallKind::adami && ps_.nFluid() < ps_.nOwned;
+    const bool grad = diffusion_->kind() == diffusionKind::antuono;
+    if (!adami && !grad) return;
+
+    visitKernel<D>
+    (
+        kernel_(), h_,
+        [&](const auto& K) { this->prePassLoop(K, adami, grad); }
+    );
+    if (ps_.size() > ps_.nOwned) ps_.updateHalos();
+}
+
+
+template<int D>
+template<class K>
+void Foam::SPH::sphSystemD<D>::prePassLoop
+(
+    const K& kern,
+    const bool adami,
+    const bool grad
+)
+{
+    typedef Eigen::Matrix<double, D, D> matrix;
+
+    const label n = ps_.nOwned;
+    const auto& x = ps_.x;
+    const auto& U = ps_.U;
+    const auto& rho = ps_.rho;
+    const auto& p = ps_.p;
+    const auto& m = ps_.m;
+    const auto& type = ps_.type;
+    std::vector<vec>& gradRho = ps_.extraVector("gradRho");
+    const equationOfState& eos = eos_();
+    const bool noSlip = walls_->noSlip();
+    const vec g = g_;
+    const double pb = eos.backgroundPressure();
+    const double rho0 = eos.rho0();
+
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label i = 0; i < n; ++i)
+    {
+        if (type[i] == wallParticle)
+        {
+            if (!adami) continue;
+            double sumW = 0, sumPW = 0;
+            vec sumRhoRW = vec::zero(), sumUW = vec::zero();
+            cells_.forNeighbours
+            (
+                x[i], x,
+                [&](const label j, const vec& rij, const double r2)
+                {
+                    if (type[j] != fluidParticle) return;
+                    const double W = kern.W(std::sqrt(r2));
+                    sumW += W;
+                    sumPW += p[j]*W;
+                    sumRhoRW += (rho[j]*W)*rij;
+                    sumUW += W*U[j];
+                }
+            );
+            if (sumW > 0)
+            {
+                // Fixed walls: a_w = 0
+                ps_.p[i] = (sumPW + dot(g, sumRhoRW))/sumW;
+                ps_.rho[i] = eos.density(ps_.p[i]);
+                const vec ut = (1.0/sumW)*sumUW;
+                ps_.Uw[i] = noSlip ? 2.0*U[i] - ut : ut;
+            }
+            else
+            {
+                ps_.p[i] = pb;
+                ps_.rho[i] = rho0;
+                ps_.Uw[i] = U[i];
+            }
+        }
+        else if (grad)
+        {
+            matrix M;
+            M.setZero();
+            vec gr = vec::zero();
+            const double rhoi = rho[i];
+            cells_.forNeighbours
+            (
+                x[i], x,
+                [&](const label j, const vec& rij, const double r2)
+                {
+                    if (j == i || type[j] != fluidParticle) return;
+                    const double FV = kern.F(std::sqrt(r2))*m[j]/rho[j];
+                    gr += ((rho[j] - rhoi)*FV)*rij;
+                    for (int a = 0; a < D; ++a)
+                        for (int b = 0; b < D; ++b)
+                            M(a, b) -= FV*rij[a]*rij[b];
+                }
+            );
+            // Renormalise where the matrix is well conditioned (interior);
+            // near a free surface fall back to the plain gradient
+            const double det = M.determinant();
+            if (std::abs(det) > 1e-3)
+            {
+                const matrix L = M.inverse();
+                vec out = vec::zero();
+                for (int a = 0; a < D; ++a)
+                    for (int b = 0; b < D; ++b)
+                        out[a] += L(a, b)*gr[b];
+                gradRho[i] = out;
+            }
+            else
+            {
+                gradRho[i] = gr;
+            }
+        }
+    }
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::evaluate()
+{
+    updateNeighbours();
+    updateState();
+    prePass();
+    computeRates();
+}
+
+
+template<int D>
+Foam::label Foam::SPH::sphSystemD<D>::checkState() const
+{
+    const double rho0 = eos_->rho0();
+    const double maxVar = maxDensityVariation_;
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        bool ok = std::isfinite(ps_.rho[i])
+            && std::abs(ps_.rho[i]/rho0 - 1) <= maxVar;
+        for (int d = 0; d < D; ++d)
+        {
+            ok = ok && std::isfinite(ps_.x[i][d]) && std::isfinite(ps_.U[i][d]);
+        }
+        if (!ok) return i;
+    }
+    return -1;
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::removeEscaped()
+{
+    const label n = ps_.nOwned;
+    std::vector<bool> keep(n, true);
+    label nOut = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        for (int d = 0; d < D; ++d)
+        {
+            if (box_.periodic[d]) continue;
+            if (ps_.x[i][d] < box_.lo[d] || ps_.x[i][d] > box_.hi[d])
+            {
+                keep[i] = false;
+            }
+        }
+        nOut += !keep[i];
+    }
+    if (nOut)
+    {
+        ps_.compact(keep);
+        nRemoved_ += nOut;
+        Info<< "Removed " << nOut << " particles that left the domain"
+            << " (total removed " << nRemoved_ << ")" << endl;
+        if (ps_.nFluid() == 0)
+        {
+            FatalErrorInFunction
+                << "Every fluid particle has left the domain"
+                << exit(FatalError);
+        }
+    }
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::stepKickDriftKick(const scalar dt)
+{
+    const label n = ps_.nOwned;
+    std::vector<vec>& a = ps_.extraVector("dUdt");
+    std::vector<double>& dr = ps_.extraScalar("dRhodt");
+    std::vector<vec>& Uh = ps_.extraVector("Uhalf");
+    std::vector<double>& rh = ps_.extraScalar("rhoHalf");
+    const bool dbc = walls_->kind() == wallKind::dynamic;
+    const double hdt = 0.5*dt;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps_.type[i] == fluidParticle)
+        {
+            Uh[i] = ps_.U[i] + hdt*a[i];
+            rh[i] = ps_.rho[i] + hdt*dr[i];
+            ps_.x[i] += dt*Uh[i];
+            ps_.U[i] = Uh[i] + hdt*a[i];
+            ps_.rho[i] = rh[i] + hdt*dr[i];
+        }
+        else if (dbc)
+        {
+            rh[i] = ps_.rho[i] + hdt*dr[i];
+            ps_.rho[i] = rh[i] + hdt*dr[i];
+        }
+    }
+
+    evaluate();
+
+    {
+        const label n = ps_.nOwned;
+        std::vector<vec>& a = ps_.extraVector("dUdt");
+        std::vector<double>& dr = ps_.extraScalar("dRhodt");
+        std::vector<vec>& Uh = ps_.extraVector("Uhalf");
+        std::vector<double>& rh = ps_.extraScalar("rhoHalf");
+
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            if (ps_.type[i] == fluidParticle)
+            {
+                ps_.U[i] = Uh[i] + hdt*a[i];
+                ps_.rho[i] = rh[i] + hdt*dr[i];
+            }
+            else if (dbc)
+            {
+                ps_.rho[i] = rh[i] + hdt*dr[i];
+            }
+        }
+    }
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::stepPredictorCorrector(const scalar dt)
+{
+    const bool dbc = walls_->kind() == wallKind::dynamic;
+    const double hdt = 0.5*dt;
+
+    evaluate();
+    {
+        const label n = ps_.nOwned;
+        std::vector<vec>& a = ps_.extraVector("dUdt");
+        std::vector<double>& dr = ps_.extraScalar("dRhodt");
+        std::vector<vec>& U0 = ps_.extraVector("Uhalf");
+        std::vector<vec>& x0 = ps_.extraVector("x0");
+        std::vector<double>& r0 = ps_.extraScalar("rhoHalf");
+
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            if (ps_.type[i] == fluidParticle)
+            {
+                U0[i] = ps_.U[i];
+                x0[i] = ps_.x[i];
+                r0[i] = ps_.rho[i];
+                ps_.x[i] += hdt*ps_.U[i];
+                ps_.U[i] += hdt*a[i];
+                ps_.rho[i] += hdt*dr[i];
+            }
+            else if (dbc)
+            {
+                r0[i] = ps_.rho[i];
+                ps_.rho[i] += hdt*dr[i];
+            }
+        }
+    }
+
+    evaluate();
+    {
+        const label n = ps_.nOwned;
+        std::vector<vec>& a = ps_.extraVector("dUdt");
+        std::vector<double>& dr = ps_.extraScalar("dRhodt");
+        std::vector<vec>& U0 = ps_.extraVector("Uhalf");
+        std::vector<vec>& x0 = ps_.extraVector("x0");
+        std::vector<double>& r0 = ps_.extraScalar("rhoHalf");
+
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            if (ps_.type[i] == fluidParticle)
+            {
+                const vec Un = U0[i] + dt*a[i];
+                ps_.x[i] = x0[i] + hdt*(U0[i] + Un);
+                ps_.U[i] = Un;
+                ps_.rho[i] = r0[i] + dt*dr[i];
+            }
+            else if (dbc)
+            {
+                ps_.rho[i] = r0[i] + dt*dr[i];
+            }
+        }
+    }
+}
+
+
+template<int D>
+Foam::scalar Foam::SPH::sphSystemD<D>::maxSpeed() const
+{
+    double umax = 0;
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        if (ps_.type[i] == fluidParticle)
+        {
+            umax = std::max(umax, magSqr(ps_.U[i]));
+        }
+    }
+    return std::sqrt(umax);
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::writeState
+(
+    const particleSet<D>& ps,
+    const scalar t,
+    const word& timeName,
+    const label timeIndex,
+    const scalar dt
+) const
+{
+    const fileName tmp(cloudIO::writingDir(runTime_, timeName));
+    rmDir(runTime_.path()/tmp);
+    mkDir(runTime_.path()/tmp/cloudIO::cloudDir(cloudName_));
+
+    const label n = ps.nOwned;
+    vectorField pos(n), U(n);
+    scalarField rho(n), p(n), m(n);
+    labelField type(n), id(n);
+    for (label i = 0; i < n; ++i)
+    {
+        vector xi(Zero), ui(Zero);
+        for (int d = 0; d < D; ++d)
+        {
+            xi[d] = ps.x[i][d];
+            ui[d] = ps.U[i][d];
+        }
+        if (D == 2) xi.z() = zPlane_;
+        pos[i] = xi;
+        U[i] = ui;
+        rho[i] = ps.rho[i];
+        p[i] = ps.p[i];
+        m[i] = ps.m[i];
+        type[i] = ps.type[i];
+        id[i] = ps.id[i];
+    }
+
+    cloudIO::writeCloud
+    (
+        runTime_, tmp, timeName, cloudName_, pos, U, rho, p, m, type, id
+    );
+
+    if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
+    {
+        const auto ia = ps.vectors.find("dUdt");
+        const auto ir = ps.scalars.find("dRhodt");
+        if (ia != ps.vectors.end() && ir != ps.scalars.end())
+        {
+            vectorField a(n, Zero);
+            scalarField dr(n);
+            for (label i = 0; i < n; ++i)
+            {
+                for (int d = 0; d < D; ++d) a[i][d] = ia->second[i][d];
+                dr[i] = ir->second[i];
+            }
+            cloudIO::writeField(runTime_, tmp, cloudName_, "dUdt", a);
+            cloudIO::writeField(runTime_, tmp, cloudName_, "dRhodt", dr);
+        }
+    }
+
+    cloudIO::writeTimeDict(runTime_, tmp, t, timeName, timeIndex, dt);
+    cloudIO::commit(runTime_, timeName);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::initialise()
+{
+    readParticles();
+    checkInput();
+
+    Info<< "SPH system: " << D << "D, " << ps_.nOwned << " particles ("
+        << ps_.nFluid() << " fluid, " << ps_.nOwned - ps_.nFluid()
+        << " wall)" << nl
+        << "    kernel " << kernel_->type() << ", h = " << h_
+        << " m (h/dx = " << kernel_->hdx() << "), support "
+        << kernel_->support(h_) << " m" << nl
+        << "    equation of state " << eos_->type() << ", rho0 = "
+        << eos_->rho0() << ", c0 = " << eos_->c0() << nl
+        << "    viscosity " << viscosity_->type()
+        << ", density diffusion " << diffusion_->type()
+        << ", walls " << walls_->type()
+        << ", time scheme " << timeScheme_->type() << nl
+        << "    gravity (";
+    for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << g_[d];
+    Info<< ")" << endl;
+
+    // Rates of the initial state (the kickDriftKick scheme needs them)
+    if (ratesFromRestart_)
+    {
+        updateNeighbours();
+        updateState();
+        prePass();
+        Info<< "    rates of the last step read from the restart time" << endl;
+    }
+    else
+    {
+        evaluate();
+    }
+
+    startWall_ = clock_.elapsedTime();
+    lastReportWall_ = startWall_;
+}
+
+
+template<int D>
+Foam::scalar Foam::SPH::sphSystemD<D>::stableDeltaT() const
+{
+    const double c0 = eos_->c0();
+    const double umax = maxSpeed();
+    const auto ia = ps_.vectors.find("dUdt");
+    double amax = 0;
+    if (ia != ps_.vectors.end())
+    {
+        for (label i = 0; i < ps_.nOwned; ++i)
+        {
+            if (ps_.type[i] == fluidParticle)
+            {
+                amax = std::max(amax, magSqr(ia->second[i]));
+            }
+        }
+    }
+    amax = std::sqrt(amax);
+
+    double dt = maxCo_*h_/(c0 + umax);
+    if (viscosity_->kind() == viscosityKind::laminar)
+    {
+        dt = std::min(dt, 0.125*h_*h_/viscosity_->nu());
+    }
+    if (amax > 0)
+    {
+        dt = std::min(dt, 0.25*std::sqrt(h_/amax));
+    }
+    return std::min(dt, maxDeltaT_);
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::evolve()
+{
+    const scalar dt = runTime_.deltaTValue();
+
+    backup_ = ps_;
+    backupTime_ = runTime_.value() - dt;
+
+    if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
+    {
+        stepKickDriftKick(dt);
+    }
+    else
+    {
+        stepPredictorCorrector(dt);
+    }
+
+    ++step_;
+    particleSteps_ += ps_.nFluid();
+
+    const label bad = checkState();
+    if (bad >= 0)
+    {
+        const word tn(runTime_.timeName(backupTime_));
+        backup_.clearHalos();
+        writeState
+        (
+            backup_, backupTime_, tn, runTime_.timeIndex() - 1, dt
+        );
+        FatalErrorInFunction
+            << "Blow-up at step " << runTime_.timeIndex()
+            << " (time " << runTime_.value() << "): particle "
+            << ps_.id[bad] << " has rho = " << ps_.rho[bad] << ", U = ("
+            << ps_.U[bad][0] << " " << ps_.U[bad][1] << "...), x = ("
+            << ps_.x[bad][0] << " " << ps_.x[bad][1] << "...)" << nl
+            << "    The last good state (time " << backupTime_
+            << ") was written to " << runTime_.path()/tn << nl
+            << "    Reduce maxCo or check the speed of sound." << nl
+            << exit(FatalError);
+    }
+
+    removeEscaped();
+
+    const scalar Ma = maxSpeed()/eos_->c0();
+    if (Ma > 0.1 && !machWarned_)
+    {
+        WarningInFunction
+            << "Mach number " << Ma << " exceeds 0.1 at time "
+            << runTime_.value() << ": the flow is no longer weakly"
+            << " compressible; raise c0" << endl;
+        machWarned_ = true;
+    }
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::write()
+{
+    writeState
+    (
+        ps_,
+        runTime_.value(),
+        runTime_.timeName(),
+        runTime_.timeIndex(),
+        runTime_.deltaTValue()
+    );
+    Info<< "Wrote " << ps_.nOwned << " particles to "
+        << runTime_.timeName() << endl;
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::report(const bool force)
+{
+    if (!force && step_ % logInterval_ != 0) return;
+
+    const double now = clock_.elapsedTime();
+    const double dtWall = std::max(now - lastReportWall_, 1e-9);
+    const double rate = (particleSteps_ - lastReportParticleSteps_)/dtWall;
+    lastReportWall_ = now;
+    lastReportParticleSteps_ = particleSteps_;
+
+    double rmin = GREAT, rmax = -GREAT;
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        if (ps_.type[i] == fluidParticle)
+        {
+            rmin = std::min(rmin, ps_.rho[i]);
+            rmax = std::max(rmax, ps_.rho[i]);
+        }
+    }
+    const double umax = maxSpeed();
+    const double t = runTime_.value();
+    const double done = (t - startTime_)/max(runTime_.endTime().value() - startTime_, SMALL);
+    const double eta = done > 0 ? (now - startWall_)*(1 - done)/done : 0;
+
+    Info<< "Time = " << runTime_.timeName()
+        << "  deltaT = " << runTime_.deltaTValue()
+        << "  step " << runTime_.timeIndex()
+        << "  particles " << ps_.nOwned
+        << "  max|U| = " << umax
+        << "  Ma = " << umax/eos_->c0()
+        << "  rho [" << rmin << ", " << rmax << "]"
+        << "  " << rate << " particle-steps/s"
+        << "  ETA " << eta << " s" << endl;
+}
+
+
+// ************************************************************************* //

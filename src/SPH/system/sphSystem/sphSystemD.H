@@ -1,0 +1,190 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::sphSystemD
+
+Description
+    sphSystem for compile-time dimension D.  One rate evaluation is:
+
+      1. neighbours: wrap periodic positions, reorder the particles in cell
+         order (cache locality), append periodic halos, build the cell list;
+      2. state: p = p(rho) for the owned particles, halos refreshed;
+      3. pre-pass (only when needed): Adami wall pressure/density/velocity
+         and the renormalised density gradient of the antuono diffusion,
+         both gathered from fluid neighbours in one neighbour pass;
+      4. the fused rate loop: continuity, pressure gradient, viscosity and
+         density diffusion in one gathered neighbour pass, instantiated for
+         (kernel x viscosity x diffusion); the terms switched off are not in
+         the instantiation.
+
+SourceFiles
+    sphSystemD.C
+    sphSystemDRates.C
+    sphSystem2D.C
+    sphSystem3D.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_sphSystemD_H
+#define SPH_sphSystemD_H
+
+#include "sphSystem.H"
+#include "particleSet.H"
+#include "cellList.H"
+#include "periodicHalos.H"
+#include "kernel.H"
+#include "equationOfState.H"
+#include "viscosityModel.H"
+#include "densityDiffusion.H"
+#include "wallBoundary.H"
+#include "timeScheme.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+template<int D>
+class sphSystemD
+:
+    public sphSystem
+{
+public:
+
+    typedef Vec<D> vec;
+
+private:
+
+    // Settings
+
+        scalar dx_;
+        scalar h_;
+        word cloudName_;
+        label logInterval_;
+        scalar maxDensityVariation_;
+
+        autoPtr<kernel> kernel_;
+        autoPtr<equationOfState> eos_;
+        autoPtr<viscosityModel> viscosity_;
+        autoPtr<densityDiffusion> diffusion_;
+        autoPtr<wallBoundary> walls_;
+        autoPtr<timeScheme> timeScheme_;
+
+        vec g_;
+        periodicBox<D> box_;
+        bool userDomain_;
+
+        //- Third coordinate of a 2D case (written back unchanged)
+        scalar zPlane_;
+
+        bool adjustTimeStep_;
+        scalar maxCo_;
+        scalar maxDeltaT_;
+
+
+    // State
+
+        particleSet<D> ps_;
+
+        //- Copy of the state before the current step (written on blow-up)
+        particleSet<D> backup_;
+        scalar backupTime_;
+
+        cellList<D> cells_;
+
+        bool ratesFromRestart_;
+
+
+    // Statistics
+
+        label step_;
+        label nRemoved_;
+        label particleSteps_;
+        clockTime clock_;
+        scalar lastReportWall_;
+        label lastReportParticleSteps_;
+        scalar startTime_;
+        scalar startWall_;
+        bool machWarned_;
+
+
+    // Private Member Functions
+
+        void readSettings();
+        void readParticles();
+        void checkInput();
+        void setSoundSpeed();
+
+        //- Neighbour structures for the current positions
+        void updateNeighbours();
+
+        //- p(rho), viscous velocity of fluid, halos
+        void updateState();
+
+        //- Adami wall values and antuono gradient
+        void prePass();
+
+        //- The fused rate loop
+        void computeRates();
+
+        template<class K, viscosityKind VK, diffusionKind DK>
+        void rateLoop(const K& kern);
+
+        template<class K>
+        void prePassLoop(const K& kern, const bool adami, const bool grad);
+
+        //- Steps 1-4
+        void evaluate();
+
+        void stepKickDriftKick(const scalar dt);
+        void stepPredictorCorrector(const scalar dt);
+
+        //- Returns the owned fluid particle that failed, or -1
+        label checkState() const;
+
+        void removeEscaped();
+
+        void writeState
+        (
+            const particleSet<D>& ps,
+            const scalar t,
+            const word& timeName,
+            const label timeIndex,
+            const scalar dt
+        ) const;
+
+        scalar maxSpeed() const;
+
+public:
+
+    explicit sphSystemD(Time& runTime);
+
+    virtual ~sphSystemD() = default;
+
+
+    // Member Functions
+
+        virtual label dim() const { return D; }
+        virtual void initialise();
+        virtual scalar stableDeltaT() const;
+        virtual void evolve();
+        virtual void write();
+        virtual void report(const bool force = false);
+        virtual label nParticles() const { return ps_.nOwned; }
+        virtual label nFluid() const { return ps_.nFluid(); }
+
+        //- Access for function objects and tests
+        const particleSet<D>& particles() const { return ps_; }
+        scalar h() const { return h_; }
+        scalar dx() const { return dx_; }
+        const equationOfState& eos() const { return eos_(); }
+        const vec& g() const { return g_; }
+};
+
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

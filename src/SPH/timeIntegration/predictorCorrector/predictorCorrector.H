@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::timeSchemes::predictorCorrector
+
+Description
+    Predictor-corrector (explicit midpoint) scheme of Monaghan (J. Comput.
+    Phys. 110 (1994) 399-406), two rate evaluations per step, self-starting:
+
+        u* = u^n + dt/2 a^n,  rho* = rho^n + dt/2 Drho^n,  x* = x^n + dt/2 u^n
+        u^{n+1} = u^n + dt a*,  rho^{n+1} = rho^n + dt Drho*,
+        x^{n+1} = x^n + dt (u^n + u^{n+1})/2
+
+Usage
+    timeScheme { type predictorCorrector; }
+
+SourceFiles
+    predictorCorrector.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_timeSchemes_predictorCorrector_H
+#define SPH_timeSchemes_predictorCorrector_H
+
+#include "timeScheme.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace timeSchemes
+{
+
+class predictorCorrector
+:
+    public timeScheme
+{
+
+
+public:
+
+    //- Runtime type information
+    TypeName("predictorCorrector");
+
+    explicit predictorCorrector(const dictionary& dict);
+
+    virtual timeSchemeKind kind() const { return timeSchemeKind::predictorCorrector; }
+
+    virtual label nEvaluations() const { return 2; }
+};
+
+} // End namespace timeSchemes
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,20 @@
+#include "timeScheme.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+    defineTypeNameAndDebug(timeScheme, 0);
+    defineRunTimeSelectionTable(timeScheme, dictionary);
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::timeScheme::timeScheme(const dictionary& dict)
+:
+    dict_(dict)
+{}

@@ -1,0 +1,31 @@
+#include "laminarViscosity.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace viscosityModels
+{
+    defineTypeNameAndDebug(laminarViscosity, 0);
+    addToRunTimeSelectionTable(viscosityModel, laminarViscosity, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::viscosityModels::laminarViscosity::laminarViscosity(const dictionary& dict)
+:
+    viscosityModel(dict)
+{
+    nu_ = dict.get<scalar>("nu");
+    if (!(nu_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'nu' must be positive, found " << nu_
+            << exit(FatalIOError);
+    }
+}

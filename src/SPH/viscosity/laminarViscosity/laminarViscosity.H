@@ -1,0 +1,60 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::viscosityModels::laminarViscosity
+
+Description
+    Laminar (Newtonian) viscosity in the form of Morris, Fox & Zhu
+    (J. Comput. Phys. 136 (1997) 214-226):
+
+        a_i += sum_j m_j (mu_i + mu_j)/(rho_i rho_j)
+               (x_ij.grad_i W_ij)/(|x_ij|^2 + 0.01 h^2) (u_i - u_j),
+        mu = rho nu.
+
+Usage
+    viscosity { type laminar; nu 1e-6; }
+    \table
+        Property | Description                     | Required | Default
+        nu       | kinematic viscosity [m^2/s] > 0 | yes      |
+    \endtable
+
+SourceFiles
+    laminarViscosity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_viscosityModels_laminarViscosity_H
+#define SPH_viscosityModels_laminarViscosity_H
+
+#include "viscosityModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace viscosityModels
+{
+
+class laminarViscosity
+:
+    public viscosityModel
+{
+
+
+public:
+
+    //- Runtime type information
+    TypeName("laminar");
+
+    explicit laminarViscosity(const dictionary& dict);
+
+    virtual viscosityKind kind() const { return viscosityKind::laminar; }
+
+};
+
+} // End namespace viscosityModels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

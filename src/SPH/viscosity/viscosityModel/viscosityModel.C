@@ -1,0 +1,22 @@
+#include "viscosityModel.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+    defineTypeNameAndDebug(viscosityModel, 0);
+    defineRunTimeSelectionTable(viscosityModel, dictionary);
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::viscosityModel::viscosityModel(const dictionary& dict)
+:
+    dict_(dict),
+    alpha_(0),
+    nu_(0)
+{}
