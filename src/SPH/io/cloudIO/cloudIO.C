@@ -121,12 +121,12 @@ void Foam::SPH::cloudIO::writeCloud
         positions,
         timeName/cloudDir(cloudName)
     );
-    writeField(runTime, instance, cloudName, "U", U);
-    writeField(runTime, instance, cloudName, "rho", rho);
-    writeField(runTime, instance, cloudName, "p", p);
-    writeField(runTime, instance, cloudName, "mass", mass);
-    writeField(runTime, instance, cloudName, "type", type);
-    writeField(runTime, instance, cloudName, "origId", origId);
+    writeField(runTime, instance, timeName, cloudName, "U", U);
+    writeField(runTime, instance, timeName, cloudName, "rho", rho);
+    writeField(runTime, instance, timeName, cloudName, "p", p);
+    writeField(runTime, instance, timeName, cloudName, "mass", mass);
+    writeField(runTime, instance, timeName, cloudName, "type", type);
+    writeField(runTime, instance, timeName, cloudName, "origId", origId);
 }
 
 
@@ -180,7 +180,7 @@ void Foam::SPH::cloudIO::commit(const Time& runTime, const word& timeName)
     {
         // Keep the previous version until the new one is in place
         const fileName old(runTime.path()/("." + timeName + ".old"));
-        rmDir(old);
+        if (isDir(old)) rmDir(old);
         if (std::rename(to.c_str(), old.c_str()) != 0)
         {
             FatalErrorInFunction
@@ -192,7 +192,7 @@ void Foam::SPH::cloudIO::commit(const Time& runTime, const word& timeName)
                 << "Cannot rename " << from << " to " << to
                 << exit(FatalError);
         }
-        rmDir(old);
+        if (isDir(old)) rmDir(old);
     }
     else if (std::rename(from.c_str(), to.c_str()) != 0)
     {

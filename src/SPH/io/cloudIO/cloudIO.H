@@ -77,12 +77,13 @@ bool readField
 );
 
 //- Write an IOField of the cloud into directory 'instance' (a path relative
-//  to the case, such as the hidden writing directory)
+//  to the case, such as the hidden writing directory) for time timeName
 template<class Type>
 void writeField
 (
     const Time& runTime,
     const fileName& instance,
+    const word& timeName,
     const word& cloudName,
     const word& name,
     const Field<Type>& field

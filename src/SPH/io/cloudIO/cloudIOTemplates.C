@@ -1,4 +1,5 @@
 #include "cloudIO.H"
+#include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
 
@@ -57,17 +58,20 @@ void Foam::SPH::cloudIO::writeField
 (
     const Time& runTime,
     const fileName& instance,
+    const word& timeName,
     const word& cloudName,
     const word& name,
     const Field<Type>& field
 )
 {
+    // The header names the final time directory; the file goes to
+    // 'instance' (regIOobject::write would redirect it to the current time)
     IOField<Type> f
     (
         IOobject
         (
             name,
-            instance,
+            timeName,
             cloudDir(cloudName),
             runTime,
             IOobject::NO_READ,
@@ -76,18 +80,26 @@ void Foam::SPH::cloudIO::writeField
         ),
         field
     );
-    if
-    (
-        !f.writeObject
-        (
-            runTime.writeFormat(),
-            IOstream::currentVersion,
-            IOstream::UNCOMPRESSED,
-            true
-        )
-    )
+
+    const fileName file(runTime.path()/instance/cloudDir(cloudName)/name);
     {
-        FatalErrorInFunction
-            << "Failed writing " << f.objectPath() << exit(FatalError);
+        OFstream os
+        (
+            file,
+            IOstream::streamFormat(runTime.writeFormat()),
+            IOstream::currentVersion,
+            IOstream::UNCOMPRESSED
+        );
+        if (!f.writeHeader(os) || !f.writeData(os))
+        {
+            FatalErrorInFunction
+                << "Failed writing " << file << exit(FatalError);
+        }
+        IOobject::writeEndDivider(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Failed writing " << file << exit(FatalError);
+        }
     }
 }

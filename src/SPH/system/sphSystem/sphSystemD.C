@@ -3,6 +3,7 @@
 #include "kernelDispatch.H"
 #include <Eigen/Dense>
 #include "IOdictionary.H"
+#include "uniformDimensionedFields.H"
 #include "OSspecific.H"
 #include <cmath>
 #include <limits>
@@ -122,16 +123,17 @@ void Foam::SPH::sphSystemD<D>::readSettings()
             IOobject::NO_WRITE,
             false
         );
-        if (gIO.typeHeaderOk<IOdictionary>(false))
+        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
         {
-            IOdictionary gDict(gIO);
-            const vector g(gDict.get<vector>("value"));
+            gIO.readOpt() = IOobject::MUST_READ;
+            const uniformDimensionedVectorField gField(gIO);
+            const vector g(gField.value());
             for (int d = 0; d < D; ++d) g_[d] = g[d];
             if (D == 2 && std::abs(g.z()) > 0)
             {
-                FatalIOErrorInFunction(gDict)
+                FatalErrorInFunction
                     << "A 2D case needs g in the x-y plane, found " << g
-                    << exit(FatalIOError);
+                    << " in " << gField.objectPath() << exit(FatalError);
             }
         }
     }
@@ -784,7 +786,7 @@ void Foam::SPH::sphSystemD<D>::writeState
 ) const
 {
     const fileName tmp(cloudIO::writingDir(runTime_, timeName));
-    rmDir(runTime_.path()/tmp);
+    if (isDir(runTime_.path()/tmp)) rmDir(runTime_.path()/tmp);
     mkDir(runTime_.path()/tmp/cloudIO::cloudDir(cloudName_));
 
     const label n = ps.nOwned;
@@ -827,8 +829,8 @@ void Foam::SPH::sphSystemD<D>::writeState
                 for (int d = 0; d < D; ++d) a[i][d] = ia->second[i][d];
                 dr[i] = ir->second[i];
             }
-            cloudIO::writeField(runTime_, tmp, cloudName_, "dUdt", a);
-            cloudIO::writeField(runTime_, tmp, cloudName_, "dRhodt", dr);
+            cloudIO::writeField(runTime_, tmp, timeName, cloudName_, "dUdt", a);
+            cloudIO::writeField(runTime_, tmp, timeName, cloudName_, "dRhodt", dr);
         }
     }
 

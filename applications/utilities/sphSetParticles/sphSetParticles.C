@@ -1,0 +1,444 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphSetParticles
+
+Description
+    Fills boxes on a regular lattice with fluid or wall particles and writes
+    the start time directory of an sphFoam case
+    (<startTime>/lagrangian/<cloudName>/: positions, U, rho, p, mass, type,
+    origId).  The spacing dx, the dimension, rho0 and the equation of state
+    come from constant/sphProperties, gravity from constant/g.
+
+    Lattice points are origin + (i + 1/2) dx in each direction; a region
+    takes the points strictly inside its box and outside its holes, so a
+    wall region written as an outer box with the fluid box as hole puts the
+    wall surface exactly half a spacing from both particle layers.  Masses
+    are rho_i dx^D (initial volumes dx^D).  With 'hydrostatic yes' density
+    and pressure follow p = rho0 |g| (H - s) (s the height against g, H the
+    free surface), inverted through the equation of state; the particles
+    above the free surface get p = 0.
+
+Usage
+    system/sphSetParticlesDict:
+    \verbatim
+    origin          (0 0 0);
+    hydrostatic     yes;
+    freeSurface     0.6;        // height of the free surface along -g
+                                // (default: top of the fluid + dx/2)
+    regions
+    {
+        tank
+        {
+            type    wall;
+            min     (-0.04 -0.04 0);
+            max     (1.65 1.0 0);
+            holes   ( { min (0 0 0); max (1.61 2 0); } );
+        }
+        column
+        {
+            type    fluid;
+            min     (0 0 0);
+            max     (0.6 0.6 0);
+            velocity { type uniform; U (0 0 0); }
+            // or { type rotation; omega 1; centre (0.5 0.5 0); }
+            // or { type taylorGreen; U 1; L 1; }   (sets p as well)
+        }
+    }
+    \endverbatim
+
+    \table
+        Property   | Description                                  | Required | Default
+        origin     | lattice origin [m]                           | no  | (0 0 0)
+        hydrostatic | hydrostatic initial density                 | no  | no
+        freeSurface | free-surface height along -g [m]            | no  | fluid top
+        regions    | dictionary of regions                        | yes |
+        type       | fluid or wall                                | yes |
+        min, max   | box corners [m]                              | yes |
+        holes      | list of { min; max; } boxes left out         | no  | ()
+        velocity   | initial velocity of a fluid region           | no  | zero
+    \endtable
+
+    Errors: an empty region, a fluid particle inside a wall region, or a
+    non-positive dx stop the utility before anything is written.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "boundBox.H"
+#include "uniformDimensionedFields.H"
+#include "equationOfState.H"
+#include "cloudIO.H"
+#include "OSspecific.H"
+#include "DynamicField.H"
+#include "labelVector.H"
+#include "mathematicalConstants.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+struct region
+{
+    word name;
+    bool fluid;
+    boundBox box;
+    List<boundBox> holes;
+    const dictionary* dict;
+
+    bool contains(const point& p, const label dim) const
+    {
+        auto inside = [&](const boundBox& b)
+        {
+            for (label d = 0; d < dim; ++d)
+            {
+                if (!(p[d] > b.min()[d] && p[d] < b.max()[d])) return false;
+            }
+            return true;
+        };
+        if (!inside(box)) return false;
+        for (const boundBox& h : holes)
+        {
+            if (inside(h)) return false;
+        }
+        return true;
+    }
+};
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Fill boxes with fluid and wall particles on a lattice and write the"
+        " start time of an sphFoam case"
+    );
+    argList::noParallel();
+    argList::addOption
+    (
+        "dict",
+        "file",
+        "Alternative to system/sphSetParticlesDict"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    IOdictionary sphProperties
+    (
+        IOobject
+        (
+            "sphProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    const fileName dictPath
+    (
+        args.getOrDefault<fileName>
+        (
+            "dict",
+            runTime.system()/"sphSetParticlesDict"
+        )
+    );
+    IOdictionary setDict
+    (
+        IOobject
+        (
+            dictPath.name(),
+            dictPath.path().isAbsolute()
+          ? dictPath.path()
+          : fileName(runTime.path()/dictPath.path()),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    const label dim = sphProperties.get<label>("dimension");
+    if (dim != 2 && dim != 3)
+    {
+        FatalIOErrorInFunction(sphProperties)
+            << "Entry 'dimension' must be 2 or 3, found " << dim
+            << exit(FatalIOError);
+    }
+    const scalar dx = sphProperties.get<scalar>("dx");
+    if (!(dx > 0))
+    {
+        FatalIOErrorInFunction(sphProperties)
+            << "Entry 'dx' (particle spacing) must be positive, found " << dx
+            << exit(FatalIOError);
+    }
+    const word cloudName
+    (
+        sphProperties.getOrDefault<word>("cloudName", "particles")
+    );
+    const dictionary& fluidDict = sphProperties.subDict("fluid");
+    autoPtr<SPH::equationOfState> eos
+    (
+        SPH::equationOfState::New(fluidDict.subDict("equationOfState"))
+    );
+    const scalar rho0 = eos->rho0();
+
+    vector g(Zero);
+    {
+        IOobject gIO
+        (
+            "g", runTime.constant(), runTime,
+            IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+        );
+        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+        {
+            gIO.readOpt() = IOobject::MUST_READ;
+            g = uniformDimensionedVectorField(gIO).value();
+        }
+    }
+    const scalar gMag = mag(g);
+    const vector up = gMag > 0 ? -g/gMag : vector(Zero);
+
+    const point origin(setDict.getOrDefault<point>("origin", Zero));
+    const bool hydrostatic = setDict.getOrDefault<bool>("hydrostatic", false);
+
+    // Regions
+    const dictionary& regionsDict = setDict.subDict("regions");
+    DynamicList<region> regions;
+    for (const entry& e : regionsDict)
+    {
+        if (!e.isDict()) continue;
+        const dictionary& rd = e.dict();
+        region r;
+        r.name = e.keyword();
+        r.dict = &rd;
+        const word type(rd.get<word>("type"));
+        if (type != "fluid" && type != "wall")
+        {
+            FatalIOErrorInFunction(rd)
+                << "Entry 'type' of region " << r.name
+                << " must be fluid or wall, found " << type
+                << exit(FatalIOError);
+        }
+        r.fluid = (type == "fluid");
+        r.box = boundBox(rd.get<point>("min"), rd.get<point>("max"));
+        for (label d = 0; d < dim; ++d)
+        {
+            if (!(r.box.max()[d] > r.box.min()[d]))
+            {
+                FatalIOErrorInFunction(rd)
+                    << "Region " << r.name << ": 'max' must exceed 'min' in"
+                    << " every direction" << exit(FatalIOError);
+            }
+        }
+        if (rd.found("holes"))
+        {
+            const List<dictionary> hl(rd.lookup("holes"));
+            r.holes.setSize(hl.size());
+            forAll(hl, k)
+            {
+                r.holes[k] =
+                    boundBox(hl[k].get<point>("min"), hl[k].get<point>("max"));
+            }
+        }
+        regions.append(r);
+    }
+    if (regions.empty())
+    {
+        FatalIOErrorInFunction(regionsDict)
+            << "No regions given" << exit(FatalIOError);
+    }
+
+    // Lattice over the union of the boxes
+    boundBox all(boundBox::invertedBox);
+    for (const region& r : regions) all.add(r.box);
+
+    labelVector lo(Zero), hi(Zero);
+    for (label d = 0; d < dim; ++d)
+    {
+        lo[d] = label(std::floor((all.min()[d] - origin[d])/dx)) - 1;
+        hi[d] = label(std::ceil((all.max()[d] - origin[d])/dx)) + 1;
+    }
+
+    DynamicField<point> pos;
+    DynamicField<vector> U;
+    DynamicList<label> type;
+    DynamicList<label> owner;
+    labelList count(regions.size(), Zero);
+
+    for (label k = (dim == 3 ? lo[2] : 0); k <= (dim == 3 ? hi[2] : 0); ++k)
+    {
+        for (label j = lo[1]; j <= hi[1]; ++j)
+        {
+            for (label i = lo[0]; i <= hi[0]; ++i)
+            {
+                point p
+                (
+                    origin.x() + (i + 0.5)*dx,
+                    origin.y() + (j + 0.5)*dx,
+                    dim == 3 ? origin.z() + (k + 0.5)*dx : origin.z()
+                );
+
+                label wallOwner = -1, fluidOwner = -1;
+                forAll(regions, ri)
+                {
+                    if (!regions[ri].contains(p, dim)) continue;
+                    if (regions[ri].fluid)
+                    {
+                        if (fluidOwner < 0) fluidOwner = ri;
+                    }
+                    else if (wallOwner < 0)
+                    {
+                        wallOwner = ri;
+                    }
+                }
+                if (fluidOwner >= 0 && wallOwner >= 0)
+                {
+                    FatalIOErrorInFunction(*regions[fluidOwner].dict)
+                        << "Fluid region " << regions[fluidOwner].name
+                        << " overlaps wall region " << regions[wallOwner].name
+                        << " at " << p << exit(FatalIOError);
+                }
+                const label ri = fluidOwner >= 0 ? fluidOwner : wallOwner;
+                if (ri < 0) continue;
+
+                pos.append(p);
+                type.append(regions[ri].fluid ? 0 : 1);
+                owner.append(ri);
+                ++count[ri];
+
+                vector u(Zero);
+                const dictionary* vd =
+                    regions[ri].dict->findDict("velocity");
+                if (vd && regions[ri].fluid)
+                {
+                    const word vt(vd->get<word>("type"));
+                    if (vt == "uniform")
+                    {
+                        u = vd->get<vector>("U");
+                    }
+                    else if (vt == "rotation")
+                    {
+                        const scalar omega = vd->get<scalar>("omega");
+                        const point c(vd->get<point>("centre"));
+                        u = vector(-omega*(p.y() - c.y()), omega*(p.x() - c.x()), 0);
+                    }
+                    else if (vt == "taylorGreen")
+                    {
+                        const scalar U0 = vd->get<scalar>("U");
+                        const scalar L = vd->get<scalar>("L");
+                        const scalar k2 = constant::mathematical::twoPi/L;
+                        u = vector
+                        (
+                            -U0*std::cos(k2*p.x())*std::sin(k2*p.y()),
+                             U0*std::sin(k2*p.x())*std::cos(k2*p.y()),
+                             0
+                        );
+                    }
+                    else
+                    {
+                        FatalIOErrorInFunction(*vd)
+                            << "Unknown velocity type " << vt
+                            << " (valid: uniform rotation taylorGreen)"
+                            << exit(FatalIOError);
+                    }
+                }
+                U.append(u);
+            }
+        }
+    }
+
+    forAll(regions, ri)
+    {
+        if (count[ri] == 0)
+        {
+            FatalIOErrorInFunction(*regions[ri].dict)
+                << "Region " << regions[ri].name << " holds no lattice point"
+                << " (box smaller than dx = " << dx << "?)"
+                << exit(FatalIOError);
+        }
+        Info<< "Region " << regions[ri].name << ": " << count[ri] << " "
+            << (regions[ri].fluid ? "fluid" : "wall") << " particles" << endl;
+    }
+
+    // Free surface and sound speed
+    scalar sTop = -GREAT, sBottom = GREAT;
+    scalar U0 = 0;
+    forAll(pos, i)
+    {
+        if (type[i] == 0)
+        {
+            sTop = max(sTop, pos[i] & up);
+            sBottom = min(sBottom, pos[i] & up);
+            U0 = max(U0, mag(U[i]));
+        }
+    }
+    const scalar H = setDict.getOrDefault<scalar>("freeSurface", sTop + 0.5*dx);
+    eos->resolveSoundSpeed(gMag, gMag > 0 ? sTop - sBottom + dx : 0, U0);
+
+    const label n = pos.size();
+    scalarField rho(n, rho0), p(n, Zero), mass(n);
+    const scalar pb = eos->backgroundPressure();
+    forAll(pos, i)
+    {
+        scalar pi = pb;
+        if (hydrostatic && gMag > 0)
+        {
+            pi += rho0*gMag*max(H - (pos[i] & up), 0.0);
+        }
+        const dictionary* vd = regions[owner[i]].dict->findDict("velocity");
+        if (vd && type[i] == 0 && vd->get<word>("type") == "taylorGreen")
+        {
+            const scalar Ut = vd->get<scalar>("U");
+            const scalar k4 = 2*constant::mathematical::twoPi/vd->get<scalar>("L");
+            pi += -rho0*Ut*Ut/4*(std::cos(k4*pos[i].x()) + std::cos(k4*pos[i].y()));
+        }
+        p[i] = pi;
+        rho[i] = eos->density(pi);
+        mass[i] = rho[i]*std::pow(dx, dim);
+    }
+
+    labelField id(identity(n));
+    const word timeName(runTime.timeName());
+    const fileName tmp(SPH::cloudIO::writingDir(runTime, timeName));
+    if (isDir(runTime.path()/tmp)) rmDir(runTime.path()/tmp);
+    SPH::cloudIO::writeCloud
+    (
+        runTime, tmp, timeName, cloudName,
+        pos, U, rho, p, mass, labelField(type), id
+    );
+    // Keep anything else of the start time (e.g. a mesh or fields)
+    if (isDir(runTime.path()/timeName))
+    {
+        rmDir(runTime.path()/timeName/"lagrangian"/cloudName);
+        mkDir(runTime.path()/timeName/"lagrangian");
+        mv
+        (
+            runTime.path()/tmp/"lagrangian"/cloudName,
+            runTime.path()/timeName/"lagrangian"/cloudName
+        );
+        rmDir(runTime.path()/tmp);
+    }
+    else
+    {
+        SPH::cloudIO::commit(runTime, timeName);
+    }
+
+    Info<< nl << "Wrote " << n << " particles (" << findIndices(type, 0).size()
+        << " fluid) to " << runTime.path()/timeName/"lagrangian"/cloudName
+        << nl << "    dx = " << dx << ", c0 = " << eos->c0()
+        << (hydrostatic ? ", hydrostatic density" : "") << nl << endl;
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,88 @@
+"""Read the particle clouds that sphFoam writes (OpenFOAM lagrangian layout).
+
+    <case>/<time>/lagrangian/<cloud>/positions   legacy Cloud<passiveParticle>, ascii
+    <case>/<time>/lagrangian/<cloud>/<field>     IOField, ascii or binary
+
+Used by the tutorials' validation scripts and by the tests.  Needs numpy
+(Debian's python3-numpy, i.e. /usr/bin/python3).
+"""
+import os
+import re
+import numpy as np
+
+_NCOMP = {"scalarField": 1, "labelField": 1, "vectorField": 3,
+          "Cloud<passiveParticle>": 3}
+
+
+def _header(data):
+    m = re.search(rb"FoamFile\s*\{(.*?)\}", data, re.S)
+    if not m:
+        return {}, 0
+    hdr = {}
+    for k, v in re.findall(rb"(\w+)\s+([^;]+);", m.group(1)):
+        hdr[k.decode()] = v.decode().strip().strip('"')
+    return hdr, m.end()
+
+
+def read_field(path):
+    """numpy array of an IOField (N,) or (N, 3), or of a positions file."""
+    with open(path, "rb") as f:
+        data = f.read()
+    hdr, pos = _header(data)
+    cls = hdr.get("class", "scalarField")
+    ncomp = _NCOMP.get(cls, 1)
+    is_label = cls == "labelField"
+    body = data[pos:]
+    # strip comment lines
+    m = re.search(rb"\s*(\d+)\s*", body)
+    n = int(m.group(1))
+    rest = body[m.end():]
+    if rest[:1] == b"{":  # uniform list  N{value}
+        close = rest.index(b"}")
+        vals = np.array(rest[1:close].replace(b"(", b" ").replace(b")", b" ").split(), float)
+        arr = np.tile(vals, (n, 1))
+        return _shape(arr, ncomp, is_label)
+    assert rest[:1] == b"(", path
+    if hdr.get("format", "ascii") == "binary" and cls != "Cloud<passiveParticle>":
+        dtype = np.int32 if is_label else np.float64
+        nbytes = n * ncomp * np.dtype(dtype).itemsize
+        arr = np.frombuffer(rest[1:1 + nbytes], dtype=dtype).reshape(n, ncomp)
+        return _shape(arr.astype(float) if not is_label else arr, ncomp, is_label)
+    close = rest.rindex(b")")
+    text = rest[1:close].replace(b"(", b" ").replace(b")", b" ").split()
+    vals = np.array(text, float)
+    if cls == "Cloud<passiveParticle>":
+        arr = vals.reshape(n, 4)[:, :3]
+        return arr
+    return _shape(vals.reshape(n, ncomp), ncomp, is_label)
+
+
+def _shape(arr, ncomp, is_label):
+    arr = np.asarray(arr)
+    if is_label:
+        arr = arr.astype(np.int64)
+    return arr[:, 0] if ncomp == 1 else arr
+
+
+def times(case):
+    """Sorted (value, name) of the time directories holding a cloud."""
+    out = []
+    for d in os.listdir(case):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        if os.path.isdir(os.path.join(case, d, "lagrangian")):
+            out.append((t, d))
+    return sorted(out)
+
+
+def read_cloud(case, time_name, cloud="particles", fields=("U", "rho", "p", "mass", "type", "origId")):
+    """dict of numpy arrays: 'positions' plus the requested fields that exist."""
+    d = os.path.join(case, time_name, "lagrangian", cloud)
+    out = {"positions": read_field(os.path.join(d, "positions"))}
+    for f in fields:
+        p = os.path.join(d, f)
+        if os.path.exists(p):
+            out[f] = read_field(p)
+    return out
