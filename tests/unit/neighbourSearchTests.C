@@ -1,0 +1,206 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The cell list against the brute-force O(N^2) search: for 10,000 random
+    particles in 2D and 3D, with no, some and all directions periodic, the
+    neighbour set of every particle (r < R, itself excluded) must equal the
+    brute-force set exactly.  With periodic directions the cell list sees
+    halo images (makePeriodicHalos), mapped back to their owned sources
+    through haloSource; brute force uses the minimum image.  Also a strongly
+    clustered cloud (the cell list coarsens its cells) and the error for a
+    periodic length not above 2R.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphTestHelpers.H"
+#include "bruteForceNeighbours.H"
+#include <random>
+#include <algorithm>
+
+using namespace sphTest;
+
+namespace
+{
+
+template<int D>
+void checkNeighbours
+(
+    const std::vector<Vec<D>>& pts,
+    const double R,
+    const std::array<bool, D>& per,
+    const Vec<D>& lo,
+    const Vec<D>& hi,
+    const char* what
+)
+{
+    const label n = label(pts.size());
+
+    particleSet<D> ps;
+    ps.resize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        ps.x[i] = pts[i];
+        ps.m[i] = 1;
+        ps.rho[i] = 1;
+        ps.id[i] = i;
+    }
+    ps.nOwned = n;
+
+    periodicBox<D> box;
+    bool any = false;
+    for (int d = 0; d < D; ++d)
+    {
+        box.lo[d] = lo[d];
+        box.hi[d] = hi[d];
+        box.periodic[d] = per[d];
+        any = any || per[d];
+    }
+    if (any)
+    {
+        wrapPeriodic(ps, box);
+        makePeriodicHalos(ps, box, R);
+    }
+
+    cellList<D> cells;
+    cells.build(ps.x, ps.size(), R);
+
+    const std::vector<std::vector<label>> ref =
+        bruteForceNeighbours<D>(ps.x, n, R, any ? &box : nullptr);
+
+    label nMismatch = 0, nPairs = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        std::vector<label> got;
+        cells.forNeighbours
+        (
+            ps.x[i], ps.x,
+            [&](const label j, const Vec<D>&, const double)
+            {
+                if (j == i) return;
+                got.push_back(j < n ? j : ps.haloSource[j - n]);
+            }
+        );
+        std::sort(got.begin(), got.end());
+        nPairs += label(got.size());
+        if (got != ref[i])
+        {
+            if (++nMismatch <= 5)
+            {
+                ADD_FAILURE()
+                    << what << ": particle " << i << " has "
+                    << got.size() << " cell-list neighbours, "
+                    << ref[i].size() << " brute-force neighbours";
+            }
+        }
+    }
+    EXPECT_EQ(nMismatch, 0) << what;
+    // A meaningful test: tens of neighbours per particle
+    EXPECT_GT(double(nPairs)/n, 10.0) << what;
+}
+
+
+template<int D>
+std::vector<Vec<D>> randomPoints
+(
+    const label n,
+    const Vec<D>& lo,
+    const Vec<D>& hi,
+    const unsigned seed
+)
+{
+    std::mt19937_64 gen(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec<D>> x(n);
+    for (auto& p : x)
+    {
+        for (int d = 0; d < D; ++d) p[d] = lo[d] + (hi[d] - lo[d])*u(gen);
+    }
+    return x;
+}
+
+template<int D>
+Vec<D> filled(const double v)
+{
+    Vec<D> a;
+    for (int d = 0; d < D; ++d) a[d] = v;
+    return a;
+}
+
+} // End anonymous namespace
+
+
+TEST(cellList, matchesBruteForce2D)
+{
+    const label n = 10000;
+    // ~30 neighbours each
+    const double R = std::sqrt(30.0/(M_PI*n));
+    Vec<2> lo, hi;
+    lo[0] = -0.3; lo[1] = 0.1;
+    hi[0] = 0.7; hi[1] = 1.1;
+    const auto x = randomPoints<2>(n, lo, hi, 12345u);
+
+    checkNeighbours<2>(x, R, {{false, false}}, lo, hi, "2D, not periodic");
+    checkNeighbours<2>(x, R, {{true, false}}, lo, hi, "2D, periodic x");
+    checkNeighbours<2>(x, R, {{false, true}}, lo, hi, "2D, periodic y");
+    checkNeighbours<2>(x, R, {{true, true}}, lo, hi, "2D, periodic x y");
+}
+
+
+TEST(cellList, matchesBruteForce3D)
+{
+    const label n = 10000;
+    const double R = std::cbrt(30.0/(4.0/3.0*M_PI*n));
+    const Vec<3> lo = filled<3>(0.0), hi = filled<3>(1.0);
+    const auto x = randomPoints<3>(n, lo, hi, 777u);
+
+    checkNeighbours<3>(x, R, {{false, false, false}}, lo, hi, "3D, not periodic");
+    checkNeighbours<3>(x, R, {{true, false, true}}, lo, hi, "3D, periodic x z");
+    checkNeighbours<3>(x, R, {{true, true, true}}, lo, hi, "3D, periodic x y z");
+}
+
+
+TEST(cellList, matchesBruteForceClustered)
+{
+    // Half the particles in a tiny cluster, half spread over a box 100
+    // times larger: the cell list must coarsen (cell count O(N)) and stay
+    // exact
+    const label n = 4000;
+    const double R = 0.02;
+    std::vector<Vec<2>> x = randomPoints<2>(n/2, filled<2>(0.0), filled<2>(0.2), 99u);
+    const auto far = randomPoints<2>(n/2, filled<2>(-10.0), filled<2>(10.0), 98u);
+    x.insert(x.end(), far.begin(), far.end());
+    checkNeighbours<2>(x, R, {{false, false}}, filled<2>(-10), filled<2>(10), "2D clustered");
+
+    std::vector<Vec<3>> y = randomPoints<3>(n/2, filled<3>(0.0), filled<3>(0.2), 97u);
+    const auto far3 = randomPoints<3>(n/2, filled<3>(-10.0), filled<3>(10.0), 96u);
+    y.insert(y.end(), far3.begin(), far3.end());
+    checkNeighbours<3>(y, 0.05, {{false, false, false}}, filled<3>(-10), filled<3>(10), "3D clustered");
+}
+
+
+TEST(cellList, periodicLengthMustExceedTwiceSupport)
+{
+    particleSet<2> ps;
+    ps.resize(10);
+    ps.nOwned = 10;
+    for (label i = 0; i < 10; ++i)
+    {
+        ps.x[i][0] = 0.1*i;
+        ps.x[i][1] = 0.05*i;
+    }
+    periodicBox<2> box;
+    box.lo = filled<2>(0);
+    box.hi = filled<2>(1);
+    box.periodic[0] = true;
+    box.periodic[1] = false;
+
+    try
+    {
+        makePeriodicHalos(ps, box, 0.5);
+        ADD_FAILURE() << "no error for periodic length 1 with R = 0.5";
+    }
+    catch (const Foam::error& e)
+    {
+        EXPECT_NE(e.message().find("twice the support radius"), std::string::npos)
+            << e.message();
+    }
+}
