@@ -40,7 +40,8 @@ Usage
             min     (0 0 0);
             max     (0.6 0.6 0);
             velocity { type uniform; U (0 0 0); }
-            // or { type rotation; omega 1; centre (0.5 0.5 0); }
+            // or { type rotation; omega 1; centre (0.5 0.5 0); U (0 0 0); }
+            //    (solid-body rotation about centre, plus a uniform U)
             // or { type taylorGreen; U 1; L 1; }   (sets p as well)
         }
     }
@@ -327,7 +328,8 @@ int main(int argc, char *argv[])
                     {
                         const scalar omega = vd->get<scalar>("omega");
                         const point c(vd->get<point>("centre"));
-                        u = vector(-omega*(p.y() - c.y()), omega*(p.x() - c.x()), 0);
+                        u = vd->getOrDefault<vector>("U", Zero)
+                          + vector(-omega*(p.y() - c.y()), omega*(p.x() - c.x()), 0);
                     }
                     else if (vt == "taylorGreen")
                     {

@@ -36,6 +36,12 @@ Usage
     densityDiffusion { type antuono; delta 0.1; }
     walls           { type adami; slip noSlip; }
     timeScheme      { type kickDriftKick; }
+    shifting        { type none; }  // or fickian
+    kernelCorrection                // renormalised grad W (Bonet & Lok 1999)
+    {
+        continuity  no;             // exact divergence of linear velocity
+        momentum    no;             // L_i applied to the pressure term
+    }                               // (momentum then not exactly conserved)
     domain          // optional: particles leaving it are removed
     {
         min         (0 0 0);
@@ -56,6 +62,8 @@ Usage
         densityDiffusion | see Foam::SPH::densityDiffusion     | no  | none
         walls      | see Foam::SPH::wallBoundary               | no  | adami
         timeScheme | see Foam::SPH::timeScheme                 | no  | kickDriftKick
+        shifting   | see Foam::SPH::particleShifting           | no  | none
+        kernelCorrection | continuity, momentum (switches)     | no  | no, no
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
     \endtable
 

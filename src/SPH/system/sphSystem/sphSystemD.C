@@ -19,6 +19,8 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     h_(0),
     logInterval_(100),
     maxDensityVariation_(0.5),
+    kgcContinuity_(false),
+    kgcMomentum_(false),
     userDomain_(false),
     zPlane_(0),
     adjustTimeStep_(true),
@@ -109,6 +111,24 @@ void Foam::SPH::sphSystemD<D>::readSettings()
         dictionary d;
         d.add("type", "kickDriftKick");
         timeScheme_ = timeScheme::New(d);
+    }
+
+    if (dict.found("shifting"))
+    {
+        shifting_ = particleShifting::New(dict.subDict("shifting"));
+    }
+    else
+    {
+        dictionary d;
+        d.add("type", "none");
+        shifting_ = particleShifting::New(d);
+    }
+
+    if (dict.found("kernelCorrection"))
+    {
+        const dictionary& kc = dict.subDict("kernelCorrection");
+        kgcContinuity_ = kc.getOrDefault<bool>("continuity", false);
+        kgcMomentum_ = kc.getOrDefault<bool>("momentum", false);
     }
 
     // Gravity, OpenFOAM's constant/g
@@ -858,7 +878,10 @@ void Foam::SPH::sphSystemD<D>::initialise()
         << "    viscosity " << viscosity_->type()
         << ", density diffusion " << diffusion_->type()
         << ", walls " << walls_->type()
-        << ", time scheme " << timeScheme_->type() << nl
+        << ", time scheme " << timeScheme_->type()
+        << ", shifting " << shifting_->type()
+        << ", kernel correction (continuity " << kgcContinuity_
+        << ", momentum " << kgcMomentum_ << ")" << nl
         << "    gravity (";
     for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << g_[d];
     Info<< ")" << endl;
@@ -929,6 +952,8 @@ void Foam::SPH::sphSystemD<D>::evolve()
     {
         stepPredictorCorrector(dt);
     }
+
+    applyShifting(dt);
 
     ++step_;
     particleSteps_ += ps_.nFluid();

@@ -13,8 +13,9 @@ Description
          both gathered from fluid neighbours in one neighbour pass;
       4. the fused rate loop: continuity, pressure gradient, viscosity and
          density diffusion in one gathered neighbour pass, instantiated for
-         (kernel x viscosity x diffusion); the terms switched off are not in
-         the instantiation.
+         (kernel x viscosity x diffusion x shifting); the terms switched off
+         are not in the instantiation;
+      5. after the step, particle shifting (when selected).
 
 SourceFiles
     sphSystemD.C
@@ -37,6 +38,7 @@ SourceFiles
 #include "densityDiffusion.H"
 #include "wallBoundary.H"
 #include "timeScheme.H"
+#include "particleShifting.H"
 #include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -71,6 +73,11 @@ private:
         autoPtr<densityDiffusion> diffusion_;
         autoPtr<wallBoundary> walls_;
         autoPtr<timeScheme> timeScheme_;
+        autoPtr<particleShifting> shifting_;
+
+        //- Kernel-gradient correction of the continuity / momentum terms
+        bool kgcContinuity_;
+        bool kgcMomentum_;
 
         vec g_;
         periodicBox<D> box_;
@@ -129,8 +136,11 @@ private:
         //- The fused rate loop
         void computeRates();
 
-        template<class K, viscosityKind VK, diffusionKind DK>
+        template<class K, viscosityKind VK, diffusionKind DK, bool SH>
         void rateLoop(const K& kern);
+
+        //- Move the fluid particles by the shifting displacement
+        void applyShifting(const scalar dt);
 
         template<class K>
         void prePassLoop(const K& kern, const bool adami, const bool grad);

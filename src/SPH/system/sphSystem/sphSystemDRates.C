@@ -1,10 +1,53 @@
 #include "sphSystemD.H"
 #include "kernelDispatch.H"
 
+namespace Foam
+{
+namespace SPH
+{
+
+//- L = M^-1 for a well-conditioned M (|det M| > 0.1: interior and near
+//  walls); false near free surfaces, where the correction is not applied
+template<int D>
+inline bool invertRenormalisation(const double M[D][D], double L[D][D])
+{
+    if (D == 2)
+    {
+        const double det = M[0][0]*M[1][1] - M[0][1]*M[1][0];
+        if (!(std::abs(det) > 0.1)) return false;
+        const double id = 1.0/det;
+        L[0][0] = M[1][1]*id;
+        L[1][1] = M[0][0]*id;
+        L[0][1] = -M[0][1]*id;
+        L[1][0] = -M[1][0]*id;
+        return true;
+    }
+    const double det =
+        M[0][0]*(M[1][1]*M[2][2] - M[1][2]*M[2][1])
+      - M[0][1]*(M[1][0]*M[2][2] - M[1][2]*M[2][0])
+      + M[0][2]*(M[1][0]*M[2][1] - M[1][1]*M[2][0]);
+    if (!(std::abs(det) > 0.1)) return false;
+    const double id = 1.0/det;
+    for (int a = 0; a < 3; ++a)
+    {
+        for (int b = 0; b < 3; ++b)
+        {
+            // Cofactor transpose
+            const int a1 = (b + 1)%3, a2 = (b + 2)%3;
+            const int b1 = (a + 1)%3, b2 = (a + 2)%3;
+            L[a][b] = (M[a1][b1]*M[a2][b2] - M[a1][b2]*M[a2][b1])*id;
+        }
+    }
+    return true;
+}
+
+} // End namespace SPH
+} // End namespace Foam
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<int D>
-template<class K, Foam::SPH::viscosityKind VK, Foam::SPH::diffusionKind DK>
+template<class K, Foam::SPH::viscosityKind VK, Foam::SPH::diffusionKind DK, bool SH>
 void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
 {
     const label n = ps_.nOwned;
@@ -19,6 +62,8 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         DK == diffusionKind::antuono ? ps_.extraVector("gradRho").data() : nullptr;
     vec* __restrict__ a = ps_.extraVector("dUdt").data();
     double* __restrict__ dr = ps_.extraScalar("dRhodt").data();
+    vec* gradGamma = SH ? ps_.extraVector("gradGamma").data() : nullptr;
+    double* Gamma = SH ? ps_.extraScalar("Gamma").data() : nullptr;
 
     const bool dbc = walls_->kind() == wallKind::dynamic;
     const vec g = g_;
@@ -28,6 +73,8 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     const double alphaHc0 = viscosity_->alpha()*h*c0;
     const double nu = viscosity_->nu();
     const double deltaHc0 = diffusion_->delta()*h*c0;
+    const bool kgcContinuity = kgcContinuity_;
+    const bool kgcMomentum = kgcMomentum_;
 
     #pragma omp parallel for schedule(dynamic, 128)
     for (label i = 0; i < n; ++i)
@@ -49,8 +96,11 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
 
         vec accP = vec::zero();   // sum (p_i + p_j) F V_j x_ij
         vec accV = vec::zero();   // viscous acceleration
-        double div = 0;           // sum (u_i - u_j).x_ij F V_j
+        double T[D][D] = {};      // sum (u_i - u_j) (x) grad_i W_ij V_j
+        double M[D][D] = {};      // sum grad_i W_ij (x) (x_j - x_i) V_j
         double diff = 0;          // sum psi_ij.grad W V_j
+        vec gG = vec::zero();     // grad Gamma (shifting)
+        double Gam = SH ? kern.W0()*m[i]/rhoi : 0;
 
         cells_.forNeighbours
         (
@@ -63,7 +113,17 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                 const double FV = F*Vj;
 
                 const vec uij = ui - U[j];
-                div += dot(uij, rij)*FV;
+                for (int a = 0; a < D; ++a)
+                    for (int b = 0; b < D; ++b)
+                        T[a][b] += uij[a]*FV*rij[b];
+                if (SH)
+                {
+                    gG += FV*rij;
+                    Gam += kern.W(std::sqrt(r2))*Vj;
+                    for (int a = 0; a < D; ++a)
+                        for (int b = 0; b < D; ++b)
+                            M[a][b] -= FV*rij[a]*rij[b];
+                }
                 accP += ((pi + p[j])*FV)*rij;
 
                 if (VK == viscosityKind::artificial)
@@ -102,7 +162,40 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
             }
         );
 
+        // Divergence: trace of T, or L_i : T with the renormalisation
+        // matrix L_i = M^-1 (kernel-gradient correction, exact for linear
+        // velocity fields), applied outside the pair loop
+        double div = 0;
+        bool corrected = false;
+        double L[D][D];
+        if (SH && (kgcContinuity || kgcMomentum))
+        {
+            corrected = invertRenormalisation<D>(M, L);
+        }
+        if (corrected && kgcContinuity)
+        {
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b)
+                    div += T[a][b]*L[a][b];
+        }
+        else
+        {
+            for (int a = 0; a < D; ++a) div += T[a][a];
+        }
+        if (corrected && kgcMomentum)
+        {
+            vec c = vec::zero();
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b)
+                    c[a] += L[a][b]*accP[b];
+            accP = c;
+        }
         dr[i] = rhoi*div + deltaHc0*diff;
+        if (SH)
+        {
+            gradGamma[i] = gG;
+            Gamma[i] = Gam;
+        }
         if (fluid)
         {
             a[i] = accV + g - (1.0/rhoi)*accP;
@@ -120,39 +213,92 @@ void Foam::SPH::sphSystemD<D>::computeRates()
 {
     const viscosityKind vk = viscosity_->kind();
     const diffusionKind dk = diffusion_->kind();
+    // The extra accumulations (Gamma, grad Gamma, renormalisation matrix)
+    // are compiled in only when shifting or kernel correction is on
+    const bool sh =
+        shifting_->kind() != shiftingKind::none
+     || kgcContinuity_ || kgcMomentum_;
 
+    // kernel x viscosity x diffusion x shifting: each combination is one
+    // instantiation of the fused loop, chosen here once per evaluation
     visitKernel<D>
     (
         kernel_(), h_,
         [&](const auto& K)
         {
             typedef std::decay_t<decltype(K)> KT;
-            #define SPH_RATES_DK(VKV)                                         \
-                switch (dk)                                                   \
-                {                                                             \
-                    case diffusionKind::none:                                 \
-                        this->template rateLoop<KT, VKV, diffusionKind::none>(K); \
-                        break;                                                \
-                    case diffusionKind::molteniColagrossi:                    \
-                        this->template rateLoop                               \
-                            <KT, VKV, diffusionKind::molteniColagrossi>(K);   \
-                        break;                                                \
-                    case diffusionKind::antuono:                              \
-                        this->template rateLoop<KT, VKV, diffusionKind::antuono>(K); \
-                        break;                                                \
+            auto withShift = [&](auto vkc, auto dkc)
+            {
+                constexpr viscosityKind VK = decltype(vkc)::value;
+                constexpr diffusionKind DK = decltype(dkc)::value;
+                if (sh) this->template rateLoop<KT, VK, DK, true>(K);
+                else this->template rateLoop<KT, VK, DK, false>(K);
+            };
+            auto withDiffusion = [&](auto vkc)
+            {
+                switch (dk)
+                {
+                    case diffusionKind::none:
+                        withShift(vkc, std::integral_constant<diffusionKind, diffusionKind::none>());
+                        break;
+                    case diffusionKind::molteniColagrossi:
+                        withShift(vkc, std::integral_constant<diffusionKind, diffusionKind::molteniColagrossi>());
+                        break;
+                    case diffusionKind::antuono:
+                        withShift(vkc, std::integral_constant<diffusionKind, diffusionKind::antuono>());
+                        break;
                 }
+            };
             switch (vk)
             {
                 case viscosityKind::none:
-                    SPH_RATES_DK(viscosityKind::none); break;
+                    withDiffusion(std::integral_constant<viscosityKind, viscosityKind::none>());
+                    break;
                 case viscosityKind::artificial:
-                    SPH_RATES_DK(viscosityKind::artificial); break;
+                    withDiffusion(std::integral_constant<viscosityKind, viscosityKind::artificial>());
+                    break;
                 case viscosityKind::laminar:
-                    SPH_RATES_DK(viscosityKind::laminar); break;
+                    withDiffusion(std::integral_constant<viscosityKind, viscosityKind::laminar>());
+                    break;
             }
-            #undef SPH_RATES_DK
         }
     );
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::applyShifting(const scalar dt)
+{
+    if (shifting_->kind() == shiftingKind::none) return;
+
+    const label n = ps_.nOwned;
+    const std::vector<vec>& gG = ps_.extraVector("gradGamma");
+    const std::vector<double>& Gam = ps_.extraScalar("Gamma");
+    const double Ah = shifting_->A()*h_;
+    const double maxShift = shifting_->maxShift()*dx_;
+    const double gInt = shifting_->gammaInterior();
+    const double gSurf = shifting_->gammaSurface();
+    const bool global = shifting_->globalVelocity();
+    const double Umax = global ? maxSpeed() : 0;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps_.type[i] != fluidParticle || Gam[i] < gSurf) continue;
+        vec dr = (-Ah*(global ? Umax : mag(ps_.U[i]))*dt)*gG[i];
+        if (Gam[i] < gInt)
+        {
+            // Near the surface: only the part tangential to it
+            const double g2 = magSqr(gG[i]);
+            if (g2 > 0)
+            {
+                dr -= (dot(dr, gG[i])/g2)*gG[i];
+            }
+        }
+        const double l = mag(dr);
+        if (l > maxShift) dr *= maxShift/l;
+        ps_.x[i] += dr;
+    }
 }
 
 

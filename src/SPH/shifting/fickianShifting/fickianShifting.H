@@ -1,0 +1,63 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::shiftingModels::fickianShifting
+
+Description
+    Fickian particle shifting of Lind, Xu, Stansby & Rogers (J. Comput. Phys.
+    231 (2012) 1499-1523), in the form of Skillen et al. (CMAME 265 (2013)
+    163-173) for weakly-compressible SPH:
+
+        dr_i = -D grad Gamma_i,   D = A h U dt,   |dr_i| <= maxShift dx
+
+with U = |u_i| (velocity local, Lind) or the largest fluid speed (velocity
+max, the default, in the spirit of Sun et al. 2017: stagnation regions,
+where the flow stretches the distribution most, are shifted too)
+
+    with grad Gamma_i = sum_j grad_i W_ij V_j (-grad Gamma points toward the
+    voids, as the notes say).  The fields are not corrected for the shift
+    (a first-order correction is a small effect at these shift sizes).
+
+Usage
+    shifting { type fickian; A 2; }
+
+SourceFiles
+    fickianShifting.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_shiftingModels_fickianShifting_H
+#define SPH_shiftingModels_fickianShifting_H
+
+#include "particleShifting.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace shiftingModels
+{
+
+class fickianShifting
+:
+    public particleShifting
+{
+
+
+public:
+
+    //- Runtime type information
+    TypeName("fickian");
+
+    explicit fickianShifting(const dictionary& dict);
+
+    virtual shiftingKind kind() const { return shiftingKind::fickian; }
+
+};
+
+} // End namespace shiftingModels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

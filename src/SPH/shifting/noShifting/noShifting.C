@@ -1,0 +1,23 @@
+#include "noShifting.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace shiftingModels
+{
+    defineTypeNameAndDebug(noShifting, 0);
+    addToRunTimeSelectionTable(particleShifting, noShifting, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::shiftingModels::noShifting::noShifting(const dictionary& dict)
+:
+    particleShifting(dict)
+{}

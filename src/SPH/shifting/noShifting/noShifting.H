@@ -1,0 +1,51 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::shiftingModels::noShifting
+
+Description
+    No particle shifting (the standard scheme).
+
+Usage
+    shifting { type none; }
+
+SourceFiles
+    noShifting.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_shiftingModels_noShifting_H
+#define SPH_shiftingModels_noShifting_H
+
+#include "particleShifting.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace shiftingModels
+{
+
+class noShifting
+:
+    public particleShifting
+{
+
+
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+    explicit noShifting(const dictionary& dict);
+
+    virtual shiftingKind kind() const { return shiftingKind::none; }
+
+};
+
+} // End namespace shiftingModels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::particleShifting
+
+Description
+    Particle shifting: after each step the fluid particles are moved by a
+    small displacement dr_i down the gradient of the particle concentration
+    (Gamma), which keeps the distribution isotropic where the flow stretches
+    it (stagnation points, Taylor-Green, long runs).  grad Gamma is gathered in
+    the fused rate loop, so 'none' costs nothing.
+
+    Near a free surface (Gamma_i < gammaInterior) only the part of dr_i
+    tangential to the surface (normal n = -grad Gamma/|grad Gamma|) is applied,
+    and particles on the surface (Gamma_i < gammaSurface) are not shifted.
+
+Usage
+    Dictionary \c shifting of constant/sphProperties:
+    \verbatim
+    shifting { type fickian; A 2; maxShift 0.1; }
+    \endverbatim
+    \table
+        Property | Description                                   | Required | Default
+        type     | none or fickian                               | yes |
+        A        | diffusion coefficient D = A h U dt [-]        | no  | 2
+    velocity | U: 'local' |u_i| (Lind) or 'max' max |u| (so that
+               stagnation regions are shifted too)           | no  | max
+        maxShift | largest shift per step over dx [-]            | no  | 0.1
+        gammaInterior | Gamma above which the full shift applies  | no  | 0.95
+        gammaSurface  | Gamma below which nothing is shifted      | no  | 0.75
+    \endtable
+
+SourceFiles
+    particleShifting.C
+    particleShiftingNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_particleShifting_H
+#define SPH_particleShifting_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+//- Identities used for the compile-time dispatch of the pair loops
+enum class shiftingKind
+{
+    none,
+    fickian
+};
+
+
+class particleShifting
+{
+protected:
+
+    //- The model's dictionary (kept for error messages)
+    const dictionary& dict_;
+
+    //- Coefficient A of D = A h |u| dt
+    scalar A_;
+
+    //- Largest shift per step over dx
+    scalar maxShift_;
+
+    scalar gammaInterior_;
+
+//- Use the largest speed (true) or the particle's own speed (false)
+bool globalVelocity_;
+    scalar gammaSurface_;
+
+public:
+
+    //- Runtime type information
+    TypeName("particleShifting");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        particleShifting,
+        dictionary,
+        (const dictionary& dict),
+        (dict)
+    );
+
+
+    // Constructors
+
+        explicit particleShifting(const dictionary& dict);
+
+        //- Select from the 'type' entry of dict; an unknown name is a
+        //  FatalIOError listing the valid names
+        static autoPtr<particleShifting> New(const dictionary& dict);
+
+
+    virtual ~particleShifting() = default;
+
+
+    // Member Functions
+
+        //- Identity for the compile-time dispatch
+        virtual shiftingKind kind() const = 0;
+
+        const dictionary& dict() const { return dict_; }
+
+
+        scalar A() const { return A_; }
+bool globalVelocity() const { return globalVelocity_; }
+        scalar maxShift() const { return maxShift_; }
+        scalar gammaInterior() const { return gammaInterior_; }
+        scalar gammaSurface() const { return gammaSurface_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
