@@ -381,8 +381,18 @@ int main(int argc, char *argv[])
             U0 = max(U0, mag(U[i]));
         }
     }
-    const scalar H = setDict.getOrDefault<scalar>("freeSurface", sTop + 0.5*dx);
-    eos->resolveSoundSpeed(gMag, gMag > 0 ? sTop - sBottom + dx : 0, U0);
+    const bool anyFluid = (sTop > -GREAT);
+    const scalar H =
+        setDict.getOrDefault<scalar>("freeSurface", anyFluid ? sTop + 0.5*dx : 0);
+    if (!anyFluid)
+    {
+        WarningInFunction
+            << "No fluid particles: sphFoam will refuse this case" << endl;
+    }
+    eos->resolveSoundSpeed
+    (
+        gMag, (gMag > 0 && anyFluid) ? sTop - sBottom + dx : 0, U0
+    );
 
     const label n = pos.size();
     scalarField rho(n, rho0), p(n, Zero), mass(n);

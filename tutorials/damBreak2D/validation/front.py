@@ -15,7 +15,7 @@ import os
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.abspath(os.path.join(here, "..", "..", ".."))
+root = os.environ.get("SPH_PROJECT_DIR") or os.path.abspath(os.path.join(here, "..", "..", ".."))
 sys.path.insert(0, os.path.join(root, "tools", "python"))
 try:
     import numpy as np
@@ -30,6 +30,9 @@ ap.add_argument("--g", type=float, default=9.81)
 ap.add_argument("--tmax", type=float, default=2.5)
 ap.add_argument("--tol", type=float, default=0.08)
 ap.add_argument("--refdata", default=None)
+ap.add_argument("--time-shift", type=float, default=0.0,
+                help="subtract this from the experimental T before comparing (gate-release delay; "
+                     "Lethe's dam-break example uses 0.175)")
 ap.add_argument("--no-plot", action="store_true")
 args = ap.parse_args()
 
@@ -70,13 +73,17 @@ with open(os.path.join(case, "validation", "front.csv"), "w") as f:
         ref = np.interp(T, mm[:, 0], mm[:, 1]) if mm[0, 0] <= T <= mm[-1, 0] else float("nan")
         f.write("%.5f,%.5f,%.5f\n" % (T, Z, ref))
 
-sel = mm[:, 0] <= args.tmax
-dev = np.interp(mm[sel, 0], Ts, Zs)/mm[sel, 1] - 1
+sel = (mm[:, 0] <= args.tmax) & (mm[:, 0] <= Ts.max())
+raw = np.interp(mm[sel, 0], Ts, Zs)/mm[sel, 1] - 1
+dev = np.interp(mm[sel, 0] - args.time_shift, Ts, Zs)/mm[sel, 1] - 1
 print("Martin & Moyce (a = 2.25 in) comparison, T <= %.2f:" % args.tmax)
-for (T, Zr), d in zip(mm[sel], dev):
-    print("  T = %.3f  Z_exp = %.3f  Z_sph = %.3f  deviation %+.1f %%" % (T, Zr, Zr*(1 + d), 100*d))
+for (T, Zr), d, d0 in zip(mm[sel], dev, raw):
+    print("  T = %.3f  Z_exp = %.3f  Z_sph = %.3f  deviation %+.1f %%%s"
+          % (T, Zr, Zr*(1 + d0), 100*d0,
+             "  (with T shifted by %.3f: %+.1f %%)" % (args.time_shift, 100*d) if args.time_shift else ""))
 worst = np.max(np.abs(dev))
-print("largest deviation %.1f %% (tolerance %.0f %%)" % (100*worst, 100*args.tol))
+print("largest deviation %.1f %%%s (tolerance %.0f %%); without shift %.1f %%"
+      % (100*worst, " with the time shift" if args.time_shift else "", 100*args.tol, 100*np.max(np.abs(raw))))
 
 if not args.no_plot:
     try:

@@ -14,7 +14,7 @@ Description
 
 Usage
     \verbatim
-    kernel { type cubicSpline; hdx 1.3; }
+    kernel { type cubicSpline; hdx 2.0; }
     \endverbatim
     See Foam::SPH::kernel for the entries.
 

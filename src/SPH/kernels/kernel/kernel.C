@@ -17,7 +17,7 @@ namespace SPH
 Foam::SPH::kernel::kernel(const dictionary& dict, const label dim)
 :
     dim_(dim),
-    hdx_(dict.getOrDefault<scalar>("hdx", 1.3))
+    hdx_(dict.getOrDefault<scalar>("hdx", 2.0))
 {
     if (dim_ != 2 && dim_ != 3)
     {

@@ -19,14 +19,20 @@ Usage
     {
         type    wendlandC2;   // wendlandC2 | wendlandC4 | cubicSpline
                               // | quinticSpline | gaussian
-        hdx     1.3;          // smoothing length over particle spacing
+        hdx     2.0;          // smoothing length over particle spacing
     }
     \endverbatim
 
     \table
         Property | Description                           | Required | Default
         type     | kernel name (run-time selected)       | no  | wendlandC2
-        hdx      | h/dx, smoothing length / spacing [-]  | no  | 1.3
+        hdx      | h/dx, smoothing length / spacing [-]  | no  | 2.0
+
+    The default h/dx = 2 (support 4 dx, about 50 neighbours in 2D) is where
+    the Wendland kernels' lattice sums are within 0.2 % of their continuous
+    values and a square lattice under pressure stays stable; at h/dx = 1.3
+    Gamma is 1.0105 on a lattice, the Morris Laplacian 2.6 % low and a
+    hydrostatic tank at rest does not settle (see tests/cases).
     \endtable
 
 SourceFiles

@@ -14,7 +14,7 @@ Description
 
 Usage
     \verbatim
-    kernel { type wendlandC2; hdx 1.3; }
+    kernel { type wendlandC2; hdx 2.0; }
     \endverbatim
     See Foam::SPH::kernel for the entries.
 

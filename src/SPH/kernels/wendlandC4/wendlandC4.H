@@ -14,7 +14,7 @@ Description
 
 Usage
     \verbatim
-    kernel { type wendlandC4; hdx 1.3; }
+    kernel { type wendlandC4; hdx 2.0; }
     \endverbatim
     See Foam::SPH::kernel for the entries.
 

@@ -26,7 +26,8 @@ Usage
     cloudName       particles;      // <time>/lagrangian/<cloudName>
     logInterval     100;            // steps between log lines
     maxDensityVariation 0.5;        // |rho/rho0 - 1| above this: blow-up
-    kernel          { type wendlandC2; hdx 1.3; }
+    gravityRampTime 0;              // ramp g up smoothly over this time [s]
+    kernel          { type wendlandC2; hdx 2.0; }
     fluid
     {
         rho0            1000;       // [kg/m^3]
@@ -42,6 +43,12 @@ Usage
         continuity  no;             // exact divergence of linear velocity
         momentum    no;             // L_i applied to the pressure term
     }                               // (momentum then not exactly conserved)
+    probes          // optional: postProcessing/probes/<startTime>/<field>
+    {
+        fields      (p);            // p, rho, U
+        points      ((1.61 0.015 0));
+        writeInterval 0.0005;       // [s]; 0: every step
+    }
     domain          // optional: particles leaving it are removed
     {
         min         (0 0 0);
@@ -57,6 +64,8 @@ Usage
         cloudName  | name of the cloud directory               | no  | particles
         logInterval | steps between log lines                  | no  | 100
         maxDensityVariation | blow-up threshold on rho/rho0    | no  | 0.5
+        gravityRampTime | g(t) = g (sin((t/tr - 1/2) pi) + 1)/2 for t < tr
+                     (Adami et al. 2012), settles a tank at rest  | no  | 0
         kernel     | see Foam::SPH::kernel                     | no  | wendlandC2
         fluid      | rho0, equationOfState, viscosity          | yes |
         densityDiffusion | see Foam::SPH::densityDiffusion     | no  | none
@@ -65,6 +74,11 @@ Usage
         shifting   | see Foam::SPH::particleShifting           | no  | none
         kernelCorrection | continuity, momentum (switches)     | no  | no, no
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
+        probes     | fields, points [m], writeInterval [s]     | no  |
+
+    Probe values are Shepard-normalised kernel interpolations of the fluid
+    particles, sum_j f_j W_pj V_j / sum_j W_pj V_j, written in the text
+    format of OpenFOAM's probes function object.
     \endtable
 
     Gravity is read from constant/g (OpenFOAM's uniformDimensionedVectorField

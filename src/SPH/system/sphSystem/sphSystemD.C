@@ -21,12 +21,15 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     maxDensityVariation_(0.5),
     kgcContinuity_(false),
     kgcMomentum_(false),
+    gravityRampTime_(0),
     userDomain_(false),
     zPlane_(0),
     adjustTimeStep_(true),
     maxCo_(0.2),
     maxDeltaT_(GREAT),
     backupTime_(0),
+    probeInterval_(0),
+    nextProbeTime_(0),
     ratesFromRestart_(false),
     step_(0),
     nRemoved_(0),
@@ -156,6 +159,14 @@ void Foam::SPH::sphSystemD<D>::readSettings()
                     << " in " << gField.objectPath() << exit(FatalError);
             }
         }
+    }
+
+    gravityRampTime_ = dict.getOrDefault<scalar>("gravityRampTime", 0);
+    if (gravityRampTime_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'gravityRampTime' must be >= 0, found "
+            << gravityRampTime_ << exit(FatalIOError);
     }
 
     // Domain and periodic directions
@@ -519,7 +530,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
     std::vector<vec>& gradRho = ps_.extraVector("gradRho");
     const equationOfState& eos = eos_();
     const bool noSlip = walls_->noSlip();
-    const vec g = g_;
+    const vec g = gravity();
     const double pb = eos.backgroundPressure();
     const double rho0 = eos.rho0();
 
@@ -663,6 +674,120 @@ void Foam::SPH::sphSystemD<D>::removeEscaped()
 
 
 template<int D>
+void Foam::SPH::sphSystemD<D>::setProbes()
+{
+    if (!dict_.found("probes")) return;
+
+    const dictionary& pd = dict_.subDict("probes");
+    probePoints_ = pd.get<List<vector>>("points");
+    probeFields_ = pd.getOrDefault<wordList>("fields", wordList({"p"}));
+    probeInterval_ = pd.getOrDefault<scalar>("writeInterval", 0);
+    if (probeInterval_ < 0)
+    {
+        FatalIOErrorInFunction(pd)
+            << "Entry 'writeInterval' must be >= 0" << exit(FatalIOError);
+    }
+    for (const word& f : probeFields_)
+    {
+        if (f != "p" && f != "rho" && f != "U")
+        {
+            FatalIOErrorInFunction(pd)
+                << "Unknown probe field " << f << " (valid: p rho U)"
+                << exit(FatalIOError);
+        }
+    }
+
+    const fileName dir
+    (
+        runTime_.path()/"postProcessing"/"probes"/runTime_.timeName()
+    );
+    mkDir(dir);
+    probeFiles_.setSize(probeFields_.size());
+    forAll(probeFields_, k)
+    {
+        probeFiles_.set(k, new OFstream(dir/probeFields_[k]));
+        OFstream& os = probeFiles_[k];
+        os.precision(10);
+        forAll(probePoints_, pi)
+        {
+            os  << "# Probe " << pi << " " << probePoints_[pi] << nl;
+        }
+        os  << "#" << setw(17) << "Probe";
+        forAll(probePoints_, pi) os << ' ' << setw(17) << pi;
+        os  << nl << "#" << setw(17) << "Time" << endl;
+    }
+    nextProbeTime_ = runTime_.value();
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::writeProbes(const bool force)
+{
+    if (probePoints_.empty()) return;
+    const scalar t = runTime_.value();
+    if (!force && t < nextProbeTime_ - 1e-12*max(1.0, t)) return;
+    while (nextProbeTime_ <= t + 1e-12*max(1.0, t))
+    {
+        nextProbeTime_ += max(probeInterval_, VSMALL);
+    }
+
+    // Shepard interpolation over the fluid particles (a brute-force pass
+    // per probe: exact, and cheap for a few points)
+    const label np = probePoints_.size();
+    List<scalar> sumW(np, Zero), sumP(np, Zero), sumR(np, Zero);
+    List<vector> sumU(np, Zero);
+    visitKernel<D>
+    (
+        kernel_(), h_,
+        [&](const auto& K)
+        {
+            for (label pi = 0; pi < np; ++pi)
+            {
+                vec xp;
+                for (int d = 0; d < D; ++d) xp[d] = probePoints_[pi][d];
+                for (label j = 0; j < ps_.size(); ++j)
+                {
+                    if (ps_.type[j] != fluidParticle) continue;
+                    const double r2 = magSqr(ps_.x[j] - xp);
+                    if (r2 >= K.R2) continue;
+                    const double w = K.W(std::sqrt(r2))*ps_.m[j]/ps_.rho[j];
+                    sumW[pi] += w;
+                    sumP[pi] += w*ps_.p[j];
+                    sumR[pi] += w*ps_.rho[j];
+                    for (int d = 0; d < D; ++d) sumU[pi][d] += w*ps_.U[j][d];
+                }
+            }
+        }
+    );
+
+    forAll(probeFields_, k)
+    {
+        OFstream& os = probeFiles_[k];
+        os  << setw(18) << t;
+        for (label pi = 0; pi < np; ++pi)
+        {
+            const scalar w = sumW[pi];
+            os  << ' ';
+            if (probeFields_[k] == "p")
+            {
+                os << setw(17) << (w > 0 ? sumP[pi]/w : 0);
+            }
+            else if (probeFields_[k] == "rho")
+            {
+                os << setw(17) << (w > 0 ? sumR[pi]/w : 0);
+            }
+            else
+            {
+                os << (w > 0 ? sumU[pi]/w : vector::zero);
+            }
+        }
+        os  << nl;
+        if (force) os.flush();
+    }
+}
+
+
+template<int D>
 void Foam::SPH::sphSystemD<D>::stepKickDriftKick(const scalar dt)
 {
     const label n = ps_.nOwned;
@@ -777,6 +902,22 @@ void Foam::SPH::sphSystemD<D>::stepPredictorCorrector(const scalar dt)
             }
         }
     }
+}
+
+
+template<int D>
+typename Foam::SPH::sphSystemD<D>::vec
+Foam::SPH::sphSystemD<D>::gravity() const
+{
+    const scalar t = runTime_.value();
+    if (gravityRampTime_ > 0 && t < gravityRampTime_)
+    {
+        // Adami, Hu & Adams (2012): g(t) = g (sin((t/tr - 1/2) pi) + 1)/2
+        const scalar f =
+            0.5*(std::sin((t/gravityRampTime_ - 0.5)*M_PI) + 1);
+        return f*g_;
+    }
+    return g_;
 }
 
 
@@ -899,6 +1040,9 @@ void Foam::SPH::sphSystemD<D>::initialise()
         evaluate();
     }
 
+    setProbes();
+    writeProbes(true);
+
     startWall_ = clock_.elapsedTime();
     lastReportWall_ = startWall_;
 }
@@ -980,6 +1124,8 @@ void Foam::SPH::sphSystemD<D>::evolve()
     }
 
     removeEscaped();
+
+    writeProbes(false);
 
     const scalar Ma = maxSpeed()/eos_->c0();
     if (Ma > 0.1 && !machWarned_)

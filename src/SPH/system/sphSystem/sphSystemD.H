@@ -40,6 +40,9 @@ SourceFiles
 #include "timeScheme.H"
 #include "particleShifting.H"
 #include "clockTime.H"
+#include "OFstream.H"
+#include "PtrList.H"
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,6 +83,10 @@ private:
         bool kgcMomentum_;
 
         vec g_;
+
+        //- Time over which gravity is ramped up smoothly (0: none)
+        scalar gravityRampTime_;
+
         periodicBox<D> box_;
         bool userDomain_;
 
@@ -102,6 +109,16 @@ private:
         cellList<D> cells_;
 
         bool ratesFromRestart_;
+
+
+    // Probes
+
+        //- Points, fields and output streams of the probes dictionary
+        List<vector> probePoints_;
+        wordList probeFields_;
+        scalar probeInterval_;
+        scalar nextProbeTime_;
+        PtrList<OFstream> probeFiles_;
 
 
     // Statistics
@@ -156,6 +173,12 @@ private:
 
         void removeEscaped();
 
+        //- Read the probes dictionary and open the output files
+        void setProbes();
+
+        //- Shepard-interpolated fields at the probe points, if due
+        void writeProbes(const bool force);
+
         void writeState
         (
             const particleSet<D>& ps,
@@ -166,6 +189,9 @@ private:
         ) const;
 
         scalar maxSpeed() const;
+
+        //- Gravity at the current time (ramped during gravityRampTime)
+        vec gravity() const;
 
 public:
 

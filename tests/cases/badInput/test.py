@@ -1,0 +1,100 @@
+"""Bad input stops with a clear error before anything is written: a missing
+or mistyped entry (FatalIOError naming entry and file), non-positive dx or
+h, an unknown model, no fluid particles, fluid inside the wall, a speed of
+sound too small for the Mach limit; a blow-up writes the last good state,
+names the step and the particle, and exits non-zero."""
+import os, sys, re
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+from sphcase import Case, Checks, np, sphio
+from smallDamBreak import small_dam_break
+
+c = Checks()
+
+
+def expect(name, case, app, patterns, files_written_ok=False):
+    rc = case.run(app, check=False)
+    log = case.log(app)
+    missing = [p for p in patterns if not re.search(p, log)]
+    written = [n for t, n in case.times() if t > 0]
+    ok = rc != 0 and not missing and (files_written_ok or not written)
+    detail = "(exit %d%s%s)" % (rc, ", missing: %s" % missing if missing else "",
+                                ", wrote %s" % written if written and not files_written_ok else "")
+    c.check(name, ok, detail)
+    if not ok:
+        print(log[-1500:])
+    return log
+
+
+def drop(key):
+    def f(s):
+        del s[key]
+    return f
+
+
+def setv(path, value):
+    def f(s):
+        d = s
+        for k in path[:-1]:
+            d = d[k]
+        d[path[-1]] = value
+    return f
+
+
+# errors in constant/sphProperties, seen by sphFoam after a good set-up
+cases = [
+    ("missing entry dx", drop("dx"), [r"Entry 'dx' not found", r"sphProperties"]),
+    ("wrong type of dx", setv(["dx"], "abc"), [r"sphProperties", r"(?i)(wrong|expected)"]),
+    ("non-positive dx", setv(["dx"], -0.01), [r"Entry 'dx'", r"sphProperties"]),
+    ("non-positive h/dx", setv(["kernel", "hdx"], 0), [r"Entry 'hdx'", r"sphProperties"]),
+    ("unknown kernel", setv(["kernel", "type"], "wendlandC3"),
+     [r"Unknown kernel type wendlandC3", r"wendlandC2", r"quinticSpline", r"sphProperties"]),
+    ("unknown viscosity", setv(["fluid", "viscosity", "type"], "turbulent"),
+     [r"Unknown viscosityModel type turbulent", r"artificial", r"laminar"]),
+    ("c0 too small for Mach 0.1", setv(["fluid", "equationOfState", "c0"], 5),
+     [r"Speed of sound c0 = 5", r"too small", r"sphProperties"]),
+]
+for name, change, patterns in cases:
+    good = small_dam_break("badInput_" + re.sub(r"\W+", "_", name))
+    good.run("sphSetParticles")
+    bad = small_dam_break("badInput_" + re.sub(r"\W+", "_", name), sph_changes=change, clean=False)
+    expect(name, bad, "sphFoam", patterns)
+
+# errors in the particles
+only_walls = {"regions": {"box": {"type": "wall", "min": (0, 0, 0), "max": (0.05, 0.05, 0)}}}
+case = small_dam_break("badInput_no_fluid", particles=only_walls)
+case.run("sphSetParticles")
+expect("no fluid particles", case, "sphFoam", [r"No fluid particles"])
+
+case = small_dam_break("badInput_fluid_in_wall")
+case.run("sphSetParticles")
+pos_file = os.path.join(case.path, "0", "lagrangian", "particles", "positions")
+cl = case.cloud("0")
+iw, jf = np.where(cl["type"] == 1)[0][0], np.where(cl["type"] == 0)[0][0]
+lines = open(pos_file).read().split("\n")
+start = lines.index("(") + 1
+lines[start + jf] = lines[start + iw]
+open(pos_file, "w").write("\n".join(lines))
+expect("fluid particle inside the wall", case, "sphFoam", [r"lies inside the wall"])
+
+overlap = {"regions": {"wall": {"type": "wall", "min": (0, 0, 0), "max": (0.05, 0.05, 0)},
+                       "water": {"type": "fluid", "min": (0.02, 0.02, 0), "max": (0.04, 0.04, 0)}}}
+case = small_dam_break("badInput_overlap", particles=overlap)
+expect("overlapping fluid and wall regions (sphSetParticles)", case, "sphSetParticles",
+       [r"overlaps wall region", r"sphSetParticlesDict"])
+
+# a blow-up: far too large a time step
+case = small_dam_break("badInput_blowup", control_changes={"maxCo": 4.0, "writeInterval": 0.02})
+case.run("sphSetParticles")
+log = expect("blow-up stops with an error", case, "sphFoam", [r"Blow-up at step \d+", r"particle \d+",
+                                                              r"last good state"], files_written_ok=True)
+m = re.search(r"last good state \(time ([0-9.e-]+)\) was written to (\S+)", log)
+ok = False
+if m:
+    tn = os.path.basename(m.group(2).strip('"'))
+    try:
+        good = case.cloud(tn)
+        ok = np.isfinite(good["positions"]).all() and np.isfinite(good["rho"]).all()
+    except Exception as e:
+        print("  cannot read the last good state:", e)
+c.check("the last good state is written and finite", ok)
+c.finish()

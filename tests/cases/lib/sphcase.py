@@ -1,0 +1,123 @@
+"""Helpers for the solver test cases: write an sphFoam case from Python
+values, run the applications, read the results.
+
+Each test case lives in tests/cases/<name>/ with an executable 'run' that
+exits 0 on pass; its working case goes to tests/results/run/<name>/.
+"""
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "tools", "python"))
+import numpy as np  # noqa: E402
+import sphio  # noqa: E402
+
+if not os.environ.get("SPH_APPBIN"):
+    sys.exit("FAIL: the sphFoam environment is not set: source etc/bashrc first")
+
+REFDATA = os.environ.get("SPH_REFDATA") or os.path.abspath(os.path.join(ROOT, "..", "shared", "refdata"))
+
+
+def foam_value(v, indent=0):
+    pad = " " * indent
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, (int, float, np.floating)):
+        return repr(float(v)) if isinstance(v, float) else str(v)
+    if isinstance(v, (tuple, list)):
+        if v and isinstance(v[0], dict):
+            return "(" + " ".join("{ " + " ".join("%s %s;" % (k, foam_value(x)) for k, x in d.items()) + " }" for d in v) + ")"
+        return "(" + " ".join(foam_value(x) for x in v) + ")"
+    return str(v)
+
+
+def foam_dict(d, indent=0):
+    pad = " " * indent
+    out = []
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.append("%s%s\n%s{\n%s%s}\n" % (pad, k, pad, foam_dict(v, indent + 4), pad))
+        else:
+            out.append("%s%-16s %s;\n" % (pad, k, foam_value(v)))
+    return "".join(out)
+
+
+def header(cls, location, obj):
+    return ("FoamFile\n{\n    version     2.0;\n    format      ascii;\n"
+            "    class       %s;\n    location    \"%s\";\n    object      %s;\n}\n\n" % (cls, location, obj))
+
+
+class Case:
+    def __init__(self, name, clean=True):
+        self.name = name
+        self.path = os.path.join(ROOT, "tests", "results", "run", name)
+        if clean and os.path.isdir(self.path):
+            shutil.rmtree(self.path)
+        os.makedirs(os.path.join(self.path, "system"), exist_ok=True)
+        os.makedirs(os.path.join(self.path, "constant"), exist_ok=True)
+
+    def write(self, rel, cls, d, raw=None):
+        loc, obj = os.path.split(rel)
+        with open(os.path.join(self.path, rel), "w") as f:
+            f.write(header(cls, loc, obj))
+            f.write(raw if raw is not None else foam_dict(d))
+
+    def setup(self, control, sph, particles, g=None):
+        ctl = {"application": "sphFoam", "startFrom": "latestTime", "startTime": 0,
+               "stopAt": "endTime", "deltaT": 1e-5, "writeControl": "adjustableRunTime",
+               "writeFormat": "binary", "writePrecision": 17, "timeFormat": "general",
+               "timePrecision": 8, "runTimeModifiable": False}
+        ctl.update(control)
+        self.write("system/controlDict", "dictionary", ctl)
+        self.write("constant/sphProperties", "dictionary", sph)
+        self.write("system/sphSetParticlesDict", "dictionary", particles)
+        if g is not None:
+            self.write("constant/g", "uniformDimensionedVectorField", None,
+                       raw="dimensions      [0 1 -2 0 0 0 0];\nvalue           %s;\n" % foam_value(g))
+
+    def run(self, app, *args, check=True, log=None):
+        log = log or "log." + app
+        t0 = time.time()
+        with open(os.path.join(self.path, log), "w") as f:
+            r = subprocess.run([app, "-case", self.path] + list(args), stdout=f, stderr=subprocess.STDOUT)
+        dt = time.time() - t0
+        print("  %s: exit %d, %.1f s" % (app, r.returncode, dt))
+        if check and r.returncode != 0:
+            print(open(os.path.join(self.path, log)).read()[-3000:])
+            raise SystemExit("FAIL: %s exited %d" % (app, r.returncode))
+        return r.returncode
+
+    def log(self, app="sphFoam"):
+        return open(os.path.join(self.path, "log." + app)).read()
+
+    def times(self):
+        return sphio.times(self.path)
+
+    def cloud(self, time_name, fields=("U", "rho", "p", "mass", "type", "origId")):
+        return sphio.read_cloud(self.path, time_name, fields=fields)
+
+
+class Checks:
+    """Collects named pass/fail checks and prints a table."""
+
+    def __init__(self):
+        self.results = []
+
+    def check(self, name, ok, detail=""):
+        self.results.append((name, bool(ok), detail))
+        print("  [%s] %s %s" % ("ok" if ok else "FAIL", name, detail))
+
+    def finish(self):
+        failed = [r for r in self.results if not r[1]]
+        print("%d checks, %d failed" % (len(self.results), len(failed)))
+        sys.exit(1 if failed else 0)
+
+
+def need_refdata(path):
+    if not os.path.exists(path):
+        print("FAIL: reference data missing: %s (set SPH_REFDATA)" % path)
+        sys.exit(1)

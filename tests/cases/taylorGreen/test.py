@@ -1,0 +1,54 @@
+"""Taylor-Green vortex at Re = 100 on the periodic unit square: the velocity
+amplitude decays as exp(-8 pi^2 t/Re) within 5 % up to t = 1
+(shared/refdata/taylor_green_2d.txt).  Lagrangian particles cluster along
+the outflow axes of the stagnation points (strain rate 2 pi U/L), so the
+case runs with particle shifting (fickian, A = 40); without it the
+amplitude is 30 % low at t = 1 (SPH_TG_SHIFT=none shows it)."""
+import os, sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+from sphcase import Case, Checks, np, REFDATA, need_refdata
+
+need_refdata(os.path.join(REFDATA, "taylor_green_2d.txt"))
+Re, U, L = 100.0, 1.0, 1.0
+nu = U*L/Re
+n = int(os.environ.get("SPH_TG_N", "50"))
+dx = L/n
+c0 = float(os.environ.get("SPH_TG_C0", "10.0"))
+b = -8*np.pi**2/Re
+
+case = Case("taylorGreen")
+case.setup(
+    {"endTime": float(os.environ.get("SPH_TG_TEND", "1.0")), "writeInterval": 0.1, "maxCo": 0.25},
+    {"dimension": 2, "dx": dx, "logInterval": 1000,
+     "kernel": {"type": "wendlandC2", "hdx": float(os.environ.get("SPH_TG_HDX", "2.0"))},
+     "fluid": {"rho0": 1.0, "equationOfState": {"type": "linear", "c0": c0, "Uref": U,
+                                                "backgroundPressure": float(os.environ.get("SPH_TG_PB", "1.0"))},
+               "viscosity": {"type": "laminar", "nu": nu} if os.environ.get("SPH_TG_VISC", "1") == "1" else {"type": "none"}},
+     "timeScheme": {"type": os.environ.get("SPH_TG_SCHEME", "kickDriftKick")},
+     "densityDiffusion": {"type": os.environ.get("SPH_TG_DIFF", "none"), "delta": 0.1},
+     "shifting": {"type": os.environ.get("SPH_TG_SHIFT", "fickian"), "A": float(os.environ.get("SPH_TG_A", "40"))},
+     "kernelCorrection": {"continuity": os.environ.get("SPH_TG_KC", "0") == "1", "momentum": os.environ.get("SPH_TG_KM", "0") == "1"},
+     "domain": {"min": (0, 0, 0), "max": (L, L, 0), "periodic": ["x", "y"]}},
+    {"regions": {"fluid": {"type": "fluid", "min": (0, 0, 0), "max": (L, L, 0),
+                           "velocity": {"type": "taylorGreen", "U": U, "L": L}}}})
+case.run("sphSetParticles")
+case.run("sphFoam")
+
+c = Checks()
+A0 = None
+worst = 0
+for t, name in case.times():
+    cl = case.cloud(name, fields=("U", "mass"))
+    u = cl["U"][:, :2]
+    A = np.sqrt((cl["mass"]*(u**2).sum(axis=1)).sum())
+    if A0 is None:
+        A0 = A
+    ratio = (A/A0)/np.exp(b*t)
+    worst = max(worst, abs(ratio - 1))
+    x = cl["positions"]
+    ue = -U*np.exp(b*t)*np.cos(2*np.pi*x[:, 0])*np.sin(2*np.pi*x[:, 1])
+    ve = U*np.exp(b*t)*np.sin(2*np.pi*x[:, 0])*np.cos(2*np.pi*x[:, 1])
+    L1 = np.abs(np.sqrt((u**2).sum(axis=1)) - np.sqrt(ue**2 + ve**2)).mean()/np.sqrt(ue**2 + ve**2).mean()
+    print("  t = %.2f  amplitude/exact = %.4f  L1(velocity) = %.4f" % (t, ratio, L1))
+c.check("decay within 5 % of exp(-8 pi^2 t/Re) up to t = 1", worst < 0.05, "(worst %.2f %%)" % (100*worst))
+c.finish()
