@@ -188,5 +188,5 @@ TEST(inputErrors, badDimensionAndDefaultType)
     dictionary dict;
     autoPtr<kernel> k = kernel::New(dict, 2);
     EXPECT_EQ(k->type(), word("wendlandC2"));
-    EXPECT_DOUBLE_EQ(k->hdx(), 1.3);
+    EXPECT_DOUBLE_EQ(k->hdx(), 2.0);   // documented default
 }
