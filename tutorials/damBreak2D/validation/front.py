@@ -92,11 +92,15 @@ if not args.no_plot:
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(6, 4.5))
         ax.plot(Ts, Zs, "-", label="sphFoam")
+        if args.time_shift:
+            ax.plot(Ts + args.time_shift, Zs, "--", color="C0", alpha=0.6,
+                    label="sphFoam, T + %.3f (gate-release delay)" % args.time_shift)
         ax.plot(mm[:, 0], mm[:, 1], "o", label="Martin & Moyce 1952 (a = 2.25 in)")
         ax.plot(ko[:, 0], ko[:, 1], "s", mfc="none", label="Koshizuka & Oka 1996")
         ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
         ax.set_ylabel(r"$Z = x_{front}/a$")
         ax.set_xlim(0, max(Ts.max(), 3))
+        ax.set_ylim(0.8, 4.5)   # the tank is 4a long
         ax.grid(alpha=0.3)
         ax.legend()
         ax.set_title("2D dam break: surge front")
