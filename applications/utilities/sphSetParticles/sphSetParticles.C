@@ -428,13 +428,20 @@ int main(int argc, char *argv[])
     // Keep anything else of the start time (e.g. a mesh or fields)
     if (isDir(runTime.path()/timeName))
     {
-        rmDir(runTime.path()/timeName/"lagrangian"/cloudName);
-        mkDir(runTime.path()/timeName/"lagrangian");
-        mv
+        for
         (
-            runTime.path()/tmp/"lagrangian"/cloudName,
-            runTime.path()/timeName/"lagrangian"/cloudName
-        );
+            const fileName& sub
+          : {
+                fileName("lagrangian")/cloudName,
+                fileName("uniform")/"lagrangian"/cloudName
+            }
+        )
+        {
+            const fileName to(runTime.path()/timeName/sub);
+            if (isDir(to)) rmDir(to);
+            mkDir(to.path());
+            mv(runTime.path()/tmp/sub, to);
+        }
         rmDir(runTime.path()/tmp);
     }
     else

@@ -127,6 +127,24 @@ void Foam::SPH::cloudIO::writeCloud
     writeField(runTime, instance, timeName, cloudName, "mass", mass);
     writeField(runTime, instance, timeName, cloudName, "type", type);
     writeField(runTime, instance, timeName, cloudName, "origId", origId);
+
+    // <time>/uniform/lagrangian/<cloud>/cloudProperties: tells OpenFOAM's
+    // Cloud (foamToVTK, ParaView's reader) that 'positions' is in the legacy
+    // format; without it they look for 'coordinates' and find no particles
+    const fileName uDir(runTime.path()/instance/"uniform"/cloudDir(cloudName));
+    mkDir(uDir);
+    OFstream os(uDir/"cloudProperties");
+    os  << "FoamFile\n{\n"
+        << "    version     2.0;\n"
+        << "    format      ascii;\n"
+        << "    class       dictionary;\n"
+        << "    location    \"" << timeName/"uniform"/cloudDir(cloudName)
+        << "\";\n"
+        << "    object      cloudProperties;\n"
+        << "}\n\n"
+        << "geometry        positions;\n\n"
+        << "processor0\n{\n    particleCount   " << positions.size()
+        << ";\n}\n";
 }
 
 

@@ -13,6 +13,11 @@ Description
         U, rho, ... IOField<scalar|vector|label> in the run's writeFormat
                     (ascii or binary) and writePrecision.
 
+        uniform/lagrangian/<cloud>/cloudProperties
+                    'geometry positions;' so that OpenFOAM's Cloud reads
+                    the legacy positions (foamToVTK finds the particles in a
+                    background mesh of the case).
+
     A time directory is written into a hidden sibling (.<time>.writing) and
     renamed into place when complete, so that a run killed while writing
     never leaves a half-written time directory behind.
