@@ -8,11 +8,15 @@ Description
     volumes V_j = m_j/rho_j and grad_i W_ij = F(r_ij) (x_i - x_j):
 
         Gamma_i        = sum_j W_ij V_j                    (self included)
-        gradGamma_i    = sum_j grad_i W_ij V_j
+        gradGamma_i    = sum_j grad_i W_ij V_j          (points into the fluid:
+                         -grad Gamma points toward the void)
         <f>_i          = sum_j f_j W_ij V_j
         <grad f>_i     = sum_j (f_j - f_i) grad_i W_ij V_j  (difference form:
-                         exact for constants; exact for linear f only where
-                         the support is full and the lattice regular)
+                         exact for constants; for linear f = a.x it gives
+                         M_i a with M_i = sum_j (x_i - x_j) (x) grad_i W_ij V_j,
+                         which is I only in the continuous limit: on a
+                         lattice with h/dx = 1.3 Wendland C2 has |M - I| of
+                         2.6e-2, at h/dx = 2 about 1e-3)
         <div u>_i      = sum_j (u_j - u_i).grad_i W_ij V_j
         <lap f>_i      = 2 sum_j (f_i - f_j) (x_ij.grad_i W_ij)/|x_ij|^2 V_j
                          (Morris, Fox & Zhu, J. Comput. Phys. 136 (1997))
