@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""Throughput and memory benchmark of sphFoam (issue: fast neighbour loops).
+
+The configuration of the DualSPHysics reference run: a 2D dam break, Wendland
+C2 with h = 1.414 dx, artificial viscosity alpha = 0.02, delta-SPH density
+diffusion delta = 0.1 (here the Antuono form), walls (here Adami et al.),
+fixed time step from CFL 0.2, no output.  For each particle count and thread
+count it runs a fixed number of steps and reports fluid particle-steps per
+second, ns per particle-step and peak memory per particle (resident set of the
+run minus that of a 1-particle-column run, over the particle count).
+
+usage: tests/benchmark/benchmark.py [--sizes 20000,80000] [--threads 1,2]
+                                    [--steps 200] [--dim 2] [--out DIR]
+Writes DIR/benchmark.csv and DIR/benchmark.md (default tests/results/benchmark).
+"""
+import argparse
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
+from sphcase import Case, ROOT  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--sizes", default="20000,80000,320000,1280000")
+ap.add_argument("--threads", default="1,2")
+ap.add_argument("--steps", type=int, default=200)
+ap.add_argument("--dim", type=int, default=2)
+ap.add_argument("--hdx", type=float, default=1.414)
+ap.add_argument("--out", default=os.path.join(ROOT, "tests", "results", "benchmark"))
+args = ap.parse_args()
+os.makedirs(args.out, exist_ok=True)
+
+
+def make_case(nFluid, dim):
+    """Dam-break column (width a, height 2a; depth a in 3D) in a 4a tank."""
+    per = nFluid/2.0 if dim == 2 else nFluid/2.0
+    n = int(round(math.sqrt(per))) if dim == 2 else int(round((nFluid/2.0)**(1/3)))
+    a = 1.0
+    dx = a/n
+    nl = int(math.ceil(2*args.hdx))
+    L = nl*dx
+    c0 = 10*math.sqrt(2*9.81*2*a)
+    h = args.hdx*dx
+    dt = 0.2*h/c0
+    z0, z1 = (0, 0) if dim == 2 else (0, a)
+    case = Case("benchmark_%dD_%d" % (dim, nFluid))
+    case.setup(
+        {"endTime": args.steps*dt, "deltaT": dt, "adjustTimeStep": False,
+         "writeControl": "timeStep", "writeInterval": 10*args.steps + 1},
+        {"dimension": dim, "dx": dx, "logInterval": max(args.steps//4, 1),
+         "kernel": {"type": "wendlandC2", "hdx": args.hdx},
+         "fluid": {"rho0": 1000, "equationOfState": {"type": "tait", "c0": c0},
+                   "viscosity": {"type": "artificial", "alpha": 0.02}},
+         "densityDiffusion": {"type": "antuono", "delta": 0.1},
+         "walls": {"type": "adami", "slip": "freeSlip"},
+         "timeScheme": {"type": "kickDriftKick"}},
+        {"hydrostatic": True,
+         "regions": {"tank": {"type": "wall", "min": (-L, -L, z0 - (L if dim == 3 else 0)),
+                              "max": (4*a + L, 3*a, z1 + (L if dim == 3 else 0)),
+                              "holes": [{"min": (0, 0, z0), "max": (4*a, 10, z1 if dim == 3 else 0)}]},
+                     "column": {"type": "fluid", "min": (0, 0, z0), "max": (a, 2*a, z1)}}},
+        g=(0, -9.81, 0))
+    return case
+
+
+def run(case, threads):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    log = os.path.join(case.path, "log.sphFoam.%dt" % threads)
+    t0 = time.time()
+    with open(log, "w") as f:
+        proc = subprocess.Popen(["sphFoam", "-case", case.path], stdout=f, stderr=subprocess.STDOUT, env=env)
+        _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.time() - t0
+    text = open(log).read()
+    if status != 0:
+        print(text[-2000:])
+        raise SystemExit("sphFoam failed")
+    rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", text)]
+    rss = usage.ru_maxrss*1024
+    nf = int(re.search(r"particles \((\d+) fluid", text).group(1))
+    ntot = int(re.search(r"SPH system: \dD, (\d+) particles", text).group(1))
+    # the first interval includes warm-up; take the mean of the others
+    rate = sum(rates[1:])/len(rates[1:]) if len(rates) > 1 else rates[0]
+    return rate, rss, nf, ntot, wall
+
+
+rows = []
+baseline = {}
+for dim in [args.dim]:
+    tiny = make_case(200, dim)
+    tiny.run("sphSetParticles")
+    _, base_rss, _, _, _ = run(tiny, 1)
+    for n in [int(s) for s in args.sizes.split(",")]:
+        case = make_case(n, dim)
+        case.run("sphSetParticles")
+        for th in [int(t) for t in args.threads.split(",")]:
+            rate, rss, nf, ntot, wall = run(case, th)
+            bpp = (rss - base_rss)/ntot
+            rows.append((dim, nf, ntot, th, rate, 1e9/rate, bpp, wall))
+            print("%dD  fluid %8d  total %8d  threads %d  %.3e particle-steps/s  %6.1f ns/particle-step"
+                  "  %5.0f bytes/particle  (%.1f s)" % rows[-1])
+            sys.stdout.flush()
+
+with open(os.path.join(args.out, "benchmark.csv"), "w") as f:
+    f.write("dim,fluid,total,threads,particle_steps_per_s,ns_per_particle_step,bytes_per_particle,wall_s\n")
+    for r in rows:
+        f.write("%d,%d,%d,%d,%.6g,%.4g,%.1f,%.2f\n" % r)
+with open(os.path.join(args.out, "benchmark.md"), "w") as f:
+    f.write("| dim | fluid particles | all particles | threads | particle-steps/s | ns/particle-step | bytes/particle |\n")
+    f.write("|---|---|---|---|---|---|---|\n")
+    for r in rows:
+        f.write("| %dD | %d | %d | %d | %.3g | %.1f | %.0f |\n" % r[:7])
+print("wrote", os.path.join(args.out, "benchmark.md"))
