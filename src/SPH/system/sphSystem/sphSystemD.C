@@ -483,10 +483,13 @@ void Foam::SPH::sphSystemD<D>::updateState()
     eos_->correct(ps_.rho, ps_.p, ps_.nOwned);
 
     const label n = ps_.nOwned;
+    std::vector<double>& V = ps_.extraScalar("V");
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         if (ps_.type[i] == fluidParticle) ps_.Uw[i] = ps_.U[i];
+        // Volumes once per evaluation, not a division per pair
+        V[i] = ps_.m[i]/ps_.rho[i];
     }
     if (ps_.size() > ps_.nOwned) ps_.updateHalos();
 }
@@ -528,6 +531,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
     const auto& m = ps_.m;
     const auto& type = ps_.type;
     std::vector<vec>& gradRho = ps_.extraVector("gradRho");
+    std::vector<double>& Vol = ps_.extraScalar("V");
     const equationOfState& eos = eos_();
     const bool noSlip = walls_->noSlip();
     const vec g = gravity();
@@ -569,6 +573,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
                 ps_.rho[i] = rho0;
                 ps_.Uw[i] = U[i];
             }
+            Vol[i] = m[i]/ps_.rho[i];
         }
         else if (grad)
         {
@@ -582,7 +587,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
                 [&](const label j, const vec& rij, const double r2)
                 {
                     if (j == i || type[j] != fluidParticle) return;
-                    const double FV = kern.F(std::sqrt(r2))*m[j]/rho[j];
+                    const double FV = kern.F(std::sqrt(r2))*Vol[j];
                     gr += ((rho[j] - rhoi)*FV)*rij;
                     for (int a = 0; a < D; ++a)
                         for (int b = 0; b < D; ++b)

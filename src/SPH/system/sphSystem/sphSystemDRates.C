@@ -57,6 +57,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     const double* __restrict__ rho = ps_.rho.data();
     const double* __restrict__ p = ps_.p.data();
     const double* __restrict__ m = ps_.m.data();
+    const double* __restrict__ V = ps_.extraScalar("V").data();
     const std::uint8_t* __restrict__ type = ps_.type.data();
     const vec* gradRho =
         DK == diffusionKind::antuono ? ps_.extraVector("gradRho").data() : nullptr;
@@ -100,7 +101,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         double M[D][D] = {};      // sum grad_i W_ij (x) (x_j - x_i) V_j
         double diff = 0;          // sum psi_ij.grad W V_j
         vec gG = vec::zero();     // grad Gamma (shifting)
-        double Gam = SH ? kern.W0()*m[i]/rhoi : 0;
+        double Gam = SH ? kern.W0()*V[i] : 0;
 
         cells_.forNeighbours
         (
@@ -109,7 +110,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
             {
                 if (j == i) return;
                 const double F = kern.F(std::sqrt(r2));
-                const double Vj = m[j]/rho[j];
+                const double Vj = V[j];
                 const double FV = F*Vj;
 
                 const vec uij = ui - U[j];
