@@ -13,7 +13,10 @@ non-dimensionalises
   * Lobovsky et al. (2014), H = 300 mm, sensor 2 (15 mm): 2.5 %, median and
     97.5 % percentiles over the repeated experiments;
   * Lobovsky et al. (2014) sensors 1, 3, 4 (3, 30, 80 mm), digitised (pysph);
-  * Buchner (2002), same geometry, sensor at y = 0.2 H (60 mm), if probed.
+  * Buchner (2002), same geometry, sensor at y = 0.2 H (60 mm), if probed;
+  * for information, De Courcy et al. (2024), incompressible delta-SPH at
+    H/dx = 400 in the same geometry scaled to H = 0.6 m, sensors at 0.01,
+    0.05, 0.1, 0.267 H, i.e. at 3, 15, 30, 80 mm for H = 0.3 m (NUMERICAL).
 
 Writes validation/pressure.csv (simulation and references at the simulated
 times) and validation/pressure.png (one panel per sensor), and checks
@@ -73,6 +76,8 @@ refdir = args.refdata or os.environ.get("SPH_REFDATA") \
 f_pct = os.path.join(refdir, "dambreak2d_lobovsky2014_H300_sensor2_percentiles.csv")
 f_lob = os.path.join(refdir, "dambreak_lobovsky2014_H300_pressure_pysph.csv")
 f_buc = os.path.join(refdir, "dambreak2d_buchner2002_pressure.csv")
+f_dec = {z: os.path.join(refdir, "dambreak2d_decourcy2024_sph_P%d.csv" % k)
+         for k, z in ((1, 3), (2, 15), (3, 30), (4, 80))}
 for f in (f_pct, f_lob, f_buc):
     if not os.path.exists(f):
         print("reference data not found: %s (set SPH_REFDATA)" % f)
@@ -108,6 +113,8 @@ buc_by_src = {}
 for r in buc:
     buc_by_src.setdefault(r[0], []).append((float(r[1]), float(r[2])))
 buc_by_src = {s: sorted_series(v) for s, v in buc_by_src.items()}
+dec_by_z = {z: sorted_series(np.array(csv_rows(f), float))
+            for z, f in f_dec.items() if os.path.exists(f)}
 
 
 # ---------------------------------------------------------------------------
@@ -253,6 +260,8 @@ else:
     print("  sphFoam:           rise T = %.3f, peak T = %.3f, P = %.3f"
           " (largest unfiltered sample %.3f)"
           % (pk_s[0], pk_s[1], pk_s[2], Ps2[(Ts2 >= pk_s[0]) & (Ts2 <= pk_s[0] + args.peak_window)].max()))
+    print("      (information: impact start, P > %.2f: T_sim - T_exp = %+.3f)"
+          % (args.rise, pk_s[0] - pk_e[0]))
     pa = abs(dTpk) <= args.tol_time
     print("  (a) peak time T_sim - T_exp = %+.3f (tolerance +-%.2f): %s"
           % (dTpk, args.tol_time, "pass" if pa else "FAIL"))
@@ -275,6 +284,13 @@ else:
     # the band: where the experiments spread
     m_lo, m_hi = window_mean(Te, pct[:, 1], a, b), window_mean(Te, pct[:, 3], a, b)
     print("      (experimental 2.5 %% .. 97.5 %% percentile means: %.4f .. %.4f)" % (m_lo, m_hi))
+    if 15 in dec_by_z:
+        d = dec_by_z[15]
+        m_d = window_mean(d[:, 0], d[:, 1], a, b)
+        kd = np.argmax(d[:, 1])
+        print("      (information: 2D delta-SPH of De Courcy et al. 2024 at 0.05 H: mean %.4f,"
+              " sphFoam deviation from it %+.1f %%; its max P = %.3f at T = %.3f)"
+              % (m_d, 100*(m_s/m_d - 1), d[kd, 1], d[kd, 0]))
     ok &= pb
 
 # other sensors: peaks and means for information
@@ -290,11 +306,15 @@ for zmm, name in SENSORS:
     pk = first_peak(T, Psf, args.rise if zmm < 60 else 0.2, args.peak_window)
     rpk = ref[np.argmax(ref[:, 1])]
     ms, mr = window_mean(T, Ps, a, b), window_mean(ref[:, 0], ref[:, 1], a, b)
-    print("  %-16s y = %2d mm: peak sphFoam %s, reference max P = %.3f at T = %.3f;"
-          " mean over [%.1f, %.1f] sphFoam %s, reference %s"
+    md = None
+    if zmm in dec_by_z:
+        md = window_mean(dec_by_z[zmm][:, 0], dec_by_z[zmm][:, 1], a, b)
+    print("  %-16s y = %2d mm: peak sphFoam %s, experiment max P = %.3f at T = %.3f;"
+          " mean over [%.1f, %.1f] sphFoam %s, experiment %s%s"
           % (name, zmm, "P = %.3f at T = %.3f" % (pk[2], pk[1]) if pk else "none",
              rpk[1], rpk[0], a, b, "%.3f" % ms if ms is not None else "n/a",
-             "%.3f" % mr if mr is not None else "n/a"))
+             "%.3f" % mr if mr is not None else "n/a",
+             ", De Courcy 2D SPH %.3f" % md if md is not None else ""))
 
 
 # ---------------------------------------------------------------------------
@@ -320,6 +340,8 @@ for zmm, name in SENSORS:
     else:
         for src, ref in sorted(buc_by_src.items()):
             cols.append(interp(ref, T)); names.append(s + "_Buchner_" + src)
+    if zmm in dec_by_z:
+        cols.append(interp(dec_by_z[zmm], T)); names.append(s + "_DeCourcy2024_SPH")
 out_csv = os.path.join(case, "validation", "pressure.csv")
 with open(out_csv, "w") as f:
     f.write("# sphFoam 2D dam break (Lobovsky et al. 2014, H = %g m), pressure on the"
@@ -358,6 +380,9 @@ if not args.no_plot:
                 for (src, ref), m in zip(sorted(buc_by_src.items()), ("ks", "k^")):
                     ax.plot(ref[:, 0], ref[:, 1], m, ms=3, mfc="none",
                             label="Buchner 2002 (%s)" % src)
+            if zmm in dec_by_z:
+                ax.plot(dec_by_z[zmm][:, 0], dec_by_z[zmm][:, 1], "g--", lw=1.3, zorder=5,
+                        label="De Courcy 2024, 2D SPH (numerical)")
             ax.plot(T, Ps, "C0-", lw=0.5, alpha=0.5, label="sphFoam")
             ax.plot(T, moving_average(t, Ps, args.filter)[0], "C3-", lw=0.9,
                     label="sphFoam, %.0f ms average" % (1000*args.filter))
