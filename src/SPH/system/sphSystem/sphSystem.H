@@ -85,7 +85,15 @@ Usage
     format); without that file g = 0.
 
     system/controlDict entries used besides the usual ones: adjustTimeStep,
-    maxCo (acoustic Courant number, default 0.2), maxDeltaT.
+    maxCo (acoustic Courant number, default 0.2), maxDeltaT, and the VTK
+    output (no mesh needed; see Foam::SPH::vtkCloudWriter):
+    \verbatim
+    writeVTK        yes;    // at every write time also write
+                            // VTK/lagrangian/<cloud>/<cloud>_<timeIndex>.vtp
+                            // and <cloud>.vtp.series, as foamToVTK lays out
+                            // a cloud (default no)
+    vtkFormat       binary; // binary (zlib-compressed, default) or ascii
+    \endverbatim
 
 SourceFiles
     sphSystem.C

@@ -1,5 +1,6 @@
 #include "sphSystemD.H"
 #include "cloudIO.H"
+#include "vtkCloudWriter.H"
 #include "kernelDispatch.H"
 #include <Eigen/Dense>
 #include "IOdictionary.H"
@@ -27,6 +28,8 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     adjustTimeStep_(true),
     maxCo_(0.2),
     maxDeltaT_(GREAT),
+    writeVTK_(false),
+    vtkAscii_(false),
     backupTime_(0),
     probeInterval_(0),
     nextProbeTime_(0),
@@ -217,6 +220,20 @@ void Foam::SPH::sphSystemD<D>::readSettings()
             << "Entry 'maxCo' must be positive, found " << maxCo_
             << exit(FatalIOError);
     }
+
+    // VTK output from system/controlDict: writeVTK yes writes
+    // VTK/lagrangian/<cloud>/<cloud>_<timeIndex>.vtp (and its .vtp.series)
+    // at every write time, like foamToVTK (Foam::SPH::vtkCloudWriter);
+    // vtkFormat binary (zlib-compressed, the default) or ascii
+    writeVTK_ = cd.getOrDefault<bool>("writeVTK", false);
+    const word vtkFormat(cd.getOrDefault<word>("vtkFormat", "binary"));
+    if (vtkFormat != "binary" && vtkFormat != "ascii")
+    {
+        FatalIOErrorInFunction(cd)
+            << "Entry 'vtkFormat': unknown format " << vtkFormat
+            << " (valid: binary ascii)" << exit(FatalIOError);
+    }
+    vtkAscii_ = (vtkFormat == "ascii");
 }
 
 
@@ -1157,6 +1174,23 @@ void Foam::SPH::sphSystemD<D>::write()
     );
     Info<< "Wrote " << ps_.nOwned << " particles to "
         << runTime_.timeName() << endl;
+
+    if (writeVTK_)
+    {
+        // Converted from the committed time directory, as sphToVTK does:
+        // the same fields, and the values exactly as written
+        vtkCloudWriter vtk(runTime_.path()/"VTK", cloudName_, vtkAscii_);
+        vtk.readCloud(runTime_, runTime_.timeName());
+        const fileName file
+        (
+            vtk.write
+            (
+                vtkCloudWriter::timeValue(runTime_.timeName()),
+                runTime_.timeIndex()
+            )
+        );
+        Info<< "Wrote " << file.relative(runTime_.path()) << endl;
+    }
 }
 
 

@@ -97,6 +97,10 @@ private:
         scalar maxCo_;
         scalar maxDeltaT_;
 
+        //- VTK output at every write time (controlDict writeVTK, vtkFormat)
+        bool writeVTK_;
+        bool vtkAscii_;
+
 
     // State
 
