@@ -41,7 +41,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     lastReportParticleSteps_(0),
     startTime_(runTime.value()),
     startWall_(0),
-    machWarned_(false)
+    machWarned_(0)
 {
     readSettings();
 }
@@ -1149,14 +1149,16 @@ void Foam::SPH::sphSystemD<D>::evolve()
 
     writeProbes(false);
 
+    // Warn when the Mach number passes 0.1, and again each time it grows by
+    // a further 25 %
     const scalar Ma = maxSpeed()/eos_->c0();
-    if (Ma > 0.1 && !machWarned_)
+    if (Ma > max(0.1, 1.25*machWarned_))
     {
         WarningInFunction
             << "Mach number " << Ma << " exceeds 0.1 at time "
             << runTime_.value() << ": the flow is no longer weakly"
             << " compressible; raise c0" << endl;
-        machWarned_ = true;
+        machWarned_ = Ma;
     }
 }
 

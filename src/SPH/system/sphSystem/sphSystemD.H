@@ -135,7 +135,8 @@ private:
         label lastReportParticleSteps_;
         scalar startTime_;
         scalar startWall_;
-        bool machWarned_;
+        //- Mach number of the last warning (0: none yet)
+        scalar machWarned_;
 
 
     // Private Member Functions

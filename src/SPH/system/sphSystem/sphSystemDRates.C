@@ -168,7 +168,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         // velocity fields), applied outside the pair loop
         double div = 0;
         bool corrected = false;
-        double L[D][D];
+        double L[D][D] = {};
         if (SH && (kgcContinuity || kgcMomentum))
         {
             corrected = invertRenormalisation<D>(M, L);
