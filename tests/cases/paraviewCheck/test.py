@@ -1,0 +1,92 @@
+"""The real ParaView (Debian's pvpython, under xvfb-run) reads sphFoam's
+output: the cloud's .vtp.series (written by sphFoam, 'writeVTK yes') and the
+case through ParaView's built-in OpenFOAM reader (case.foam with a background
+blockMesh, Skip Zero Time off).  Particle counts, array names and the number
+of time steps must match what the solver wrote, and a PNG of the dam break at
+T = t sqrt(2g/a) = 2 coloured by pressure is rendered."""
+import os, sys, json, shutil, subprocess
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+from sphcase import Case, Checks, np, ROOT
+from smallDamBreak import small_dam_break
+
+c = Checks()
+pvpython = shutil.which("pvpython")
+xvfb = shutil.which("xvfb-run")
+c.check("pvpython and xvfb-run installed (etc/bootstrap)", pvpython and xvfb, "(%s, %s)" % (pvpython, xvfb))
+if not (pvpython and xvfb):
+    c.finish()
+
+a = 0.05715
+tT2 = 2/np.sqrt(2*9.81/a)          # T = 2
+case = small_dam_break("paraviewCheck", endTime=tT2, writeInterval=tT2/4,
+                       control_changes={"writeVTK": True})
+case.write("system/blockMeshDict", "dictionary", None, raw="""
+convertToMeters 1;
+vertices ( (-0.02 -0.02 -0.001) (0.25 -0.02 -0.001) (0.25 0.2 -0.001) (-0.02 0.2 -0.001)
+           (-0.02 -0.02 0.001) (0.25 -0.02 0.001) (0.25 0.2 0.001) (-0.02 0.2 0.001) );
+blocks ( hex (0 1 2 3 4 5 6 7) (27 22 1) simpleGrading (1 1 1) );
+boundary ( walls { type wall; faces ( (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) ); }
+           frontAndBack { type empty; faces ( (0 3 2 1) (4 5 6 7) ); } );
+""")
+case.write("system/fvSchemes", "dictionary", None, raw="""
+ddtSchemes { default Euler; } gradSchemes { default Gauss linear; } divSchemes { default none; }
+laplacianSchemes { default Gauss linear corrected; } interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+""")
+case.write("system/fvSolution", "dictionary", None, raw="\n")
+case.run("sphSetParticles")
+case.run("sphFoam")
+case.run("blockMesh")
+
+written = case.times()                       # (t, name), 0 included
+counts = {name: len(case.cloud(name, fields=())["positions"]) for t, name in written}
+want = {"U", "p", "rho", "mass", "type", "origId"}
+
+r = subprocess.run([xvfb, "-a", pvpython, os.path.join(ROOT, "tools", "paraview", "inspectCase.py"), case.path],
+                   capture_output=True, text=True, timeout=600)
+print(r.stdout[-3000:], r.stderr[-3000:])
+c.check("pvpython inspectCase ran", r.returncode == 0, "(exit %d)" % r.returncode)
+try:
+    info = json.loads(r.stdout.strip().splitlines()[-1])
+except Exception:
+    info = {"series": [], "foam": []}
+
+# the series: one entry per write of sphFoam (time 0 is the input, not written by it)
+later = [(t, n) for t, n in written if t > 0]
+ser = info["series"]
+c.check("series time steps = sphFoam's writes", len(ser) == len(later), "(%d vs %d)" % (len(ser), len(later)))
+ok_counts = len(ser) == len(later) and all(
+    abs(s["time"] - t) < 1e-9 and s["points"] == counts[n] and s["cells"] == counts[n]
+    for s, (t, n) in zip(ser, later))
+c.check("series: particle (and vertex cell) counts per time", ok_counts,
+        str([(s["time"], s["points"]) for s in ser]))
+c.check("series: point arrays", ser and all(want <= set(s["arrays"]) for s in ser),
+        str(ser[-1]["arrays"] if ser else None))
+
+foam = info["foam"]
+c.check("case.foam: every time directory (0 included)", len(foam) == len(written),
+        "(%d vs %d)" % (len(foam), len(written)))
+ok_counts = len(foam) == len(written) and all(
+    abs(f["time"] - t) < 1e-9 and f["points"] == counts[n] for f, (t, n) in zip(foam, written))
+c.check("case.foam: lagrangian particle counts per time", ok_counts,
+        str([(f["time"], f["points"]) for f in foam]))
+c.check("case.foam: lagrangian arrays", foam and all(want <= set(f["arrays"]) for f in foam),
+        str(foam[-1]["arrays"] if foam else None))
+
+png = os.path.join(case.path, "damBreak_T2_p.png")
+series = os.path.join(case.path, "VTK", "lagrangian", "particles", "particles.vtp.series")
+r = subprocess.run([xvfb, "-a", pvpython, os.path.join(ROOT, "tools", "paraview", "renderCloud.py"),
+                    series, str(tT2), "p", png, "dam break, T = 2"], capture_output=True, text=True, timeout=600)
+print(r.stdout[-1000:], r.stderr[-1000:])
+ok = r.returncode == 0 and os.path.exists(png)
+detail = ""
+if ok:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    img = plt.imread(png)
+    colourful = np.abs(img[..., 0] - img[..., 2]).max()     # pressure colours, not a blank frame
+    ok = img.shape[0] >= 600 and colourful > 0.3
+    detail = "(%dx%d, colour range %.2f)" % (img.shape[1], img.shape[0], colourful)
+c.check("PNG of the dam break at T = 2 coloured by p", ok, detail)
+c.finish()
