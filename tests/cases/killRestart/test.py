@@ -1,0 +1,512 @@
+"""Kill-and-restart robustness of the time-directory writing.
+
+A small dam break (n = 40, writeInterval 5e-4, so that writes are frequent
+and each takes a noticeable time) is started, killed with SIGKILL at seeded
+random moments, about half of them right when the hidden '.<time>.writing'
+directory of a write appears, and restarted with 'startFrom latestTime'
+until endTime is reached; writeFormat ascii and binary.  After each kill:
+
+  - every numbered time directory is complete and readable: positions, U,
+    rho, p, mass, type, origId (and dUdt, dRhodt of kickDriftKick) present,
+    same particle count as the initial state, finite values, the same set of
+    origIds, uniform/time naming the directory, cloudProperties, and a
+    parseable uniform/functionObjects/functionObjectProperties if present;
+  - the run that was killed started from the latest numbered time directory
+    present when it was launched (first logged step = index + 1, first
+    logged time - deltaT = its value, rates read from the restart time);
+  - it exited by the kill (-9) or, for the last one, with 0.
+
+Hidden '.<time>.writing' directories left behind are allowed (OpenFOAM does
+not take them for time directories); they are listed, and the restart must
+not start from them (the start-time check above).
+
+Negative controls at the end: copies of a finished case with a time
+directory corrupted (U deleted, rho truncated, uniform/time deleted) and a
+restart log that starts from the wrong time must all be flagged.
+
+Options:
+    --check-case DIR    only validate the time directories of DIR (exit 1 on
+                        a problem)
+    --corrupt K         after kill K delete U from the latest time directory
+                        (shows the test failing end to end)
+    --seed S            random seed (default 1912, or $SPH_KILL_SEED)
+    --kills N           kills per writeFormat (default 10)
+"""
+import argparse
+import os
+import random
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+import numpy as np  # noqa: E402
+
+FIELDS = ("positions", "U", "rho", "p", "mass", "type", "origId")
+RATES = ("dUdt", "dRhodt")
+FOOTER = b"// ************************************************************************* //\n"
+HIDDEN = re.compile(r"^\.(.+)\.(writing|old)$")
+
+
+def is_time_name(d):
+    try:
+        float(d)
+        return True
+    except ValueError:
+        return False
+
+
+def time_dirs(case):
+    """Sorted (value, name) of every numbered directory (what OpenFOAM's
+    startFrom latestTime chooses from), with or without a cloud."""
+    return sorted((float(d), d) for d in os.listdir(case)
+                  if is_time_name(d) and os.path.isdir(os.path.join(case, d)))
+
+
+def hidden_dirs(case):
+    """{name: (inode, ctime_ns)} of the hidden .<time>.writing / .<time>.old"""
+    out = {}
+    for e in os.scandir(case):
+        if HIDDEN.match(e.name):
+            try:
+                st = e.stat(follow_symlinks=False)
+                out[e.name] = (st.st_ino, st.st_ctime_ns)
+            except FileNotFoundError:
+                pass
+    return out
+
+
+# --------------------------------------------------------------------------
+# Reading one field file strictly (header count, closing bracket, footer)
+
+def _header(data):
+    m = re.search(rb"FoamFile\s*\{(.*?)\}", data, re.S)
+    if not m:
+        raise ValueError("no FoamFile header")
+    hdr = {}
+    for k, v in re.findall(rb"(\w+)\s+([^;]+);", m.group(1)):
+        hdr[k.decode()] = v.decode().strip().strip('"')
+    return hdr, m.end()
+
+
+def read_strict(path, n_expected):
+    """numpy array of an IOField or legacy positions file; raises ValueError
+    on anything incomplete or inconsistent."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if not data:
+        raise ValueError("empty file")
+    hdr, pos = _header(data)
+    cls = hdr.get("class", "")
+    ncomp = {"scalarField": 1, "labelField": 1, "vectorField": 3,
+             "Cloud<passiveParticle>": 3}.get(cls)
+    if ncomp is None:
+        raise ValueError("unexpected class %r" % cls)
+    body = data[pos:]
+    body = re.sub(rb"//[^\n]*\n", b"\n", body, count=1)  # the // * * * banner
+    m = re.match(rb"\s*(\d+)\s*", body)
+    if not m:
+        raise ValueError("no element count")
+    n = int(m.group(1))
+    if n != n_expected:
+        raise ValueError("%d elements, expected %d" % (n, n_expected))
+    rest = body[m.end():]
+    if rest[:1] == b"{":  # uniform list N{value}
+        close = rest.index(b"}")
+        vals = np.array(rest[1:close].replace(b"(", b" ").replace(b")", b" ").split(), float)
+        arr = np.tile(vals, (n, 1))
+        tail = rest[close + 1:]
+    elif rest[:1] != b"(":
+        raise ValueError("no opening bracket")
+    elif hdr.get("format", "ascii") == "binary" and cls != "Cloud<passiveParticle>":
+        dtype = np.int32 if cls == "labelField" else np.float64
+        nbytes = n*ncomp*np.dtype(dtype).itemsize
+        raw = rest[1:1 + nbytes]
+        if len(raw) != nbytes or rest[1 + nbytes:2 + nbytes] != b")":
+            raise ValueError("binary data truncated")
+        arr = np.frombuffer(raw, dtype=dtype).reshape(n, ncomp).astype(float)
+        tail = rest[2 + nbytes:]
+    else:
+        close = rest.rindex(b")")
+        tail = rest[close + 1:]
+        tok = rest[1:close].replace(b"(", b" ").replace(b")", b" ").split()
+        per = 4 if cls == "Cloud<passiveParticle>" else ncomp
+        if len(tok) != n*per:
+            raise ValueError("%d values, expected %d" % (len(tok), n*per))
+        arr = np.array(tok, float).reshape(n, per)[:, :ncomp]
+    if cls != "Cloud<passiveParticle>" and not tail.rstrip().endswith(FOOTER.rstrip()):
+        raise ValueError("no end-of-file banner (truncated)")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError("non-finite values")
+    return arr[:, 0] if ncomp == 1 else arr
+
+
+def read_dict_entries(path):
+    with open(path) as f:
+        txt = f.read()
+    return dict(re.findall(r"^(\w+)\s+([^;]*);", txt, re.M)), txt
+
+
+class Validator:
+    """Checks numbered time directories against the initial state 0; caches
+    directories whose files have not changed since they were checked."""
+
+    def __init__(self, case, cloud="particles"):
+        self.case, self.cloud = case, cloud
+        self.cache = {}
+        ref = self._read_cloud("0", None)
+        self.n = len(ref["positions"])
+        self.ids = np.sort(ref["origId"].astype(np.int64))
+        self.types = set(np.unique(ref["type"]).tolist())
+
+    def _read_cloud(self, name, n):
+        d = os.path.join(self.case, name, "lagrangian", self.cloud)
+        if n is None:
+            with open(os.path.join(d, "positions"), "rb") as f:
+                n = int(re.search(rb"\}\s*(?://[^\n]*\n)?\s*(\d+)", f.read()).group(1))
+        out = {}
+        for fld in FIELDS + (RATES if name != "0" else ()):
+            p = os.path.join(d, fld)
+            if not os.path.isfile(p):
+                raise ValueError("%s missing" % fld)
+            try:
+                out[fld] = read_strict(p, n)
+            except (ValueError, IndexError) as e:
+                raise ValueError("%s: %s" % (fld, e))
+        return out
+
+    def _signature(self, name):
+        sig = []
+        for root, dirs, files in os.walk(os.path.join(self.case, name)):
+            for f in files:
+                st = os.stat(os.path.join(root, f))
+                sig.append((os.path.relpath(os.path.join(root, f), self.case),
+                            st.st_ino, st.st_size, st.st_mtime_ns))
+        return tuple(sorted(sig))
+
+    def check_dir(self, name):
+        """None if the time directory is complete, else a description."""
+        sig = self._signature(name)
+        if self.cache.get(name) == sig:
+            return None
+        try:
+            c = self._read_cloud(name, self.n)
+            if not np.array_equal(np.sort(c["origId"].astype(np.int64)), self.ids):
+                raise ValueError("origId not the initial particles")
+            if not set(np.unique(c["type"]).tolist()) <= self.types:
+                raise ValueError("unknown particle types")
+            if not (np.all(c["rho"] > 0) and np.all(c["mass"] > 0)):
+                raise ValueError("rho or mass not positive")
+            td = os.path.join(self.case, name)
+            cp = os.path.join(td, "uniform", "lagrangian", self.cloud, "cloudProperties")
+            if not os.path.isfile(cp):
+                raise ValueError("cloudProperties missing")
+            e, _ = read_dict_entries(cp)
+            if e.get("geometry") != "positions":
+                raise ValueError("cloudProperties incomplete")
+            if name != "0":
+                tf = os.path.join(td, "uniform", "time")
+                if not os.path.isfile(tf):
+                    raise ValueError("uniform/time missing")
+                e, _ = read_dict_entries(tf)
+                for k in ("value", "name", "index", "deltaT"):
+                    if k not in e:
+                        raise ValueError("uniform/time: no %s" % k)
+                if e["name"].strip('"') != name or abs(float(e["value"]) - float(name)) > 1e-9*max(1.0, abs(float(name))):
+                    raise ValueError("uniform/time is for %s" % e["name"])
+                if not (np.isfinite(float(e["deltaT"])) and float(e["deltaT"]) > 0):
+                    raise ValueError("uniform/time: bad deltaT")
+            fop = os.path.join(td, "uniform", "functionObjects", "functionObjectProperties")
+            if os.path.isfile(fop) and os.path.getsize(fop) > 0:
+                with open(fop, "rb") as f:
+                    if not f.read().rstrip().endswith(FOOTER.rstrip()):
+                        raise ValueError("functionObjectProperties truncated")
+        except (ValueError, OSError) as err:
+            self.cache.pop(name, None)
+            return str(err)
+        self.cache[name] = sig
+        return None
+
+    def check_all(self):
+        """list of (name, problem) over all numbered time directories"""
+        return [(d, p) for _, d in time_dirs(self.case) for p in [self.check_dir(d)] if p]
+
+
+def restart_start(case, name):
+    """(value, index) a restart from time directory 'name' must start from"""
+    if name == "0" or not os.path.isfile(os.path.join(case, name, "uniform", "time")):
+        return float(name), 0
+    e, _ = read_dict_entries(os.path.join(case, name, "uniform", "time"))
+    return float(e["value"]), int(e["index"])
+
+
+LOGSTEP = re.compile(r"^Time = (\S+)  deltaT = (\S+)  step (\d+)", re.M)
+
+
+def check_log_start(log, value, index):
+    """None if the first logged step follows on the time (value, index)"""
+    m = LOGSTEP.search(log)
+    if not m:
+        return "no step logged"
+    t, dt, step = float(m.group(1)), float(m.group(2)), int(m.group(3))
+    if step != index + 1:
+        return "first step %d, expected %d" % (step, index + 1)
+    if abs(t - dt - value) > 1e-7*max(t, 1e-12):
+        return "first step from time %.10g, expected %.10g" % (t - dt, value)
+    if index > 0 and "rates of the last step read from the restart time" not in log:
+        return "rates not read from the restart time"
+    return None
+
+
+# --------------------------------------------------------------------------
+
+def validate_case_cli(case):
+    v = Validator(case)
+    bad = v.check_all()
+    dirs = [d for _, d in time_dirs(case)]
+    print("%s: %d time directories, %d particles" % (case, len(dirs), v.n))
+    for d, p in bad:
+        print("  INCOMPLETE %s: %s" % (d, p))
+    hid = sorted(hidden_dirs(case))
+    if hid:
+        print("  hidden: %s" % " ".join(hid))
+    print("  latest: %s" % (dirs[-1] if dirs else None))
+    return 1 if bad else 0
+
+
+def run_format(fmt, args, rng, checks, stats):
+    from sphcase import Case  # noqa: F401  (environment check)
+    from smallDamBreak import small_dam_break
+
+    def ch(s):
+        s["logInterval"] = 1
+    case = small_dam_break("killRestart_" + fmt, n=40, endTime=args.endTime,
+                           writeInterval=args.writeInterval, sph_changes=ch,
+                           control_changes={"writeFormat": fmt})
+    case.run("sphSetParticles")
+    path = case.path
+    v = Validator(path)
+    endName = None
+    print("  %s: %d particles, endTime %g, writeInterval %g" % (fmt, v.n, args.endTime, args.writeInterval))
+
+    # half of the kills when a write starts, half at random moments
+    schedule = ["write"]*(args.kills//2) + ["random"]*(args.kills - args.kills//2)
+    rng.shuffle(schedule)
+    kills = 0
+    k = 0
+    hidden_seen_max = 0
+    while True:
+        k += 1
+        dirs = time_dirs(path)
+        latest = dirs[-1][1]
+        value, index = restart_start(path, latest)
+        before = hidden_dirs(path)
+        mode = schedule[kills] if kills < len(schedule) else None
+        skip = rng.randint(0, 2)
+        lag = rng.choice([0.0, rng.uniform(0.0, 0.04)])
+        nsteps = rng.randint(1, 2*args.stepsPerWrite)
+        jitter = rng.uniform(0.0, 0.01)
+        logname = os.path.join(path, "log.sphFoam.%02d" % k)
+        t0 = time.time()
+        with open(logname, "w") as lf:
+            proc = subprocess.Popen(["sphFoam", "-case", path], stdout=lf, stderr=subprocess.STDOUT)
+        killed = False
+        # wait for the first step (so that the start can be checked), then
+        # for the kill moment: 'random' after a random number of steps and a
+        # random fraction of a step, 'write' when the hidden directory of the
+        # (skip+1)-th write of this run appears (plus a random lag for half)
+        steps = 0
+        seen_writes = set()
+        with open(logname, "rb") as lf:
+            while proc.poll() is None and time.time() - t0 < 300:
+                if steps < 1 or mode == "random":
+                    steps += lf.read().count(b"Time = ")
+                    if steps < 1:
+                        time.sleep(0.002)
+                        continue
+                if mode == "random":
+                    if steps >= nsteps:
+                        time.sleep(jitter)
+                        break
+                    time.sleep(0.0005)
+                elif mode == "write":
+                    now = hidden_dirs(path)
+                    fresh = [d for d, s in now.items() if d.endswith(".writing") and before.get(d) != s]
+                    seen_writes.update(fresh)
+                    if len(seen_writes) > skip:
+                        if lag:
+                            time.sleep(lag)
+                        break
+                    time.sleep(0.0003)
+                else:
+                    time.sleep(0.01)
+        if proc.poll() is None and mode is not None:
+            os.kill(proc.pid, signal.SIGKILL)
+            killed = True
+        if proc.poll() is None and mode is None and time.time() - t0 >= 300:
+            os.kill(proc.pid, signal.SIGKILL)
+        rc = proc.wait()
+        wall = time.time() - t0
+        after = hidden_dirs(path)
+        hitdirs = [d for d, s in after.items() if d.endswith(".writing") and before.get(d) != s]
+        hit = killed and bool(hitdirs)
+        phase = ""
+        if hit:
+            # how far the write had got: files in the hidden directory (of
+            # 11), 'time' once uniform/time is written (then sync, rename)
+            hd = os.path.join(path, hitdirs[0])
+            nf = sum(len(f) for _, _, f in os.walk(hd))
+            phase = " (%d files%s)" % (nf, ", time" if os.path.isfile(os.path.join(hd, "uniform", "time")) else "")
+            stats["phases"].append(nf)
+        hidden_seen_max = max(hidden_seen_max, len(after))
+        if killed:
+            kills += 1
+            stats["kills"] += 1
+            stats["hits"] += hit
+        stats["restarts"] += 1
+        log = open(logname).read()
+        tag = "%s run %d" % (fmt, k)
+
+        ok_rc = (rc == -signal.SIGKILL) if killed else (rc == 0)
+        checks.check("%s: exit %s" % (tag, "killed" if killed else "0"), ok_rc,
+                     "(rc %d, %.2f s, mode %s%s)" % (rc, wall, mode, ", during a write" if hit else ""),
+                     quiet=ok_rc)
+        p = check_log_start(log, value, index)
+        checks.check("%s: started from the latest time %s" % (tag, latest), p is None, p or "", quiet=p is None)
+        bad = v.check_all()
+        names = [d for _, d in time_dirs(path)]
+        checks.check("%s: all %d time directories complete" % (tag, len(names)), not bad,
+                     "; ".join("%s: %s" % x for x in bad), quiet=not bad)
+        print("  %-14s %-7s rc %3d %5.2f s  from %-10s -> latest %-10s%s  hidden: %s"
+              % (tag, mode or "-", rc, wall, latest, names[-1], "  [kill during write%s]" % phase if hit else "",
+                 " ".join(sorted(after)) or "-"))
+        if args.corrupt and stats["kills"] == args.corrupt and killed:
+            victim = os.path.join(path, names[-1], "lagrangian", "particles", "U")
+            print("  --corrupt: deleting %s" % os.path.relpath(victim, path))
+            os.remove(victim)
+            bad = v.check_all()
+            checks.check("%s: all time directories complete after the corruption" % tag, not bad,
+                         "; ".join("%s: %s" % x for x in bad))
+        if not killed:
+            endName = names[-1]
+            break
+        if k > 4*args.kills + 10:
+            checks.check("%s: the run reaches endTime" % fmt, False, "(too many runs)")
+            return path
+    checks.check("%s: reached endTime" % fmt, abs(float(endName) - args.endTime) < 1e-9 and "\nEnd\n" in log,
+                 "(latest %s)" % endName)
+    left = sorted(hidden_dirs(path))
+    stats["leftover"][fmt] = (left, hidden_seen_max)
+    print("  %s: hidden directories left at the end: %s (at most %d at once after a kill)"
+          % (fmt, " ".join(left) or "none", hidden_seen_max))
+    return path
+
+
+def negative_controls(path, checks):
+    """Corrupted copies of a finished case must be flagged."""
+    dirs = [d for _, d in time_dirs(path) if d != "0"]
+    logs = sorted(f for f in os.listdir(path) if f.startswith("log.sphFoam."))
+    if len(dirs) < 2 or not logs:
+        checks.check("negative controls: a finished case to corrupt", False)
+        return
+    keep = ["0"] + dirs[-3:]
+    tmp = tempfile.mkdtemp(prefix="killRestart_neg_")
+    try:
+        def fresh_copy():
+            dst = os.path.join(tmp, "case")
+            if os.path.isdir(dst):
+                shutil.rmtree(dst)
+            os.makedirs(dst)
+            for d in keep + ["system", "constant"]:
+                shutil.copytree(os.path.join(path, d), os.path.join(dst, d))
+            return dst
+        c = fresh_copy()
+        checks.check("negative control: intact copy passes", not Validator(c).check_all())
+        mutations = [
+            ("U deleted", lambda c: os.remove(os.path.join(c, keep[-2], "lagrangian", "particles", "U"))),
+            ("rho truncated", lambda c: _truncate(os.path.join(c, keep[-1], "lagrangian", "particles", "rho"))),
+            ("positions truncated", lambda c: _truncate(os.path.join(c, keep[-1], "lagrangian", "particles", "positions"))),
+            ("uniform/time deleted", lambda c: os.remove(os.path.join(c, keep[-1], "uniform", "time"))),
+            ("empty time directory", lambda c: os.makedirs(os.path.join(c, "1"))),
+        ]
+        for what, mut in mutations:
+            c = fresh_copy()
+            mut(c)
+            bad = Validator(c).check_all()
+            checks.check("negative control: %s is flagged" % what, bool(bad),
+                         "; ".join("%s: %s" % x for x in bad))
+        # a restart log that started from another time than expected
+        log = open(os.path.join(path, logs[-1])).read()
+        m = LOGSTEP.search(log)
+        t, dt, step = float(m.group(1)), float(m.group(2)), int(m.group(3))
+        checks.check("negative control: restart log consistent with its own start",
+                     check_log_start(log, t - dt, step - 1) is None)
+        checks.check("negative control: restart from another time is flagged",
+                     check_log_start(log, t - dt - 5e-4, step - 25) is not None)
+    finally:
+        shutil.rmtree(tmp)
+
+
+def _truncate(p):
+    size = os.path.getsize(p)
+    with open(p, "r+b") as f:
+        f.truncate(size*2//3)
+
+
+class Checks:
+    def __init__(self):
+        self.n = 0
+        self.failed = []
+
+    def check(self, name, ok, detail="", quiet=False):
+        self.n += 1
+        if not ok:
+            self.failed.append(name)
+        if not (quiet and ok):
+            print("  [%s] %s %s" % ("ok" if ok else "FAIL", name, detail))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--check-case")
+    ap.add_argument("--corrupt", type=int, default=0)
+    ap.add_argument("--seed", type=int, default=int(os.environ.get("SPH_KILL_SEED", 1912)))
+    ap.add_argument("--kills", type=int, default=10)
+    ap.add_argument("--endTime", type=float, default=0.01)
+    ap.add_argument("--stepsPerWrite", type=int, default=24)
+    ap.add_argument("--writeInterval", type=float, default=5e-4)
+    ap.add_argument("--formats", default="ascii,binary")
+    args = ap.parse_args()
+    if args.check_case:
+        sys.exit(validate_case_cli(args.check_case))
+
+    # One thread: the solver's OpenMP threads spin-wait, and on 2 busy cores
+    # (with this script polling) a 2-thread run is up to 10 times slower
+    os.environ["OMP_NUM_THREADS"] = os.environ.get("SPH_KILL_THREADS", "1")
+    rng = random.Random(args.seed)
+    checks = Checks()
+    stats = {"kills": 0, "hits": 0, "restarts": 0, "leftover": {}, "phases": []}
+    t0 = time.time()
+    print("seed %d, %d kills per writeFormat" % (args.seed, args.kills))
+    last = None
+    for fmt in args.formats.split(","):
+        last = run_format(fmt, args, rng, checks, stats)
+    checks.check("kills landed during writes", stats["hits"] > 0, "(%d)" % stats["hits"])
+    if last:
+        negative_controls(last, checks)
+    print("summary: %d kills, %d during writes, %d runs (%d restarts), %d checks, %d failed, %.1f s"
+          % (stats["kills"], stats["hits"], stats["restarts"], stats["restarts"] - len(args.formats.split(",")),
+             checks.n, len(checks.failed), time.time() - t0))
+    print("files in the hidden directory at the kills during writes: %s"
+          % " ".join(str(x) for x in sorted(stats["phases"])))
+    for f in checks.failed:
+        print("  FAILED: " + f)
+    sys.exit(1 if checks.failed else 0)
+
+
+if __name__ == "__main__":
+    main()
