@@ -16,6 +16,19 @@ c.check("pvpython and xvfb-run installed (etc/bootstrap)", pvpython and xvfb, "(
 if not (pvpython and xvfb):
     c.finish()
 
+def pv_run(script, *args):
+    """pvpython under its own virtual X server; a display number of our own
+    (xvfb-run -a can pick the same one as a concurrent run), one retry"""
+    for attempt in range(2):
+        n = 100 + (os.getpid()*7 + attempt*131) % 800
+        r = subprocess.run([xvfb, "-n", str(n), "-s", "-screen 0 1600x1200x24", pvpython,
+                            os.path.join(ROOT, "tools", "paraview", script)] + list(args),
+                           capture_output=True, text=True, timeout=600)
+        if r.returncode == 0:
+            break
+    return r
+
+
 a = 0.05715
 tT2 = 2/np.sqrt(2*9.81/a)          # T = 2
 case = small_dam_break("paraviewCheck", endTime=tT2, writeInterval=tT2/4,
@@ -42,8 +55,7 @@ written = case.times()                       # (t, name), 0 included
 counts = {name: len(case.cloud(name, fields=())["positions"]) for t, name in written}
 want = {"U", "p", "rho", "mass", "type", "origId"}
 
-r = subprocess.run([xvfb, "-a", pvpython, os.path.join(ROOT, "tools", "paraview", "inspectCase.py"), case.path],
-                   capture_output=True, text=True, timeout=600)
+r = pv_run("inspectCase.py", case.path)
 print(r.stdout[-3000:], r.stderr[-3000:])
 c.check("pvpython inspectCase ran", r.returncode == 0, "(exit %d)" % r.returncode)
 try:
@@ -75,8 +87,7 @@ c.check("case.foam: lagrangian arrays", foam and all(want <= set(f["arrays"]) fo
 
 png = os.path.join(case.path, "damBreak_T2_p.png")
 series = os.path.join(case.path, "VTK", "lagrangian", "particles", "particles.vtp.series")
-r = subprocess.run([xvfb, "-a", pvpython, os.path.join(ROOT, "tools", "paraview", "renderCloud.py"),
-                    series, str(tT2), "p", png, "dam break, T = 2"], capture_output=True, text=True, timeout=600)
+r = pv_run("renderCloud.py", series, str(tT2), "p", png, "dam break, T = 2")
 print(r.stdout[-1000:], r.stderr[-1000:])
 ok = r.returncode == 0 and os.path.exists(png)
 detail = ""
