@@ -43,6 +43,8 @@ Usage
             // or { type rotation; omega 1; centre (0.5 0.5 0); U (0 0 0); }
             //    (solid-body rotation about centre, plus a uniform U)
             // or { type taylorGreen; U 1; L 1; }   (sets p as well)
+            // pressure { type rotatingSquarePatch; L 1; omega 1; centre (0 0 0); }
+            //    (incompressible pressure of a rotating square patch)
         }
     }
     \endverbatim
@@ -109,6 +111,41 @@ struct region
         return true;
     }
 };
+
+//- Initial pressure of a region's 'pressure' dictionary
+scalar initialPressure(const dictionary& pd, const point& x, const scalar rho0)
+{
+    const word pt(pd.get<word>("type"));
+    if (pt == "rotatingSquarePatch")
+    {
+        // Incompressible pressure of a square patch of side L in rigid
+        // rotation omega, p = 0 on its free boundary (Colagrossi 2005):
+        // p = sum_{m,n odd} -32 rho omega^2
+        //       / (m n pi^2 ((m pi/L)^2 + (n pi/L)^2)) sin(m pi x*/L) sin(n pi y*/L)
+        const scalar L = pd.get<scalar>("L");
+        const scalar omega = pd.get<scalar>("omega");
+        const point c(pd.getOrDefault<point>("centre", Zero));
+        const label terms = pd.getOrDefault<label>("terms", 100);
+        const scalar pi = constant::mathematical::pi;
+        const scalar xs = x.x() - c.x() + 0.5*L, ys = x.y() - c.y() + 0.5*L;
+        scalar p = 0;
+        for (label m = 1; m < terms; m += 2)
+        {
+            const scalar sm = std::sin(m*pi*xs/L);
+            for (label n = 1; n < terms; n += 2)
+            {
+                p += -32*rho0*omega*omega
+                   /(m*n*pi*pi*(sqr(m*pi/L) + sqr(n*pi/L)))
+                   *sm*std::sin(n*pi*ys/L);
+            }
+        }
+        return p;
+    }
+    FatalIOErrorInFunction(pd)
+        << "Unknown pressure type " << pt << " (valid: rotatingSquarePatch)"
+        << exit(FatalIOError);
+    return 0;
+}
 
 } // End anonymous namespace
 
@@ -410,6 +447,11 @@ int main(int argc, char *argv[])
             const scalar Ut = vd->get<scalar>("U");
             const scalar k4 = 2*constant::mathematical::twoPi/vd->get<scalar>("L");
             pi += -rho0*Ut*Ut/4*(std::cos(k4*pos[i].x()) + std::cos(k4*pos[i].y()));
+        }
+        const dictionary* pd = regions[owner[i]].dict->findDict("pressure");
+        if (pd && type[i] == 0)
+        {
+            pi += initialPressure(*pd, pos[i], rho0);
         }
         p[i] = pi;
         rho[i] = eos->density(pi);
