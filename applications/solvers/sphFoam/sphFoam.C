@@ -19,6 +19,15 @@ Description
     (adjustableRunTime hits write times exactly), writeInterval, writeFormat
     ascii|binary, writePrecision, adjustTimeStep, maxCo, maxDeltaT.
 
+    Function objects (system/controlDict 'functions') run through Time's
+    functionObjectList: they are constructed by the first runTime.run(),
+    after the system has been initialised, and executed and written (each
+    under its own executeControl/writeControl) by every later
+    runTime.run(), i.e. after each step and its particle write, the last
+    step included; then end() is called.  -noFunctionObjects disables
+    them.  SPH's own: sphProbes, sphWaveGauges, sphForces, sphEnergy
+    (libs (SPH); see src/SPH/functionObjects).
+
 Usage
     \b sphFoam [OPTIONS]
 
@@ -70,10 +79,16 @@ int main(int argc, char *argv[])
 
         if (runTime.writeTime())
         {
-            sph->write();
+            sph->writeParticles();
         }
 
-        sph->report(!runTime.run());
+        // The last step (the test of Time::run(), which must not be called
+        // here: each call executes the function objects)
+        const bool last =
+            runTime.value()
+         >= runTime.endTime().value() - 0.5*runTime.deltaTValue();
+
+        sph->report(last);
     }
 
     Info<< nl << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"

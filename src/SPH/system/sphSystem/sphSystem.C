@@ -1,10 +1,32 @@
 #include "sphSystem.H"
 #include "sphSystemD.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+    defineTypeNameAndDebug(sphSystem, 0);
+}
+}
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::SPH::sphSystem::sphSystem(Time& runTime)
 :
+    regIOobject
+    (
+        IOobject
+        (
+            sphSystem::typeName,
+            runTime.constant(),
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            true
+        )
+    ),
     runTime_(runTime),
     dict_
     (
@@ -18,6 +40,28 @@ Foam::SPH::sphSystem::sphSystem(Time& runTime)
         )
     )
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::SPH::sphSystem& Foam::SPH::sphSystem::lookup
+(
+    const Time& runTime,
+    const word& who
+)
+{
+    const sphSystem* ptr =
+        runTime.cfindObject<sphSystem>(sphSystem::typeName);
+    if (!ptr)
+    {
+        FatalErrorInFunction
+            << who << ": no SPH system '" << sphSystem::typeName
+            << "' in the registry of " << runTime.path() << nl
+            << "    The SPH function objects run inside sphFoam only."
+            << exit(FatalError);
+    }
+    return *ptr;
+}
 
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //

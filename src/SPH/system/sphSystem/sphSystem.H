@@ -43,12 +43,6 @@ Usage
         continuity  no;             // exact divergence of linear velocity
         momentum    no;             // L_i applied to the pressure term
     }                               // (momentum then not exactly conserved)
-    probes          // optional: postProcessing/probes/<startTime>/<field>
-    {
-        fields      (p);            // p, rho, U
-        points      ((1.61 0.015 0));
-        writeInterval 0.0005;       // [s]; 0: every step
-    }
     domain          // optional: particles leaving it are removed
     {
         min         (0 0 0);
@@ -74,12 +68,18 @@ Usage
         shifting   | see Foam::SPH::particleShifting           | no  | none
         kernelCorrection | continuity, momentum (switches)     | no  | no, no
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
-        probes     | fields, points [m], writeInterval [s]     | no  |
-
-    Probe values are Shepard-normalised kernel interpolations of the fluid
-    particles, sum_j f_j W_pj V_j / sum_j W_pj V_j, written in the text
-    format of OpenFOAM's probes function object.
     \endtable
+
+    Probes, wave gauges, wall forces and the energy budget are function
+    objects (system/controlDict 'functions', libs (SPH)): sphProbes,
+    sphWaveGauges, sphForces, sphEnergy (src/SPH/functionObjects).  The
+    former 'probes' entry of sphProperties is an error that says so.
+
+    For them the system is registered in the Time registry under the name
+    sphSystem::typeName ("sphSystem"), as a regIOobject that writes nothing
+    itself; the dimension-independent accessors below (sampleFluid,
+    wallForce, fluidEnergies, ...) serve the function objects.  2D cases
+    use the x and y components of points, and return z = 0.
 
     Gravity is read from constant/g (OpenFOAM's uniformDimensionedVectorField
     format); without that file g = 0.
@@ -106,7 +106,11 @@ SourceFiles
 
 #include "Time.H"
 #include "IOdictionary.H"
+#include "regIOobject.H"
 #include "autoPtr.H"
+#include "boundBox.H"
+#include "scalarField.H"
+#include "vectorField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -116,6 +120,8 @@ namespace SPH
 {
 
 class sphSystem
+:
+    public regIOobject
 {
 protected:
 
@@ -125,6 +131,10 @@ protected:
     IOdictionary dict_;
 
 public:
+
+    //- Runtime type information; also the name under which the system is
+    //  registered in the Time registry
+    TypeName("sphSystem");
 
     explicit sphSystem(Time& runTime);
 
@@ -153,7 +163,7 @@ public:
         virtual void evolve() = 0;
 
         //- Write the particles at the current time (atomic)
-        virtual void write() = 0;
+        virtual void writeParticles() = 0;
 
         //- Print a log line (every logInterval steps, and when forced)
         virtual void report(const bool force = false) = 0;
@@ -163,6 +173,77 @@ public:
 
         //- Number of fluid particles
         virtual label nFluid() const = 0;
+
+
+    // Access for function objects (dimension-independent)
+
+        //- The system of a Time registry (sphFoam registers it); a
+        //  FatalError naming 'who' when there is none
+        static const sphSystem& lookup(const Time& runTime, const word& who);
+
+        //- Particle spacing [m]
+        virtual scalar dx() const = 0;
+
+        //- Smoothing length [m] and kernel support radius [m]
+        virtual scalar h() const = 0;
+        virtual scalar support() const = 0;
+
+        //- Reference density [kg/m^3]
+        virtual scalar rho0() const = 0;
+
+        //- Gravity of constant/g (full value, not ramped) [m/s^2]
+        virtual vector gravity() const = 0;
+
+        //- Total mass of the fluid particles [kg]
+        virtual scalar fluidMass() const = 0;
+
+        //- Kernel interpolation of the fluid particles at points: the
+        //  kernel sum gamma = sum_j W(x - x_j) V_j over fluid j (1 inside
+        //  the fluid, about 1/2 on a free surface, 0 outside), and the
+        //  Shepard-normalised p, rho, U = sum_j f_j W V_j / gamma (0 where
+        //  gamma = 0)
+        virtual void sampleFluid
+        (
+            const UList<point>& points,
+            scalarField& gamma,
+            scalarField& p,
+            scalarField& rho,
+            vectorField& U
+        ) const = 0;
+
+        //- Force of the fluid on the wall particles inside box: the sum over
+        //  those walls w and their fluid neighbours f of the pair force of
+        //  the momentum equation of f on w (minus the force of w on f),
+        //  split into the pressure and the viscous parts, and the moments
+        //  (x_w - CofR) ^ F_w of both; returns the number of wall particles
+        //  in the box.  Uses the wall pressure and velocity of the last
+        //  rate evaluation.
+        virtual label wallForce
+        (
+            const boundBox& box,
+            const point& CofR,
+            vector& pressureForce,
+            vector& viscousForce,
+            vector& pressureMoment,
+            vector& viscousMoment
+        ) const = 0;
+
+        //- Energies of the fluid particles [J, or J/m in 2D]: kinetic
+        //  sum m |u|^2/2, gravitational sum -m g.x (absolute, full g), and
+        //  internal sum m e(rho), e = integral from rho0 to rho of p/rho^2
+        //  (exact for the linear and the Tait equation of state)
+        virtual void fluidEnergies
+        (
+            scalar& kinetic,
+            scalar& potential,
+            scalar& internal
+        ) const = 0;
+
+
+    // regIOobject
+
+        //- Nothing to write through the registry (writeParticles writes)
+        virtual bool writeData(Ostream&) const { return true; }
 };
 
 

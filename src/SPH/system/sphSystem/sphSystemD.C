@@ -31,8 +31,6 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     writeVTK_(false),
     vtkAscii_(false),
     backupTime_(0),
-    probeInterval_(0),
-    nextProbeTime_(0),
     ratesFromRestart_(false),
     step_(0),
     nRemoved_(0),
@@ -60,6 +58,29 @@ void Foam::SPH::sphSystemD<D>::readSettings()
         FatalIOErrorInFunction(dict)
             << "Entry 'dx' (particle spacing) must be positive, found "
             << dx_ << exit(FatalIOError);
+    }
+
+    if (dict.found("probes"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'probes' of " << dict.name() << " is no longer read:"
+            << " probes are a function object now.  Move it to the"
+            << " 'functions' of system/controlDict, e.g." << nl << nl
+            << "    functions" << nl
+            << "    {" << nl
+            << "        probes" << nl
+            << "        {" << nl
+            << "            type            sphProbes;" << nl
+            << "            libs            (SPH);" << nl
+            << "            fields          (p);" << nl
+            << "            points          ((1.61 0.015 0));" << nl
+            << "            writeControl    runTime;" << nl
+            << "            writeInterval   0.0005;" << nl
+            << "        }" << nl
+            << "    }" << nl << nl
+            << "    (output: postProcessing/probes/<startTime>/<field>;"
+            << " see Foam::functionObjects::sphProbes)"
+            << exit(FatalIOError);
     }
 
     cloudName_ = dict.getOrDefault<word>("cloudName", "particles");
@@ -551,7 +572,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
     std::vector<double>& Vol = ps_.extraScalar("V");
     const equationOfState& eos = eos_();
     const bool noSlip = walls_->noSlip();
-    const vec g = gravity();
+    const vec g = gravityNow();
     const double pb = eos.backgroundPressure();
     const double rho0 = eos.rho0();
 
@@ -696,116 +717,266 @@ void Foam::SPH::sphSystemD<D>::removeEscaped()
 
 
 template<int D>
-void Foam::SPH::sphSystemD<D>::setProbes()
+void Foam::SPH::sphSystemD<D>::buildSearch(cellList<D>& cl) const
 {
-    if (!dict_.found("probes")) return;
-
-    const dictionary& pd = dict_.subDict("probes");
-    probePoints_ = pd.get<List<vector>>("points");
-    probeFields_ = pd.getOrDefault<wordList>("fields", wordList({"p"}));
-    probeInterval_ = pd.getOrDefault<scalar>("writeInterval", 0);
-    if (probeInterval_ < 0)
-    {
-        FatalIOErrorInFunction(pd)
-            << "Entry 'writeInterval' must be >= 0" << exit(FatalIOError);
-    }
-    for (const word& f : probeFields_)
-    {
-        if (f != "p" && f != "rho" && f != "U")
-        {
-            FatalIOErrorInFunction(pd)
-                << "Unknown probe field " << f << " (valid: p rho U)"
-                << exit(FatalIOError);
-        }
-    }
-
-    const fileName dir
-    (
-        runTime_.path()/"postProcessing"/"probes"/runTime_.timeName()
-    );
-    mkDir(dir);
-    probeFiles_.setSize(probeFields_.size());
-    forAll(probeFields_, k)
-    {
-        probeFiles_.set(k, new OFstream(dir/probeFields_[k]));
-        OFstream& os = probeFiles_[k];
-        os.precision(10);
-        forAll(probePoints_, pi)
-        {
-            os  << "# Probe " << pi << " " << probePoints_[pi] << nl;
-        }
-        os  << "#" << setw(17) << "Probe";
-        forAll(probePoints_, pi) os << ' ' << setw(17) << pi;
-        os  << nl << "#" << setw(17) << "Time" << endl;
-    }
-    nextProbeTime_ = runTime_.value();
+    cl.build(ps_.x, ps_.size(), kernel_->support(h_));
 }
 
 
 template<int D>
-void Foam::SPH::sphSystemD<D>::writeProbes(const bool force)
+template<class K>
+void Foam::SPH::sphSystemD<D>::wallForceLoop
+(
+    const K& kern,
+    const boundBox& box,
+    const point& CofR,
+    vector& Fp,
+    vector& Fv,
+    vector& Mp,
+    vector& Mv,
+    label& nWall
+) const
 {
-    if (probePoints_.empty()) return;
-    const scalar t = runTime_.value();
-    if (!force && t < nextProbeTime_ - 1e-12*max(1.0, t)) return;
-    while (nextProbeTime_ <= t + 1e-12*max(1.0, t))
-    {
-        nextProbeTime_ += max(probeInterval_, VSMALL);
-    }
+    cellList<D> cl;
+    buildSearch(cl);
 
-    // Shepard interpolation over the fluid particles (a brute-force pass
-    // per probe: exact, and cheap for a few points)
-    const label np = probePoints_.size();
-    List<scalar> sumW(np, Zero), sumP(np, Zero), sumR(np, Zero);
-    List<vector> sumU(np, Zero);
+    const viscosityKind vk = viscosity_->kind();
+    const double h = h_;
+    const double c0 = eos_->c0();
+    const double eta2 = 0.01*h*h;
+    const double alphaHc0 = viscosity_->alpha()*h*c0;
+    const double nu = viscosity_->nu();
+
+    for (label w = 0; w < ps_.nOwned; ++w)
+    {
+        if (ps_.type[w] != wallParticle) continue;
+        point xw(Zero);
+        for (int d = 0; d < D; ++d) xw[d] = ps_.x[w][d];
+        if (!box.contains(xw)) continue;     // 2D: the box spans z = 0
+        ++nWall;
+
+        const double rhow = ps_.rho[w];
+        const double pw = ps_.p[w];
+        const double Vw = ps_.m[w]/rhow;
+        vec fp = vec::zero(), fv = vec::zero();
+
+        // Pair terms of the momentum equation of the fluid neighbours f
+        // (sphSystemDRates.C: a_f gets -(p_f + p_w) F V_w x_fw / rho_f
+        // and the viscous term with the wall velocity Uw_w); the force of
+        // f on w is minus m_f times them
+        cl.forNeighbours
+        (
+            ps_.x[w], ps_.x,
+            [&](const label f, const vec& rwf, const double r2)
+            {
+                if (ps_.type[f] != fluidParticle) return;
+                const double F = kern.F(std::sqrt(r2));
+                const vec xfw = -1.0*rwf;        // x_f - x_w
+                const double mf = ps_.m[f];
+                const double rhof = ps_.rho[f];
+                fp += (mf/rhof*(ps_.p[f] + pw)*F*Vw)*xfw;
+
+                const vec vfw = ps_.U[f] - ps_.Uw[w];
+                if (vk == viscosityKind::artificial)
+                {
+                    const double vr = dot(vfw, xfw);
+                    if (vr < 0)
+                    {
+                        const double Pi =
+                            -alphaHc0*vr/((r2 + eta2)*0.5*(rhof + rhow));
+                        fv += (mf*ps_.m[w]*Pi*F)*xfw;
+                    }
+                }
+                else if (vk == viscosityKind::laminar)
+                {
+                    const double c =
+                        ps_.m[w]*nu*(rhof + rhow)/(rhof*rhow)*F*r2/(r2 + eta2);
+                    fv -= (mf*c)*vfw;
+                }
+            }
+        );
+
+        vector Fpw(Zero), Fvw(Zero);
+        for (int d = 0; d < D; ++d)
+        {
+            Fpw[d] = fp[d];
+            Fvw[d] = fv[d];
+        }
+        Fp += Fpw;
+        Fv += Fvw;
+        Mp += (xw - CofR) ^ Fpw;
+        Mv += (xw - CofR) ^ Fvw;
+    }
+}
+
+
+template<int D>
+Foam::vector Foam::SPH::sphSystemD<D>::gravity() const
+{
+    vector g(Zero);
+    for (int d = 0; d < D; ++d) g[d] = g_[d];
+    return g;
+}
+
+
+template<int D>
+Foam::scalar Foam::SPH::sphSystemD<D>::fluidMass() const
+{
+    double M = 0;
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        if (ps_.type[i] == fluidParticle) M += ps_.m[i];
+    }
+    return M;
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::sampleFluid
+(
+    const UList<point>& points,
+    scalarField& gamma,
+    scalarField& p,
+    scalarField& rho,
+    vectorField& U
+) const
+{
+    const label np = points.size();
+    gamma.setSize(np);
+    p.setSize(np);
+    rho.setSize(np);
+    U.setSize(np);
+
+    cellList<D> cl;
+    buildSearch(cl);
+
     visitKernel<D>
     (
         kernel_(), h_,
         [&](const auto& K)
         {
+            #pragma omp parallel for schedule(dynamic, 64)
             for (label pi = 0; pi < np; ++pi)
             {
                 vec xp;
-                for (int d = 0; d < D; ++d) xp[d] = probePoints_[pi][d];
-                for (label j = 0; j < ps_.size(); ++j)
+                for (int d = 0; d < D; ++d) xp[d] = points[pi][d];
+                double sW = 0, sP = 0, sR = 0;
+                vec sU = vec::zero();
+                cl.forNeighbours
+                (
+                    xp, ps_.x,
+                    [&](const label j, const vec&, const double r2)
+                    {
+                        if (ps_.type[j] != fluidParticle) return;
+                        const double w =
+                            K.W(std::sqrt(r2))*ps_.m[j]/ps_.rho[j];
+                        sW += w;
+                        sP += w*ps_.p[j];
+                        sR += w*ps_.rho[j];
+                        sU += w*ps_.U[j];
+                    }
+                );
+                gamma[pi] = sW;
+                p[pi] = sW > 0 ? sP/sW : 0;
+                rho[pi] = sW > 0 ? sR/sW : 0;
+                vector u(Zero);
+                if (sW > 0)
                 {
-                    if (ps_.type[j] != fluidParticle) continue;
-                    const double r2 = magSqr(ps_.x[j] - xp);
-                    if (r2 >= K.R2) continue;
-                    const double w = K.W(std::sqrt(r2))*ps_.m[j]/ps_.rho[j];
-                    sumW[pi] += w;
-                    sumP[pi] += w*ps_.p[j];
-                    sumR[pi] += w*ps_.rho[j];
-                    for (int d = 0; d < D; ++d) sumU[pi][d] += w*ps_.U[j][d];
+                    for (int d = 0; d < D; ++d) u[d] = sU[d]/sW;
                 }
+                U[pi] = u;
             }
         }
     );
+}
 
-    forAll(probeFields_, k)
-    {
-        OFstream& os = probeFiles_[k];
-        os  << setw(18) << t;
-        for (label pi = 0; pi < np; ++pi)
+
+template<int D>
+Foam::label Foam::SPH::sphSystemD<D>::wallForce
+(
+    const boundBox& box,
+    const point& CofR,
+    vector& pressureForce,
+    vector& viscousForce,
+    vector& pressureMoment,
+    vector& viscousMoment
+) const
+{
+    pressureForce = Zero;
+    viscousForce = Zero;
+    pressureMoment = Zero;
+    viscousMoment = Zero;
+    label nWall = 0;
+    point c(CofR);
+    if (D == 2) c.z() = 0;
+    visitKernel<D>
+    (
+        kernel_(), h_,
+        [&](const auto& K)
         {
-            const scalar w = sumW[pi];
-            os  << ' ';
-            if (probeFields_[k] == "p")
-            {
-                os << setw(17) << (w > 0 ? sumP[pi]/w : 0);
-            }
-            else if (probeFields_[k] == "rho")
-            {
-                os << setw(17) << (w > 0 ? sumR[pi]/w : 0);
-            }
-            else
-            {
-                os << (w > 0 ? sumU[pi]/w : vector::zero);
-            }
+            this->wallForceLoop
+            (
+                K, box, c, pressureForce, viscousForce,
+                pressureMoment, viscousMoment, nWall
+            );
         }
-        os  << nl;
-        if (force) os.flush();
+    );
+    return nWall;
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::fluidEnergies
+(
+    scalar& kinetic,
+    scalar& potential,
+    scalar& internal
+) const
+{
+    // Specific internal energy e(rho) = int_rho0^rho p(r)/r^2 dr, in terms
+    // of d = rho/rho0 - 1 (log1p, expm1: no cancellation near rho0):
+    //   linear: p = c0^2 (rho - rho0) + pb
+    //       e = c0^2 (ln(1 + d) - d/(1 + d)) + pb d/(rho0 (1 + d))
+    //   Tait:   p = B ((rho/rho0)^gamma - 1) + pb, B = rho0 c0^2/gamma
+    //       e = B/(rho0 (gamma - 1)) ((1 + d)^(gamma - 1) - 1)
+    //         - (B - pb) d/(rho0 (1 + d))       (gamma = 1: B ln(1 + d)/rho0)
+    const equationOfState& eos = eos_();
+    const double rho0 = eos.rho0();
+    const double c2 = sqr(eos.c0());
+    const double pb = eos.backgroundPressure();
+    const bool tait = eos.kind() == eosKind::tait;
+    const double gam =
+        tait ? eos.dict().getOrDefault<scalar>("gamma", 7) : 1;
+    const double B = rho0*c2/gam;
+
+    double K = 0, P = 0, E = 0;
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        if (ps_.type[i] != fluidParticle) continue;
+        const double m = ps_.m[i];
+        K += 0.5*m*magSqr(ps_.U[i]);
+        P -= m*dot(g_, ps_.x[i]);
+        const double d = ps_.rho[i]/rho0 - 1;
+        const double inv = d/(rho0*(1 + d));       // 1/rho0 - 1/rho
+        double e;
+        if (!tait)
+        {
+            e = c2*(std::log1p(d) - d/(1 + d)) + pb*inv;
+        }
+        else if (std::abs(gam - 1) < 1e-12)
+        {
+            e = B*std::log1p(d)/rho0 - (B - pb)*inv;
+        }
+        else
+        {
+            e = B/(rho0*(gam - 1))*std::expm1((gam - 1)*std::log1p(d))
+              - (B - pb)*inv;
+        }
+        E += m*e;
     }
+    kinetic = K;
+    potential = P;
+    internal = E;
 }
 
 
@@ -929,7 +1100,7 @@ void Foam::SPH::sphSystemD<D>::stepPredictorCorrector(const scalar dt)
 
 template<int D>
 typename Foam::SPH::sphSystemD<D>::vec
-Foam::SPH::sphSystemD<D>::gravity() const
+Foam::SPH::sphSystemD<D>::gravityNow() const
 {
     const scalar t = runTime_.value();
     if (gravityRampTime_ > 0 && t < gravityRampTime_)
@@ -1062,9 +1233,6 @@ void Foam::SPH::sphSystemD<D>::initialise()
         evaluate();
     }
 
-    setProbes();
-    writeProbes(true);
-
     startWall_ = clock_.elapsedTime();
     lastReportWall_ = startWall_;
 }
@@ -1147,8 +1315,6 @@ void Foam::SPH::sphSystemD<D>::evolve()
 
     removeEscaped();
 
-    writeProbes(false);
-
     // Warn when the Mach number passes 0.1, and again each time it grows by
     // a further 25 %
     const scalar Ma = maxSpeed()/eos_->c0();
@@ -1164,7 +1330,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
 
 
 template<int D>
-void Foam::SPH::sphSystemD<D>::write()
+void Foam::SPH::sphSystemD<D>::writeParticles()
 {
     writeState
     (

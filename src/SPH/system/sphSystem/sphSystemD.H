@@ -115,16 +115,6 @@ private:
         bool ratesFromRestart_;
 
 
-    // Probes
-
-        //- Points, fields and output streams of the probes dictionary
-        List<vector> probePoints_;
-        wordList probeFields_;
-        scalar probeInterval_;
-        scalar nextProbeTime_;
-        PtrList<OFstream> probeFiles_;
-
-
     // Statistics
 
         label step_;
@@ -178,11 +168,22 @@ private:
 
         void removeEscaped();
 
-        //- Read the probes dictionary and open the output files
-        void setProbes();
+        //- Cell list of all entries (owned and halo) at their present
+        //  positions, for the function-object accessors
+        void buildSearch(cellList<D>& cl) const;
 
-        //- Shepard-interpolated fields at the probe points, if due
-        void writeProbes(const bool force);
+        template<class K>
+        void wallForceLoop
+        (
+            const K& kern,
+            const boundBox& box,
+            const point& CofR,
+            vector& Fp,
+            vector& Fv,
+            vector& Mp,
+            vector& Mv,
+            label& nWall
+        ) const;
 
         void writeState
         (
@@ -196,7 +197,7 @@ private:
         scalar maxSpeed() const;
 
         //- Gravity at the current time (ramped during gravityRampTime)
-        vec gravity() const;
+        vec gravityNow() const;
 
 public:
 
@@ -211,17 +212,51 @@ public:
         virtual void initialise();
         virtual scalar stableDeltaT() const;
         virtual void evolve();
-        virtual void write();
+        virtual void writeParticles();
         virtual void report(const bool force = false);
         virtual label nParticles() const { return ps_.nOwned; }
         virtual label nFluid() const { return ps_.nFluid(); }
 
-        //- Access for function objects and tests
+        //- Access for tests
         const particleSet<D>& particles() const { return ps_; }
-        scalar h() const { return h_; }
-        scalar dx() const { return dx_; }
         const equationOfState& eos() const { return eos_(); }
         const vec& g() const { return g_; }
+
+
+    // Access for function objects (see sphSystem)
+
+        virtual scalar dx() const { return dx_; }
+        virtual scalar h() const { return h_; }
+        virtual scalar support() const { return kernel_->support(h_); }
+        virtual scalar rho0() const { return eos_->rho0(); }
+        virtual vector gravity() const;
+        virtual scalar fluidMass() const;
+
+        virtual void sampleFluid
+        (
+            const UList<point>& points,
+            scalarField& gamma,
+            scalarField& p,
+            scalarField& rho,
+            vectorField& U
+        ) const;
+
+        virtual label wallForce
+        (
+            const boundBox& box,
+            const point& CofR,
+            vector& pressureForce,
+            vector& viscousForce,
+            vector& pressureMoment,
+            vector& viscousMoment
+        ) const;
+
+        virtual void fluidEnergies
+        (
+            scalar& kinetic,
+            scalar& potential,
+            scalar& internal
+        ) const;
 };
 
 

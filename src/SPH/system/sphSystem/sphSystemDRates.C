@@ -67,7 +67,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     double* Gamma = SH ? ps_.extraScalar("Gamma").data() : nullptr;
 
     const bool dbc = walls_->kind() == wallKind::dynamic;
-    const vec g = gravity();
+    const vec g = gravityNow();
     const double h = h_;
     const double c0 = eos_->c0();
     const double eta2 = 0.01*h*h;
