@@ -40,6 +40,7 @@ Usage
 #include "argList.H"
 #include "Time.H"
 #include "sphSystem.H"
+#include "cloudIO.H"
 
 using namespace Foam;
 
@@ -54,6 +55,11 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+
+    // Tidy up after a run that was killed while writing, before Time picks
+    // the latest time directory
+    SPH::cloudIO::recover(args.path());
+
     #include "createTime.H"
     #include "createFields.H"
 

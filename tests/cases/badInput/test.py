@@ -82,6 +82,19 @@ case = small_dam_break("badInput_overlap", particles=overlap)
 expect("overlapping fluid and wall regions (sphSetParticles)", case, "sphSetParticles",
        [r"overlaps wall region", r"sphSetParticlesDict"])
 
+# a restart from a damaged time directory (one written by sphFoam: it has
+# uniform/time) is refused instead of filling the missing field with defaults
+case = small_dam_break("badInput_damaged_restart", endTime=0.02, writeInterval=0.01)
+case.run("sphSetParticles")
+case.run("sphFoam")
+last = case.times()[-1][1]
+os.remove(os.path.join(case.path, last, "lagrangian", "particles", "U"))
+case2 = small_dam_break("badInput_damaged_restart", endTime=0.03, writeInterval=0.01, clean=False)
+rc = case2.run("sphFoam", check=False, log="log.sphFoam")
+log = case2.log("sphFoam")
+c.check("restart from a time directory with a missing field is refused",
+        rc != 0 and "Missing particle field" in log and "/U" in log, "(exit %d)" % rc)
+
 # a blow-up: far too large a time step
 case = small_dam_break("badInput_blowup", control_changes={"maxCo": 4.0, "writeInterval": 0.02})
 case.run("sphSetParticles")

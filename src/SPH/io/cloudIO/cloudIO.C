@@ -218,3 +218,40 @@ void Foam::SPH::cloudIO::commit(const Time& runTime, const word& timeName)
             << "Cannot rename " << from << " to " << to << exit(FatalError);
     }
 }
+
+
+void Foam::SPH::cloudIO::recover(const fileName& casePath)
+{
+    for (const fileName& d : readDir(casePath, fileName::DIRECTORY))
+    {
+        const std::string& n = d;
+        if (n.size() < 2 || n[0] != '.') continue;
+
+        const auto ends = [&n](const std::string& suffix)
+        {
+            return
+                n.size() > suffix.size()
+             && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0;
+        };
+
+        if (ends(".writing"))
+        {
+            Info<< "Removing the unfinished write " << casePath/d << endl;
+            rmDir(casePath/d);
+        }
+        else if (ends(".old"))
+        {
+            const fileName timeDir(casePath/n.substr(1, n.size() - 5));
+            if (isDir(timeDir))
+            {
+                rmDir(casePath/d);
+            }
+            else
+            {
+                Info<< "Restoring " << timeDir << " from " << casePath/d
+                    << endl;
+                std::rename((casePath/d).c_str(), timeDir.c_str());
+            }
+        }
+    }
+}

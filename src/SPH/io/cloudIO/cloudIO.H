@@ -128,6 +128,12 @@ void writeTimeDict
 //- Move the completed hidden directory into place as <case>/<timeName>
 void commit(const Time& runTime, const word& timeName);
 
+//- Before Time is constructed: remove the hidden directories of writes that
+//  a killed run left unfinished (.<time>.writing), and put back a complete
+//  time directory that was moved aside (.<time>.old) when its replacement
+//  never arrived
+void recover(const fileName& casePath);
+
 } // End namespace cloudIO
 } // End namespace SPH
 } // End namespace Foam

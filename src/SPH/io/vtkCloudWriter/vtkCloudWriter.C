@@ -456,8 +456,11 @@ Foam::fileName Foam::SPH::vtkCloudWriter::write
         }
         else
         {
-            writer->SetDataModeToAppended();
-            writer->EncodeAppendedDataOff();
+            // Inline base64 (as foamToVTK writes), zlib-compressed: appended
+            // raw data is not read by ParaView 5.11 with Debian 12's current
+            // libexpat1 (2.5.0-1+deb12u5: "not well-formed (invalid token)"
+            // at the raw block), while the data in XML text always is
+            writer->SetDataModeToBinary();
             writer->SetCompressorTypeToZLib();
         }
         if (writer->Write() != 1 || writer->GetErrorCode() != 0)

@@ -37,9 +37,10 @@ Description
     Differences from foamToVTK: values are written as Float64 (points and
     scalar/vector fields; foamToVTK writes Float32), labels as Int32 (Int64
     with 64-bit labels), TimeValue as Float64; the file has Verts (foamToVTK
-    writes none); the binary format is the VTK library's appended raw data,
-    zlib-compressed (foamToVTK writes inline, uncompressed base64); no
-    header comment.  Everything is written atomically: the .vtp and the
+    writes none); the binary format is inline base64, zlib-compressed
+    (foamToVTK writes inline, uncompressed base64; appended raw data is not
+    read by ParaView 5.11 with Debian 12's current libexpat1); no header
+    comment.  Everything is written atomically: the .vtp and the
     .series are written under a hidden temporary name in the same directory
     (.<name>.writing), flushed to disk and renamed into place, so that a
     reader never sees a half-written file.

@@ -291,8 +291,12 @@ void Foam::SPH::sphSystemD<D>::readParticles()
 
     const scalar rho0 = eos_->rho0();
 
+    // A time directory written by sphFoam (it has uniform/time) must be
+    // complete: a missing field there is an error, not a default
+    const bool restart = isFile(runTime_.path()/instance/"uniform"/"time");
+
     labelField type;
-    if (cloudIO::readField(runTime_, instance, cloudName_, "type", type, n, false))
+    if (cloudIO::readField(runTime_, instance, cloudName_, "type", type, n, restart))
     {
         for (label i = 0; i < n; ++i)
         {
@@ -308,7 +312,7 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     }
 
     scalarField rho;
-    if (cloudIO::readField(runTime_, instance, cloudName_, "rho", rho, n, false))
+    if (cloudIO::readField(runTime_, instance, cloudName_, "rho", rho, n, restart))
     {
         for (label i = 0; i < n; ++i) ps_.rho[i] = rho[i];
     }
@@ -318,7 +322,7 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     }
 
     scalarField mass;
-    if (cloudIO::readField(runTime_, instance, cloudName_, "mass", mass, n, false))
+    if (cloudIO::readField(runTime_, instance, cloudName_, "mass", mass, n, restart))
     {
         for (label i = 0; i < n; ++i) ps_.m[i] = mass[i];
     }
@@ -329,7 +333,7 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     }
 
     vectorField U;
-    if (cloudIO::readField(runTime_, instance, cloudName_, "U", U, n, false))
+    if (cloudIO::readField(runTime_, instance, cloudName_, "U", U, n, restart))
     {
         for (label i = 0; i < n; ++i)
         {
@@ -338,7 +342,7 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     }
 
     labelField id;
-    if (cloudIO::readField(runTime_, instance, cloudName_, "origId", id, n, false))
+    if (cloudIO::readField(runTime_, instance, cloudName_, "origId", id, n, restart))
     {
         for (label i = 0; i < n; ++i) ps_.id[i] = id[i];
     }
