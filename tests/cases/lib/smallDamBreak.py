@@ -27,3 +27,22 @@ def small_dam_break(name, a=0.05715, n=16, endTime=0.04, writeInterval=0.02,
     case = Case(name, clean=clean)
     case.setup(ctl, sph, parts, g=(0, -9.81, 0))
     return case
+
+
+def add_background_mesh(case):
+    """A blockMesh of the small dam-break tank (and fvSchemes/fvSolution), so
+    that foamToVTK and ParaView's OpenFOAM reader can open the case."""
+    case.write("system/blockMeshDict", "dictionary", None, raw="""
+convertToMeters 1;
+vertices ( (-0.02 -0.02 -0.001) (0.25 -0.02 -0.001) (0.25 0.2 -0.001) (-0.02 0.2 -0.001)
+           (-0.02 -0.02 0.001) (0.25 -0.02 0.001) (0.25 0.2 0.001) (-0.02 0.2 0.001) );
+blocks ( hex (0 1 2 3 4 5 6 7) (27 22 1) simpleGrading (1 1 1) );
+boundary ( walls { type wall; faces ( (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) ); }
+           frontAndBack { type empty; faces ( (0 3 2 1) (4 5 6 7) ); } );
+""")
+    case.write("system/fvSchemes", "dictionary", None, raw="""
+ddtSchemes { default Euler; } gradSchemes { default Gauss linear; } divSchemes { default none; }
+laplacianSchemes { default Gauss linear corrected; } interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+""")
+    case.write("system/fvSolution", "dictionary", None, raw="\n")

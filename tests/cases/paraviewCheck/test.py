@@ -7,7 +7,7 @@ T = t sqrt(2g/a) = 2 coloured by pressure is rendered."""
 import os, sys, json, shutil, subprocess
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, ROOT
-from smallDamBreak import small_dam_break
+from smallDamBreak import small_dam_break, add_background_mesh
 
 c = Checks()
 pvpython = shutil.which("pvpython")
@@ -33,20 +33,7 @@ a = 0.05715
 tT2 = 2/np.sqrt(2*9.81/a)          # T = 2
 case = small_dam_break("paraviewCheck", endTime=tT2, writeInterval=tT2/4,
                        control_changes={"writeVTK": True})
-case.write("system/blockMeshDict", "dictionary", None, raw="""
-convertToMeters 1;
-vertices ( (-0.02 -0.02 -0.001) (0.25 -0.02 -0.001) (0.25 0.2 -0.001) (-0.02 0.2 -0.001)
-           (-0.02 -0.02 0.001) (0.25 -0.02 0.001) (0.25 0.2 0.001) (-0.02 0.2 0.001) );
-blocks ( hex (0 1 2 3 4 5 6 7) (27 22 1) simpleGrading (1 1 1) );
-boundary ( walls { type wall; faces ( (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) ); }
-           frontAndBack { type empty; faces ( (0 3 2 1) (4 5 6 7) ); } );
-""")
-case.write("system/fvSchemes", "dictionary", None, raw="""
-ddtSchemes { default Euler; } gradSchemes { default Gauss linear; } divSchemes { default none; }
-laplacianSchemes { default Gauss linear corrected; } interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-""")
-case.write("system/fvSolution", "dictionary", None, raw="\n")
+add_background_mesh(case)
 case.run("sphSetParticles")
 case.run("sphFoam")
 case.run("blockMesh")

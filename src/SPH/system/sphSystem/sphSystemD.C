@@ -47,6 +47,31 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+namespace
+{
+
+//- The model of sub-dictionary 'name', added with 'type defaultType' when
+//  the user left it out
+template<class Model>
+Foam::autoPtr<Model> selectModel
+(
+    Foam::dictionary& dict,
+    const Foam::word& name,
+    const Foam::word& defaultType
+)
+{
+    if (!dict.found(name))
+    {
+        Foam::dictionary d;
+        d.add("type", defaultType);
+        dict.add(name, d);
+    }
+    return Model::New(dict.subDict(name));
+}
+
+} // End anonymous namespace
+
+
 template<int D>
 void Foam::SPH::sphSystemD<D>::readSettings()
 {
@@ -107,49 +132,15 @@ void Foam::SPH::sphSystemD<D>::readSettings()
     eos_ = equationOfState::New(fluid.subDict("equationOfState"));
     viscosity_ = viscosityModel::New(fluid.subDict("viscosity"));
 
-    if (dict.found("densityDiffusion"))
-    {
-        diffusion_ = densityDiffusion::New(dict.subDict("densityDiffusion"));
-    }
-    else
-    {
-        dictionary d;
-        d.add("type", "none");
-        diffusion_ = densityDiffusion::New(d);
-    }
-
-    if (dict.found("walls"))
-    {
-        walls_ = wallBoundary::New(dict.subDict("walls"));
-    }
-    else
-    {
-        dictionary d;
-        d.add("type", "adami");
-        walls_ = wallBoundary::New(d);
-    }
-
-    if (dict.found("timeScheme"))
-    {
-        timeScheme_ = timeScheme::New(dict.subDict("timeScheme"));
-    }
-    else
-    {
-        dictionary d;
-        d.add("type", "kickDriftKick");
-        timeScheme_ = timeScheme::New(d);
-    }
-
-    if (dict.found("shifting"))
-    {
-        shifting_ = particleShifting::New(dict.subDict("shifting"));
-    }
-    else
-    {
-        dictionary d;
-        d.add("type", "none");
-        shifting_ = particleShifting::New(d);
-    }
+    // Optional model dictionaries: an absent one is added to sphProperties
+    // with its default type, so that the model's dictionary reference stays
+    // valid for the run
+    diffusion_ =
+        selectModel<densityDiffusion>(dict_, "densityDiffusion", "none");
+    walls_ = selectModel<wallBoundary>(dict_, "walls", "adami");
+    timeScheme_ =
+        selectModel<timeScheme>(dict_, "timeScheme", "kickDriftKick");
+    shifting_ = selectModel<particleShifting>(dict_, "shifting", "none");
 
     if (dict.found("kernelCorrection"))
     {
