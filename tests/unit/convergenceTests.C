@@ -129,10 +129,6 @@ INSTANTIATE_TEST_SUITE_P
 (
     kernels,
     convergence2D,
-    ::testing::Combine
-    (
-        ::testing::ValuesIn(kernelNames()),
-        ::testing::Values(1.3, 2.0)
-    ),
+    allKernelsBothHdx(),
     paramName
 );

@@ -138,11 +138,7 @@ INSTANTIATE_TEST_SUITE_P
 (
     allKernels,
     linearGradient2D,
-    ::testing::Combine
-    (
-        ::testing::ValuesIn(kernelNames()),
-        ::testing::Values(1.3, 2.0)
-    ),
+    allKernelsBothHdx(),
     paramName
 );
 
@@ -150,10 +146,6 @@ INSTANTIATE_TEST_SUITE_P
 (
     allKernels,
     linearGradient3D,
-    ::testing::Combine
-    (
-        ::testing::ValuesIn(kernelNames()),
-        ::testing::Values(1.3, 2.0)
-    ),
+    allKernelsBothHdx(),
     paramName
 );

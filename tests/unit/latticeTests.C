@@ -284,11 +284,7 @@ INSTANTIATE_TEST_SUITE_P
 (
     allKernels,
     lattice2D,
-    ::testing::Combine
-    (
-        ::testing::ValuesIn(kernelNames()),
-        ::testing::Values(1.3, 2.0)
-    ),
+    allKernelsBothHdx(),
     paramName
 );
 
@@ -296,10 +292,6 @@ INSTANTIATE_TEST_SUITE_P
 (
     allKernels,
     lattice3D,
-    ::testing::Combine
-    (
-        ::testing::ValuesIn(kernelNames()),
-        ::testing::Values(1.3, 2.0)
-    ),
+    allKernelsBothHdx(),
     paramName
 );

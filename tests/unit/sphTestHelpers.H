@@ -99,6 +99,18 @@ public:
 };
 
 
+//- Parameters (kernel name, h/dx) of the suites run for every kernel at the
+//  two h/dx of interest
+inline auto allKernelsBothHdx()
+{
+    return ::testing::Combine
+    (
+        ::testing::ValuesIn(kernelNames()),
+        ::testing::Values(1.3, 2.0)
+    );
+}
+
+
 //- Kernel of the given type, dimension and h/dx
 inline autoPtr<kernel> makeKernel
 (

@@ -18,8 +18,13 @@ if not (pvpython and xvfb):
 
 def pv_run(script, *args):
     """pvpython under its own virtual X server; a display number of our own
-    (xvfb-run -a can pick the same one as a concurrent run), one retry"""
-    for attempt in range(2):
+    (xvfb-run -a can pick the same one as a concurrent run); ParaView 5.11
+    now and then loses its fresh X server connection at start-up under load
+    ("bad X server connection"), so up to four attempts"""
+    import time
+    for attempt in range(4):
+        if attempt:
+            time.sleep(2)
         n = 100 + (os.getpid()*7 + attempt*131) % 800
         r = subprocess.run([xvfb, "-n", str(n), "-s", "-screen 0 1600x1200x24", pvpython,
                             os.path.join(ROOT, "tools", "paraview", script)] + list(args),

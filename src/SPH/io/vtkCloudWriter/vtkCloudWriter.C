@@ -73,19 +73,15 @@ bool lessThan(const Foam::scalar val, const Foam::scalar upper)
 }
 
 
-//- vtkDataArray of a label field (Int32, or Int64 with 64-bit labels)
-vtkSmartPointer<vtkDataArray> labelArray
+//- One-component VTK array of a field
+template<class ArrayType, class FieldType>
+vtkSmartPointer<vtkDataArray> componentArray
 (
     const Foam::word& name,
-    const Foam::labelField& f
+    const FieldType& f
 )
 {
-    typedef typename std::conditional
-    <
-        sizeof(Foam::label) == 4, vtkIntArray, vtkTypeInt64Array
-    >::type arrayType;
-
-    auto a = vtkSmartPointer<arrayType>::New();
+    auto a = vtkSmartPointer<ArrayType>::New();
     a->SetName(name.c_str());
     a->SetNumberOfComponents(1);
     a->SetNumberOfTuples(f.size());
@@ -97,21 +93,28 @@ vtkSmartPointer<vtkDataArray> labelArray
 }
 
 
+//- vtkDataArray of a label field (Int32, or Int64 with 64-bit labels)
+vtkSmartPointer<vtkDataArray> labelArray
+(
+    const Foam::word& name,
+    const Foam::labelField& f
+)
+{
+    typedef typename std::conditional
+    <
+        sizeof(Foam::label) == 4, vtkIntArray, vtkTypeInt64Array
+    >::type arrayType;
+    return componentArray<arrayType>(name, f);
+}
+
+
 vtkSmartPointer<vtkDataArray> scalarArray
 (
     const Foam::word& name,
     const Foam::scalarField& f
 )
 {
-    auto a = vtkSmartPointer<vtkDoubleArray>::New();
-    a->SetName(name.c_str());
-    a->SetNumberOfComponents(1);
-    a->SetNumberOfTuples(f.size());
-    for (Foam::label i = 0; i < f.size(); ++i)
-    {
-        a->SetValue(i, f[i]);
-    }
-    return a;
+    return componentArray<vtkDoubleArray>(name, f);
 }
 
 
