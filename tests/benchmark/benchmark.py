@@ -31,6 +31,8 @@ ap.add_argument("--threads", default="1,2")
 ap.add_argument("--steps", type=int, default=200)
 ap.add_argument("--dim", type=int, default=2)
 ap.add_argument("--hdx", type=float, default=1.414)
+ap.add_argument("--diffusion", default="fourtakas",
+                help="density diffusion model (DualSPHysics default: Fourtakas)")
 ap.add_argument("--out", default=os.path.join(ROOT, "tests", "results", "benchmark"))
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
@@ -56,7 +58,7 @@ def make_case(nFluid, dim):
          "kernel": {"type": "wendlandC2", "hdx": args.hdx},
          "fluid": {"rho0": 1000, "equationOfState": {"type": "tait", "c0": c0},
                    "viscosity": {"type": "artificial", "alpha": 0.02}},
-         "densityDiffusion": {"type": "antuono", "delta": 0.1},
+         "densityDiffusion": {"type": args.diffusion, "delta": 0.1},
          "walls": {"type": "adami", "slip": "freeSlip"},
          "timeScheme": {"type": "kickDriftKick"}},
         {"hydrostatic": True,

@@ -2,7 +2,10 @@
 rest, gravity ramped up over tRamp): after settling, the pressure along the
 vertical centre line (Shepard-interpolated from the particles) is within
 2 % of rho0 g H of the exact profile rho0 g (H - y), and the spurious
-velocity (largest particle speed) is below 1 % of sqrt(g H)."""
+velocity (largest particle speed) is below 1 % of sqrt(g H), with the
+density diffusion of Antuono et al. 2010 and of Fourtakas et al. 2019 (both
+free of the hydrostatic part); Molteni-Colagrossi, which is not, drifts
+more than Fourtakas."""
 import os, sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np
@@ -16,55 +19,70 @@ tRamp = 1.0
 hdx = float(os.environ.get("SPH_TANK_HDX", "2.0"))
 L = max(3, int(np.ceil(2*hdx)))*dx
 
-case = Case("hydrostaticTank")
-case.setup(
-    {"endTime": tEnd, "writeInterval": tEnd/4, "maxCo": 0.25},
-    {"dimension": 2, "dx": dx, "logInterval": 1000, "gravityRampTime": tRamp,
-     "kernel": {"type": "wendlandC2", "hdx": hdx},
-     "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-               "viscosity": {"type": "artificial", "alpha": 0.02}},
-     "densityDiffusion": {"type": "antuono", "delta": 0.1},
-     "walls": {"type": "adami", "slip": "noSlip"},
-     "timeScheme": {"type": "kickDriftKick"}},
-    {"hydrostatic": False,
-     "regions": {"tank": {"type": "wall", "min": (-L, -L, 0), "max": (W + L, H + 0.5, 0),
-                          "holes": [{"min": (0, 0, 0), "max": (W, 10, 0)}]},
-                 "water": {"type": "fluid", "min": (0, 0, 0), "max": (W, H, 0)}}},
-    g=(0, -g, 0))
-case.run("sphSetParticles")
-case.run("sphFoam")
+def run(diffusion):
+    case = Case("hydrostaticTank_" + diffusion)
+    case.setup(
+        {"endTime": tEnd, "writeInterval": tEnd/4, "maxCo": 0.25},
+        {"dimension": 2, "dx": dx, "logInterval": 1000, "gravityRampTime": tRamp,
+         "kernel": {"type": "wendlandC2", "hdx": hdx},
+         "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
+                   "viscosity": {"type": "artificial", "alpha": 0.02}},
+         "densityDiffusion": {"type": diffusion, "delta": 0.1},
+         "walls": {"type": "adami", "slip": "noSlip"},
+         "timeScheme": {"type": "kickDriftKick"}},
+        {"hydrostatic": False,
+         "regions": {"tank": {"type": "wall", "min": (-L, -L, 0), "max": (W + L, H + 0.5, 0),
+                              "holes": [{"min": (0, 0, 0), "max": (W, 10, 0)}]},
+                     "water": {"type": "fluid", "min": (0, 0, 0), "max": (W, H, 0)}}},
+        g=(0, -g, 0))
+    case.run("sphSetParticles")
+    case.run("sphFoam")
+
+    t, name = case.times()[-1]
+    cl = case.cloud(name)
+    fl = cl["type"] == 0
+    x, y = cl["positions"][fl, 0], cl["positions"][fl, 1]
+    p = cl["p"][fl]
+    V = cl["mass"][fl]/cl["rho"][fl]
+    hk = hdx*dx
+
+
+    def wendland(r):
+        q = r/hk
+        return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
+
+
+    # Shepard interpolation on the centre line, from half a support above the
+    # bottom to the same below the surface
+    Hs = y.max() + dx/2
+    ys = np.linspace(hk, Hs - 2*hk, 15)
+    err = []
+    print("  t = %g s (t sqrt(g/H) = %.1f); surface at %.4f" % (t, t*np.sqrt(g/H), Hs))
+    for yy in ys:
+        w = wendland(np.hypot(x - W/2, y - yy))*V
+        pp = (w*p).sum()/w.sum()
+        err.append(abs(pp - rho0*g*(H - yy))/(rho0*g*H))
+        print("    y = %.3f  p = %9.2f  exact %9.2f  (%.2f %%)" % (yy, pp, rho0*g*(H - yy), 100*err[-1]))
+    err = np.array(err)
+    umax = np.sqrt((cl["U"][fl]**2).sum(axis=1)).max()
+    inside = (x > 0) & (x < W) & (y > 0)
+    return err.max(), umax, inside.all()
+
 
 c = Checks()
-t, name = case.times()[-1]
-cl = case.cloud(name)
-fl = cl["type"] == 0
-x, y = cl["positions"][fl, 0], cl["positions"][fl, 1]
-p = cl["p"][fl]
-V = cl["mass"][fl]/cl["rho"][fl]
-hk = hdx*dx
-
-
-def wendland(r):
-    q = r/hk
-    return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
-
-
-# Shepard interpolation on the centre line, from half a support above the
-# bottom to the same below the surface
-Hs = y.max() + dx/2
-ys = np.linspace(hk, Hs - 2*hk, 15)
-err = []
-print("  t = %g s (t sqrt(g/H) = %.1f); surface at %.4f" % (t, t*np.sqrt(g/H), Hs))
-for yy in ys:
-    w = wendland(np.hypot(x - W/2, y - yy))*V
-    pp = (w*p).sum()/w.sum()
-    err.append(abs(pp - rho0*g*(H - yy))/(rho0*g*H))
-    print("    y = %.3f  p = %9.2f  exact %9.2f  (%.2f %%)" % (yy, pp, rho0*g*(H - yy), 100*err[-1]))
-err = np.array(err)
-c.check("pressure within 2 % of rho0 g H", err.max() < 0.02, "(max %.2f %%)" % (100*err.max()))
-umax = np.sqrt((cl["U"][fl]**2).sum(axis=1)).max()
-c.check("spurious velocity below 1 % of sqrt(gH)", umax < 0.01*np.sqrt(g*H),
-        "(max |U| = %.2e = %.2f %% of sqrt(gH))" % (umax, 100*umax/np.sqrt(g*H)))
-inside = (x > 0) & (x < W) & (y > 0)
-c.check("no fluid particle in the walls", inside.all())
+res = {}
+for diffusion in ["antuono", "fourtakas", "molteniColagrossi"]:
+    print("  densityDiffusion %s" % diffusion)
+    res[diffusion] = run(diffusion)
+for diffusion in ["antuono", "fourtakas"]:
+    e, umax, inside = res[diffusion]
+    c.check("%s: pressure within 2 %% of rho0 g H" % diffusion, e < 0.02, "(max %.2f %%)" % (100*e))
+    c.check("%s: spurious velocity below 1 %% of sqrt(gH)" % diffusion, umax < 0.01*np.sqrt(g*H),
+            "(max |U| = %.2e = %.2f %% of sqrt(gH))" % (umax, 100*umax/np.sqrt(g*H)))
+    c.check("%s: no fluid particle in the walls" % diffusion, inside)
+# The hydrostatic correction is what keeps the tank at rest: the plain
+# Molteni-Colagrossi term diffuses the hydrostatic density gradient itself
+c.check("fourtakas drifts less than molteniColagrossi (hydrostatic part removed)",
+        res["fourtakas"][0] < res["molteniColagrossi"][0],
+        "(%.2f %% against %.2f %%)" % (100*res["fourtakas"][0], 100*res["molteniColagrossi"][0]))
 c.finish()

@@ -16,7 +16,7 @@ Usage
     \endverbatim
     \table
         Property | Description                                   | Required | Default
-        type     | none, molteniColagrossi or antuono            | yes      |
+        type     | none, molteniColagrossi, antuono or fourtakas | yes      |
         delta    | diffusion coefficient [-]                     | no       | 0.1
     \endtable
 
@@ -45,7 +45,8 @@ enum class diffusionKind
 {
     none,
     molteniColagrossi,
-    antuono
+    antuono,
+    fourtakas
 };
 
 

@@ -6,7 +6,8 @@ Description
     Cell-linked list for neighbour search: the bounding box of the points is
     cut into cells whose side is at least the support radius R, the points
     are counting-sorted by cell (two passes, O(N)), and the neighbours of a
-    point are the points of the 3^D cells around its own with r^2 < R^2.
+    point are the points of the (2 reach + 1)^D cells around its own (cells
+    of side R/reach, reach 1 or 2) with r^2 < R^2.
     No neighbour list is stored: pair loops gather over the cells directly,
     so memory stays O(N) and OpenMP needs no atomics.
 
@@ -46,6 +47,10 @@ public:
 private:
 
     double R_ = 0;
+    //- Cells per support radius along each axis (1: side R, 3^D stencil;
+    //  2: side R/2, 5^D stencil, about 30 % fewer candidates in 2D, 60 %
+    //  in 3D)
+    int reach_ = 1;
     vec lo_;
     vec invSize_;
     int nc_[D];
@@ -56,16 +61,25 @@ private:
 
 public:
 
+    //- Cells per support radius (1 or 2), used by the next build()
+    void setReach(const int reach)
+    {
+        reach_ = std::min(std::max(reach, 1), 2);
+    }
+
+    int reach() const { return reach_; }
+
     //- Build for points x[0..n) and support radius R
     void build(const std::vector<vec>& x, const label n, const double R)
     {
         R_ = R;
-        vec lo, hi;
+        double lo[D], hi[D];
         for (int d = 0; d < D; ++d)
         {
             lo[d] = std::numeric_limits<double>::max();
             hi[d] = -lo[d];
         }
+        #pragma omp parallel for schedule(static) reduction(min: lo[:D]) reduction(max: hi[:D])
         for (label i = 0; i < n; ++i)
         {
             for (int d = 0; d < D; ++d)
@@ -76,13 +90,12 @@ public:
         }
         if (n == 0)
         {
-            lo = vec::zero();
-            hi = vec::zero();
+            for (int d = 0; d < D; ++d) lo[d] = hi[d] = 0;
         }
 
-        // Cells of side >= R; a box too sparse for that count is coarsened
-        // so that the cell array stays O(N)
-        double cellSide = R;
+        // Cells of side >= R/reach; a box too sparse for that count is
+        // coarsened so that the cell array stays O(N)
+        double cellSide = R/reach_;
         for (int pass = 0; pass < 64; ++pass)
         {
             double total = 1;
@@ -107,11 +120,14 @@ public:
         // Counting sort
         cellOf_.resize(n);
         cellStart_.assign(nCells_ + 1, 0);
+        #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
-            const label c = cellIndex(x[i]);
-            cellOf_[i] = c;
-            ++cellStart_[c + 1];
+            cellOf_[i] = cellIndex(x[i]);
+        }
+        for (label i = 0; i < n; ++i)
+        {
+            ++cellStart_[cellOf_[i] + 1];
         }
         for (label c = 0; c < nCells_; ++c)
         {
@@ -155,44 +171,54 @@ public:
         return c;
     }
 
-    //- Call f(j) for every point j in the cells around x (candidates; the
-    //  caller tests r^2 < R^2, x itself included)
-    template<class Func>
-    inline void forCandidates(const vec& x, Func&& f) const
+    //- Most ranges candidateRanges() returns
+    static constexpr int maxRanges = D == 2 ? 5 : 25;
+
+    //- The ranges [b, e) of sorted positions k (point order()[k]) in the
+    //  cells around x: one range per row of cells ((2 reach + 1)^(D-1))
+    inline int candidateRanges(const vec& x, label b[], label e[]) const
     {
         int c0[D], c1[D];
         for (int d = 0; d < D; ++d)
         {
             const int c = cellCoord(x, d);
-            c0[d] = std::max(c - 1, 0);
-            c1[d] = std::min(c + 1, nc_[d] - 1);
+            c0[d] = std::max(c - reach_, 0);
+            c1[d] = std::min(c + reach_, nc_[d] - 1);
         }
-        if (D == 2)
+        int nr = 0;
+        const int z0 = D == 3 ? c0[D - 1] : 0;
+        const int z1 = D == 3 ? c1[D - 1] : 0;
+        for (int cz = z0; cz <= z1; ++cz)
         {
             for (int cy = c0[1]; cy <= c1[1]; ++cy)
             {
-                const label row = label(cy)*nc_[0];
-                const label b = cellStart_[row + c0[0]];
-                const label e = cellStart_[row + c1[0] + 1];
-                for (label k = b; k < e; ++k) f(order_[k]);
+                const label row =
+                    (D == 3 ? (label(cz)*nc_[1] + cy) : label(cy))*nc_[0];
+                b[nr] = cellStart_[row + c0[0]];
+                e[nr] = cellStart_[row + c1[0] + 1];
+                ++nr;
             }
         }
-        else
+        return nr;
+    }
+
+    //- Call f(j) for every point j in the cells around x (candidates; the
+    //  caller tests r^2 < R^2, x itself included)
+    template<class Func>
+    inline void forCandidates(const vec& x, Func&& f) const
+    {
+        label b[maxRanges], e[maxRanges];
+        const int nr = candidateRanges(x, b, e);
+        const label* __restrict__ ord = order_.data();
+        for (int r = 0; r < nr; ++r)
         {
-            for (int cz = c0[D - 1]; cz <= c1[D - 1]; ++cz)
-            {
-                for (int cy = c0[1]; cy <= c1[1]; ++cy)
-                {
-                    const label row = (label(cz)*nc_[1] + cy)*nc_[0];
-                    const label b = cellStart_[row + c0[0]];
-                    const label e = cellStart_[row + c1[0] + 1];
-                    for (label k = b; k < e; ++k) f(order_[k]);
-                }
-            }
+            for (label k = b[r]; k < e[r]; ++k) f(ord[k]);
         }
     }
 
-    //- Call f(j, rij, r2) for every point j with |x - x_j| < R
+    //- Call f(j, rij, r2) for every point j with |x - x_j| < R.  The rows
+    //  of cells are collected first so that f has a single call site and is
+    //  inlined into the caller's loop.
     template<class Func>
     inline void forNeighbours
     (
@@ -202,17 +228,23 @@ public:
     ) const
     {
         const double R2 = R_*R_;
-        forCandidates
-        (
-            x,
-            [&](const label j)
+        label b[maxRanges], e[maxRanges];
+        const int nr = candidateRanges(x, b, e);
+        const label* __restrict__ ord = order_.data();
+        const vec* __restrict__ p = pts.data();
+        for (int r = 0; r < nr; ++r)
+        {
+            for (label k = b[r]; k < e[r]; ++k)
             {
-                const vec rij = x - pts[j];
+                const label j = ord[k];
+                const vec rij = x - p[j];
                 const double r2 = magSqr(rij);
                 if (r2 < R2) f(j, rij, r2);
             }
-        );
+        }
     }
+
+
 };
 
 

@@ -31,6 +31,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     writeVTK_(false),
     vtkAscii_(false),
     backupTime_(0),
+    evaluations_(0),
     ratesFromRestart_(false),
     step_(0),
     nRemoved_(0),
@@ -42,6 +43,8 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     machWarned_(0)
 {
     readSettings();
+    // Cells of side R/2 (5^D stencil): fewer candidates per particle
+    cells_.setReach(2);
 }
 
 
@@ -495,15 +498,20 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     if (box_.any()) wrapPeriodic(ps_, box_);
 
     // Reorder the owned particles in cell order, then add the halos
+    // Reorder the owned particles in cell order every reorderInterval
+    // evaluations (the cell list is rebuilt every time; between reorders it
+    // indexes the nearly sorted particles through its order()), then add the
+    // halos
     ps_.clearHalos();
     cells_.build(ps_.x, ps_.nOwned, R);
-    ps_.permute(cells_.order());
+    const bool reorder = (evaluations_++ % reorderInterval == 0);
+    if (reorder) ps_.permute(cells_.order());
     if (box_.any())
     {
         makePeriodicHalos(ps_, box_, R);
         cells_.build(ps_.x, ps_.size(), R);
     }
-    else
+    else if (reorder)
     {
         cells_.markSorted();
     }
@@ -663,7 +671,11 @@ Foam::label Foam::SPH::sphSystemD<D>::checkState() const
 {
     const double rho0 = eos_->rho0();
     const double maxVar = maxDensityVariation_;
-    for (label i = 0; i < ps_.nOwned; ++i)
+    const label n = ps_.nOwned;
+    // The first bad particle (lowest index), as the serial scan would give
+    label first = n;
+    #pragma omp parallel for schedule(static) reduction(min: first)
+    for (label i = 0; i < n; ++i)
     {
         bool ok = std::isfinite(ps_.rho[i])
             && std::abs(ps_.rho[i]/rho0 - 1) <= maxVar;
@@ -671,9 +683,9 @@ Foam::label Foam::SPH::sphSystemD<D>::checkState() const
         {
             ok = ok && std::isfinite(ps_.x[i][d]) && std::isfinite(ps_.U[i][d]);
         }
-        if (!ok) return i;
+        if (!ok) first = std::min(first, i);
     }
-    return -1;
+    return first < n ? first : -1;
 }
 
 
@@ -681,22 +693,16 @@ template<int D>
 void Foam::SPH::sphSystemD<D>::removeEscaped()
 {
     const label n = ps_.nOwned;
-    std::vector<bool> keep(n, true);
     label nOut = 0;
+    #pragma omp parallel for schedule(static) reduction(+: nOut)
     for (label i = 0; i < n; ++i)
     {
-        for (int d = 0; d < D; ++d)
-        {
-            if (box_.periodic[d]) continue;
-            if (ps_.x[i][d] < box_.lo[d] || ps_.x[i][d] > box_.hi[d])
-            {
-                keep[i] = false;
-            }
-        }
-        nOut += !keep[i];
+        nOut += escaped(ps_.x[i]);
     }
     if (nOut)
     {
+        std::vector<bool> keep(n, true);
+        for (label i = 0; i < n; ++i) keep[i] = !escaped(ps_.x[i]);
         ps_.compact(keep);
         nRemoved_ += nOut;
         Info<< "Removed " << nOut << " particles that left the domain"
@@ -1113,6 +1119,7 @@ template<int D>
 Foam::scalar Foam::SPH::sphSystemD<D>::maxSpeed() const
 {
     double umax = 0;
+    #pragma omp parallel for schedule(static) reduction(max: umax)
     for (label i = 0; i < ps_.nOwned; ++i)
     {
         if (ps_.type[i] == fluidParticle)

@@ -112,6 +112,11 @@ private:
 
         cellList<D> cells_;
 
+        //- Evaluations so far, and how often the particles are reordered in
+        //  cell order (memory locality decays slowly: every step is waste)
+        label evaluations_;
+        static const label reorderInterval = 10;
+
         bool ratesFromRestart_;
 
 
@@ -167,6 +172,18 @@ private:
         label checkState() const;
 
         void removeEscaped();
+
+        //- Outside the domain bounds along a non-periodic direction
+        inline bool escaped(const vec& x) const
+        {
+            bool out = false;
+            for (int d = 0; d < D; ++d)
+            {
+                out = out
+                 || (!box_.periodic[d] && (x[d] < box_.lo[d] || x[d] > box_.hi[d]));
+            }
+            return out;
+        }
 
         //- Cell list of all entries (owned and halo) at their present
         //  positions, for the function-object accessors

@@ -76,6 +76,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     const double deltaHc0 = diffusion_->delta()*h*c0;
     const bool kgcContinuity = kgcContinuity_;
     const bool kgcMomentum = kgcMomentum_;
+    const vec gHydro = (2.0*eos_->rho0()/(c0*c0))*g;
 
     #pragma omp parallel for schedule(dynamic, 128)
     for (label i = 0; i < n; ++i)
@@ -109,7 +110,8 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
             [&](const label j, const vec& rij, const double r2)
             {
                 if (j == i) return;
-                const double F = kern.F(std::sqrt(r2));
+                const double r = std::sqrt(r2);
+                const double F = kern.F(r);
                 const double Vj = V[j];
                 const double FV = F*Vj;
 
@@ -120,7 +122,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                 if (SH)
                 {
                     gG += FV*rij;
-                    Gam += kern.W(std::sqrt(r2))*Vj;
+                    Gam += kern.W(r)*Vj;
                     for (int a = 0; a < D; ++a)
                         for (int b = 0; b < D; ++b)
                             M[a][b] -= FV*rij[a]*rij[b];
@@ -129,15 +131,13 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
 
                 if (VK == viscosityKind::artificial)
                 {
+                    // Pi_ij = -alpha h c0 vr/(r2 + eta2)/rho_ij for
+                    // approaching pairs (vr < 0): branch-free
                     const vec vij = ui - Uw[j];
-                    const double vr = dot(vij, rij);
-                    if (vr < 0)
-                    {
-                        // Pi_ij = -alpha h c0 vr/(r2 + eta2) / rho_ij
-                        const double Pi =
-                            -alphaHc0*vr/((r2 + eta2)*0.5*(rhoi + rho[j]));
-                        accV -= (m[j]*Pi*F)*rij;
-                    }
+                    const double vr = std::min(dot(vij, rij), 0.0);
+                    const double mPiF =
+                        m[j]*alphaHc0*vr*F/((r2 + eta2)*0.5*(rhoi + rho[j]));
+                    accV += mPiF*rij;
                 }
                 else if (VK == viscosityKind::laminar)
                 {
@@ -150,15 +150,18 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
 
                 if (DK != diffusionKind::none)
                 {
-                    if (fluid && type[j] == fluidParticle)
+                    double psi = -2.0*(rho[j] - rhoi);
+                    if (DK == diffusionKind::antuono)
                     {
-                        double psi = -2.0*(rho[j] - rhoi);
-                        if (DK == diffusionKind::antuono)
-                        {
-                            psi -= dot(gi + gradRho[j], rij);
-                        }
-                        diff += psi*FV;
+                        psi -= dot(gi + gradRho[j], rij);
                     }
+                    else if (DK == diffusionKind::fourtakas)
+                    {
+                        // Hydrostatic part 2 rho^H_ji = -2 rho0 g.x_ij/c0^2
+                        psi -= dot(gHydro, rij);
+                    }
+                    // Between fluid particles only
+                    diff += (type[j] == fluidParticle) ? psi*FV : 0.0;
                 }
             }
         );
@@ -191,7 +194,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                     c[a] += L[a][b]*accP[b];
             accP = c;
         }
-        dr[i] = rhoi*div + deltaHc0*diff;
+        dr[i] = rhoi*div + (fluid ? deltaHc0*diff : 0.0);
         if (SH)
         {
             gradGamma[i] = gG;
@@ -247,6 +250,9 @@ void Foam::SPH::sphSystemD<D>::computeRates()
                         break;
                     case diffusionKind::antuono:
                         withShift(vkc, std::integral_constant<diffusionKind, diffusionKind::antuono>());
+                        break;
+                    case diffusionKind::fourtakas:
+                        withShift(vkc, std::integral_constant<diffusionKind, diffusionKind::fourtakas>());
                         break;
                 }
             };
