@@ -14,14 +14,20 @@ namespace SPH
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::SPH::particleShifting::particleShifting(const dictionary& dict)
+Foam::SPH::particleShifting::particleShifting
+(
+    const dictionary& dict,
+    const scalar defaultA,
+    const bool antiClustering
+)
 :
     dict_(dict),
-    A_(dict.getOrDefault<scalar>("A", 2)),
+    A_(dict.getOrDefault<scalar>("A", defaultA)),
     maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1)),
     gammaInterior_(dict.getOrDefault<scalar>("gammaInterior", 0.95)),
     gammaSurface_(dict.getOrDefault<scalar>("gammaSurface", 0.75)),
-    globalVelocity_(true)
+    globalVelocity_(true),
+    R_(antiClustering ? dict.getOrDefault<scalar>("R", 0.2) : 0)
 {
     const word vel(dict.getOrDefault<word>("velocity", "max"));
     if (vel != "max" && vel != "local")
@@ -31,10 +37,10 @@ Foam::SPH::particleShifting::particleShifting(const dictionary& dict)
             << exit(FatalIOError);
     }
     globalVelocity_ = (vel == "max");
-    if (A_ < 0 || !(maxShift_ > 0))
+    if (A_ < 0 || !(maxShift_ > 0) || R_ < 0)
     {
         FatalIOErrorInFunction(dict)
-            << "Entries 'A' (>= 0) and 'maxShift' (> 0) out of range"
-            << exit(FatalIOError);
+            << "Entries 'A' (>= 0), 'maxShift' (> 0) and 'R' (>= 0) out of"
+            << " range" << exit(FatalIOError);
     }
 }

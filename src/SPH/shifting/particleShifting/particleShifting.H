@@ -20,10 +20,11 @@ Usage
     \endverbatim
     \table
         Property | Description                                   | Required | Default
-        type     | none or fickian                               | yes |
-        A        | diffusion coefficient D = A h U dt [-]        | no  | 2
-    velocity | U: 'local' |u_i| (Lind) or 'max' max |u| (so that
-               stagnation regions are shifted too)           | no  | max
+        type     | none, fickian or deltaPlus                    | yes |
+        A        | diffusion coefficient D = A h U dt [-]        | no  | 2 (deltaPlus 4)
+        velocity | U: 'local' |u_i| (Lind) or 'max' max |u| (so
+                   that stagnation regions are shifted too)      | no  | max
+        R        | anti-clustering weight (deltaPlus only)       | no  | 0.2
         maxShift | largest shift per step over dx [-]            | no  | 0.1
         gammaInterior | Gamma above which the full shift applies  | no  | 0.95
         gammaSurface  | Gamma below which nothing is shifted      | no  | 0.75
@@ -53,7 +54,8 @@ namespace SPH
 enum class shiftingKind
 {
     none,
-    fickian
+    fickian,
+    deltaPlus
 };
 
 
@@ -72,9 +74,14 @@ protected:
 
     scalar gammaInterior_;
 
-//- Use the largest speed (true) or the particle's own speed (false)
-bool globalVelocity_;
     scalar gammaSurface_;
+
+    //- Use the largest speed (true) or the particle's own speed (false)
+    bool globalVelocity_;
+
+    //- Weight R of the anti-clustering term (W_ij/W(dx))^4 (0: none)
+    scalar R_;
+
 
 public:
 
@@ -93,7 +100,13 @@ public:
 
     // Constructors
 
-        explicit particleShifting(const dictionary& dict);
+        //- Read A (default defaultA) and, with antiClustering, R
+        particleShifting
+        (
+            const dictionary& dict,
+            const scalar defaultA = 2,
+            const bool antiClustering = false
+        );
 
         //- Select from the 'type' entry of dict; an unknown name is a
         //  FatalIOError listing the valid names
@@ -112,7 +125,11 @@ public:
 
 
         scalar A() const { return A_; }
-bool globalVelocity() const { return globalVelocity_; }
+
+        bool globalVelocity() const { return globalVelocity_; }
+
+        //- Weight of the anti-clustering term (0 unless deltaPlus)
+        scalar R() const { return R_; }
         scalar maxShift() const { return maxShift_; }
         scalar gammaInterior() const { return gammaInterior_; }
         scalar gammaSurface() const { return gammaSurface_; }

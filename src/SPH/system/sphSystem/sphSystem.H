@@ -18,6 +18,23 @@ Description
 
     The symmetric pressure term conserves linear and angular momentum.
 
+    Tensile instability control (Sun, Colagrossi, Marrone, Antuono & Zhang,
+    CMAME 348 (2019) 912-934, "A consistent approach to particle shifting in
+    the delta-Plus-SPH model"; TIC of Sun et al. 2018): where p_i < 0 and
+    particle i is inside the fluid, the pressure term is
+
+        du_i/dt = -1/rho_i sum_j (p_j - p_i) grad_i W_ij V_j
+
+    which does not push particles into clumps under tension (the
+    (p_i + p_j) form does, through its p_i grad Gamma_i part), and keeps the
+    conservative (p_i + p_j) form where p_i >= 0 and in the free-surface
+    region, where (p_j - p_i) would not hold the surface together.  The
+    free-surface region is where the smallest eigenvalue of the
+    renormalisation matrix M_i = sum_j grad_i W_ij (x) (x_j - x_i) V_j is
+    below 0.75 (Marrone et al. 2010: about one support from the surface).
+    Both forms share the neighbour sums: (p_j - p_i) = (p_i + p_j) - 2 p_i,
+    so the switch is applied after the pair loop.
+
 Usage
     constant/sphProperties:
     \verbatim
@@ -37,7 +54,8 @@ Usage
     densityDiffusion { type antuono; delta 0.1; }
     walls           { type adami; slip noSlip; }
     timeScheme      { type kickDriftKick; }
-    shifting        { type none; }  // or fickian
+    shifting        { type none; }  // fickian or deltaPlus
+    tensileInstabilityControl no;   // (p_j - p_i) in the tensile interior
     kernelCorrection                // renormalised grad W (Bonet & Lok 1999)
     {
         continuity  no;             // exact divergence of linear velocity
@@ -67,6 +85,7 @@ Usage
         timeScheme | see Foam::SPH::timeScheme                 | no  | kickDriftKick
         shifting   | see Foam::SPH::particleShifting           | no  | none
         kernelCorrection | continuity, momentum (switches)     | no  | no, no
+        tensileInstabilityControl | Sun et al. 2018 pressure term | no | no
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
     \endtable
 

@@ -22,6 +22,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     maxDensityVariation_(0.5),
     kgcContinuity_(false),
     kgcMomentum_(false),
+    tic_(false),
     gravityRampTime_(0),
     userDomain_(false),
     zPlane_(0),
@@ -151,6 +152,7 @@ void Foam::SPH::sphSystemD<D>::readSettings()
         kgcContinuity_ = kc.getOrDefault<bool>("continuity", false);
         kgcMomentum_ = kc.getOrDefault<bool>("momentum", false);
     }
+    tic_ = dict.getOrDefault<bool>("tensileInstabilityControl", false);
 
     // Gravity, OpenFOAM's constant/g
     g_ = vec::zero();
@@ -1217,7 +1219,8 @@ void Foam::SPH::sphSystemD<D>::initialise()
         << ", time scheme " << timeScheme_->type()
         << ", shifting " << shifting_->type()
         << ", kernel correction (continuity " << kgcContinuity_
-        << ", momentum " << kgcMomentum_ << ")" << nl
+        << ", momentum " << kgcMomentum_ << ")"
+        << ", tensile instability control " << tic_ << nl
         << "    gravity (";
     for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << g_[d];
     Info<< ")" << endl;

@@ -82,6 +82,9 @@ private:
         bool kgcContinuity_;
         bool kgcMomentum_;
 
+        //- Tensile instability control (Sun et al. 2018)
+        bool tic_;
+
         vec g_;
 
         //- Time over which gravity is ramped up smoothly (0: none)

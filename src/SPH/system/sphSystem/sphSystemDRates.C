@@ -41,6 +41,50 @@ inline bool invertRenormalisation(const double M[D][D], double L[D][D])
     return true;
 }
 
+//- Smallest eigenvalue of the symmetric part of M (2x2 closed form; 3x3 by
+//  the trigonometric solution of the characteristic cubic)
+template<int D>
+inline double minEigenvalue(const double M[D][D])
+{
+    if (D == 2)
+    {
+        const double a = M[0][0], d = M[1][1];
+        const double b = 0.5*(M[0][1] + M[1][0]);
+        const double m = 0.5*(a + d);
+        return m - std::sqrt(std::max(0.25*(a - d)*(a - d) + b*b, 0.0));
+    }
+    double A[3][3];
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+            A[a][b] = 0.5*(M[a][b] + M[b][a]);
+    const double p1 = A[0][1]*A[0][1] + A[0][2]*A[0][2] + A[1][2]*A[1][2];
+    const double q = (A[0][0] + A[1][1] + A[2][2])/3.0;
+    if (p1 < 1e-30)
+    {
+        return std::min(A[0][0], std::min(A[1][1], A[2][2]));
+    }
+    const double p2 =
+        (A[0][0] - q)*(A[0][0] - q) + (A[1][1] - q)*(A[1][1] - q)
+      + (A[2][2] - q)*(A[2][2] - q) + 2*p1;
+    const double pp = std::sqrt(p2/6.0);
+    double B[3][3];
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+            B[a][b] = (A[a][b] - (a == b ? q : 0.0))/pp;
+    const double detB =
+        B[0][0]*(B[1][1]*B[2][2] - B[1][2]*B[2][1])
+      - B[0][1]*(B[1][0]*B[2][2] - B[1][2]*B[2][0])
+      + B[0][2]*(B[1][0]*B[2][1] - B[1][1]*B[2][0]);
+    const double rr = std::min(std::max(0.5*detB, -1.0), 1.0);
+    const double phi = std::acos(rr)/3.0;
+    // Eigenvalues q + 2 pp cos(phi + 2 pi k/3); the smallest is k = 1
+    return q + 2*pp*std::cos(phi + 2.0*M_PI/3.0);
+}
+
+//- Below this smallest eigenvalue of M a particle is in the free-surface
+//  region (Marrone et al. 2010), where TIC keeps the (p_i + p_j) form
+static constexpr double ticSurfaceEigenvalue = 0.75;
+
 } // End namespace SPH
 } // End namespace Foam
 
@@ -64,6 +108,13 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     vec* __restrict__ a = ps_.extraVector("dUdt").data();
     double* __restrict__ dr = ps_.extraScalar("dRhodt").data();
     vec* gradGamma = SH ? ps_.extraVector("gradGamma").data() : nullptr;
+    // grad Gamma + R G (delta-plus shifting), only with shifting
+    const bool shifting = shifting_->kind() != shiftingKind::none;
+    vec* shiftGrad =
+        SH && shifting ? ps_.extraVector("shiftGradient").data() : nullptr;
+    const double Rw = shifting_->R();
+    const double invWdx = 1.0/kern.W(dx_);
+    const bool tic = tic_;
     double* Gamma = SH ? ps_.extraScalar("Gamma").data() : nullptr;
 
     const bool dbc = walls_->kind() == wallKind::dynamic;
@@ -102,6 +153,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         double M[D][D] = {};      // sum grad_i W_ij (x) (x_j - x_i) V_j
         double diff = 0;          // sum psi_ij.grad W V_j
         vec gG = vec::zero();     // grad Gamma (shifting)
+        vec gC = vec::zero();     // sum (W_ij/W(dx))^4 grad W V (deltaPlus)
         double Gam = SH ? kern.W0()*V[i] : 0;
 
         cells_.forNeighbours
@@ -122,7 +174,10 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                 if (SH)
                 {
                     gG += FV*rij;
-                    Gam += kern.W(r)*Vj;
+                    const double W = kern.W(r);
+                    Gam += W*Vj;
+                    const double w2 = W*invWdx*W*invWdx;
+                    gC += (w2*w2*FV)*rij;
                     for (int a = 0; a < D; ++a)
                         for (int b = 0; b < D; ++b)
                             M[a][b] -= FV*rij[a]*rij[b];
@@ -176,6 +231,13 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         {
             corrected = invertRenormalisation<D>(M, L);
         }
+        // Tensile instability control: (p_j - p_i) = (p_i + p_j) - 2 p_i
+        // for particles under tension away from the free surface
+        if (SH && tic && pi < 0 && fluid
+         && minEigenvalue<D>(M) >= ticSurfaceEigenvalue)
+        {
+            accP -= (2.0*pi)*gG;
+        }
         if (corrected && kgcContinuity)
         {
             for (int a = 0; a < D; ++a)
@@ -199,6 +261,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         {
             gradGamma[i] = gG;
             Gamma[i] = Gam;
+            if (shifting) shiftGrad[i] = gG + Rw*gC;
         }
         if (fluid)
         {
@@ -221,7 +284,7 @@ void Foam::SPH::sphSystemD<D>::computeRates()
     // are compiled in only when shifting or kernel correction is on
     const bool sh =
         shifting_->kind() != shiftingKind::none
-     || kgcContinuity_ || kgcMomentum_;
+     || kgcContinuity_ || kgcMomentum_ || tic_;
 
     // kernel x viscosity x diffusion x shifting: each combination is one
     // instantiation of the fused loop, chosen here once per evaluation
@@ -280,6 +343,8 @@ void Foam::SPH::sphSystemD<D>::applyShifting(const scalar dt)
 
     const label n = ps_.nOwned;
     const std::vector<vec>& gG = ps_.extraVector("gradGamma");
+    // grad Gamma (fickian), + R G (deltaPlus)
+    const std::vector<vec>& gS = ps_.extraVector("shiftGradient");
     const std::vector<double>& Gam = ps_.extraScalar("Gamma");
     const double Ah = shifting_->A()*h_;
     const double maxShift = shifting_->maxShift()*dx_;
@@ -292,7 +357,7 @@ void Foam::SPH::sphSystemD<D>::applyShifting(const scalar dt)
     for (label i = 0; i < n; ++i)
     {
         if (ps_.type[i] != fluidParticle || Gam[i] < gSurf) continue;
-        vec dr = (-Ah*(global ? Umax : mag(ps_.U[i]))*dt)*gG[i];
+        vec dr = (-Ah*(global ? Umax : mag(ps_.U[i]))*dt)*gS[i];
         if (Gam[i] < gInt)
         {
             // Near the surface: only the part tangential to it

@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::shiftingModels::deltaPlusShifting
+
+Description
+    Particle shifting of the delta-plus-SPH model, Sun, Colagrossi, Marrone
+    & Zhang (J. Comput. Phys. 350 (2017) 374-398, "The delta plus-SPH model:
+    simple procedures for a further improvement of the SPH scheme"; the
+    shifting law is that of their CMAME 2017 / Sun et al. 2019 papers):
+
+        dr_i = -CFL Ma (2h)^2 sum_j [1 + R (W_ij/W(dx))^n] grad_i W_ij V_j
+
+    with CFL Ma = U_max dt/h, i.e. dr_i = -A h U_max dt (grad Gamma_i + R
+    G_i), A = 4, R = 0.2 and n = 4, G_i = sum_j (W_ij/W(dx))^4 grad_i W_ij V_j.
+    The R term is a short-range repulsion that keeps pairs from clumping
+    where the pressure is negative (the Fickian term alone only evens out
+    the concentration).  Near the free surface only the tangential part is
+    applied (normal from grad Gamma), on it nothing, as in
+    Foam::SPH::particleShifting; |dr_i| <= maxShift dx.  The fields are
+    not corrected for the shift (Sun et al. do not either).  n is fixed at
+    4 (a power of the kernel already evaluated: no pow in the pair loop).
+
+Usage
+    shifting { type deltaPlus; A 4; R 0.2; maxShift 0.1; }
+
+    Property      | Description                               | Required | Default
+    type          | deltaPlus                                 | yes      |
+    A             | coefficient of h U_max dt                 | no       | 4
+    R             | anti-clustering weight                    | no       | 0.2
+    velocity      | max (U_max) or local (|u_i|)              | no       | max
+    maxShift      | largest shift per step over dx            | no       | 0.1
+    gammaInterior | Gamma above which the full shift applies  | no       | 0.95
+    gammaSurface  | Gamma below which nothing is shifted      | no       | 0.75
+
+SourceFiles
+    deltaPlusShifting.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_shiftingModels_deltaPlusShifting_H
+#define SPH_shiftingModels_deltaPlusShifting_H
+
+#include "particleShifting.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace shiftingModels
+{
+
+class deltaPlusShifting
+:
+    public particleShifting
+{
+
+public:
+
+    //- Runtime type information
+    TypeName("deltaPlus");
+
+    explicit deltaPlusShifting(const dictionary& dict);
+
+    virtual shiftingKind kind() const { return shiftingKind::deltaPlus; }
+
+};
+
+} // End namespace shiftingModels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
