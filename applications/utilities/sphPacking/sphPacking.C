@@ -1,0 +1,323 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphPacking
+
+Description
+    Fills fluid and wall regions of any geometry (boxes, cylinders, spheres,
+    closed STL surfaces, their unions and differences) with particles and
+    packs them with the algorithm of Colagrossi et al., Comput. Phys.
+    Commun. 183 (2012) 1641 (see Foam::SPH::particlePacking): a lattice cut
+    by the geometry, wall particles in body-fitted layers, then a damped
+    pseudo-dynamics driven by -grad Gamma with the walls moving inside their
+    layers and a frozen layer beyond the free surfaces, until Gamma is
+    uniform.  Writes
+
+      - the start time of an sphFoam case (<startTime>/lagrangian/<cloud>/:
+        positions, U, rho, p, mass, type, origId) as sphSetParticles does:
+        masses rho_i dx^D, density uniform rho0 (plus the background
+        pressure of the equation of state) or hydrostatic
+        (p = rho0 |g| (H - s), s the height against g, H the free surface);
+      - VTK/sphPacking/lagrangian/<cloud>/<cloud>_<iteration>.vtp (+ .series):
+        the lattice (iteration 0) and the packed state, with role (0 fluid,
+        1 wall, 2 frozen), region, Gamma and grad Gamma h;
+      - postProcessing/sphPacking/metrics.dat: Gamma statistics (all fluid,
+        interior, near-wall, near-free-surface, wall particles), max
+        |grad Gamma| h and the minimum pair distance over dx, for the cut
+        lattice and for the packed state.
+
+    The cut lattice is the fluid lattice with the wall particles moved onto
+    their body-fitted layers: the distribution the packing starts from,
+    whose gaps and overlaps along curved walls the packing removes.
+    Options: -lattice writes the cut lattice (no packing), for comparisons.
+
+Usage
+    sphPacking [-dict file] [-lattice] [-case dir]
+
+    system/sphPackingDict: regions and packing controls as in
+    Foam::SPH::particlePacking, plus
+    \table
+        Property    | Description                               | Required | Default
+        hydrostatic | hydrostatic initial density               | no  | no
+        freeSurface | free-surface height along -g [m]          | no  | fluid top + dx/2
+    \endtable
+    constant/sphProperties: dimension, dx, kernel, cloudName and
+    fluid/equationOfState (as for sphFoam).
+
+    Errors (FatalIOError naming the entry and the file): an STL that is not
+    closed, a region with no particle, fluid and wall regions that overlap.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "uniformDimensionedFields.H"
+#include "equationOfState.H"
+#include "kernel.H"
+#include "particlePacking.H"
+#include "cloudIO.H"
+#include "vtkCloudWriter.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "DynamicField.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+void writeMetrics
+(
+    OFstream& os,
+    const word& stage,
+    const SPH::packingMetrics& m,
+    const label iterations
+)
+{
+    auto row = [&](const char* set, const SPH::packingStatistics& s)
+    {
+        os  << stage << ' ' << set << ' ' << s.n << ' ' << s.mean << ' '
+            << s.std << ' ' << s.min << ' ' << s.max << nl;
+    };
+    row("fluid", m.fluid);
+    row("interior", m.interior);
+    row("nearWall", m.nearWall);
+    row("nearFreeSurface", m.nearFreeSurface);
+    row("wall", m.wall);
+    os  << stage << " maxGradGammaH " << m.maxGradGammaH << nl
+        << stage << " minPairFluidOverDx " << m.minPairFluid << nl
+        << stage << " minPairAllOverDx " << m.minPairAll << nl
+        << stage << " iterations " << iterations << nl;
+}
+
+
+template<int D>
+void writeVTK
+(
+    SPH::vtkCloudWriter& writer,
+    const SPH::particlePacking<D>& packer,
+    const label index
+)
+{
+    const label n = packer.particles().size();
+    labelField role(n), region(n);
+    scalarField Gamma(n);
+    vectorField gradGammaH(n, Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        role[i] = packer.role(i);
+        region[i] = packer.region(i);
+        Gamma[i] = packer.Gamma()[i];
+        for (int d = 0; d < D; ++d)
+        {
+            gradGammaH[i][d] = packer.gradGamma()[i][d]*packer.h();
+        }
+    }
+    writer.clear();
+    writer.setPositions(packer.positions());
+    writer.addField("role", role);
+    writer.addField("region", region);
+    writer.addField("Gamma", Gamma);
+    writer.addField("gradGammaH", gradGammaH);
+    const fileName f = writer.write(scalar(index), index);
+    Info<< "Wrote " << f << endl;
+}
+
+
+template<int D>
+void run
+(
+    Time& runTime,
+    const dictionary& packingDict,
+    const SPH::kernel& kernel,
+    SPH::equationOfState& eos,
+    const scalar dx,
+    const vector& g,
+    const word& cloudName,
+    const bool latticeOnly
+)
+{
+    SPH::particlePacking<D> packer(packingDict, kernel, dx, runTime.path());
+    packer.generate();
+    packer.snapWalls();
+
+    SPH::vtkCloudWriter writer
+    (
+        runTime.path()/"VTK"/"sphPacking", cloudName
+    );
+
+    const SPH::packingMetrics before = packer.metrics();
+    packer.printMetrics(Info, "cut lattice", before);
+    writeVTK(writer, packer, 0);
+
+    SPH::packingMetrics after = before;
+    if (!latticeOnly)
+    {
+        packer.pack();
+        after = packer.metrics();
+        packer.printMetrics(Info, "packed", after);
+        writeVTK(writer, packer, max(packer.iterations(), 1));
+    }
+
+    // Metrics file
+    {
+        const fileName dir(runTime.path()/"postProcessing"/"sphPacking");
+        mkDir(dir);
+        OFstream os(dir/"metrics.dat");
+        os.precision(8);
+        os  << "# sphPacking metrics: Gamma = sum_j W_ij V_j (fluid, wall and"
+            << " frozen neighbours), dx = " << dx << ", h = " << packer.h()
+            << nl << "# stage set n mean std min max" << nl;
+        writeMetrics(os, "lattice", before, 0);
+        if (!latticeOnly)
+        {
+            writeMetrics(os, "packed", after, packer.iterations());
+        }
+        Info<< "Wrote " << os.name() << endl;
+    }
+
+    // Start time for sphFoam: fluid and wall particles (the frozen layer
+    // is dropped)
+    const SPH::particleSet<D>& ps = packer.particles();
+    const vectorField allPos(packer.positions());
+    DynamicField<point> pos;
+    DynamicList<label> type;
+    for (label i = 0; i < ps.size(); ++i)
+    {
+        const SPH::packingRole r = packer.role(i);
+        if (r == SPH::packFrozen) continue;
+        pos.append(allPos[i]);
+        type.append(r == SPH::packFluid ? 0 : 1);
+    }
+
+    const scalar gMag = mag(g);
+    const vector up = gMag > 0 ? -g/gMag : vector(Zero);
+    const bool hydrostatic =
+        packingDict.getOrDefault<bool>("hydrostatic", false);
+    scalar sTop = -GREAT, sBottom = GREAT;
+    forAll(pos, i)
+    {
+        if (type[i] == 0)
+        {
+            sTop = max(sTop, pos[i] & up);
+            sBottom = min(sBottom, pos[i] & up);
+        }
+    }
+    const scalar H =
+        packingDict.getOrDefault<scalar>("freeSurface", sTop + 0.5*dx);
+    eos.resolveSoundSpeed(gMag, gMag > 0 ? sTop - sBottom + dx : 0, 0);
+
+    const label n = pos.size();
+    scalarField rho(n), p(n), mass(n);
+    const scalar V = std::pow(dx, D);
+    forAll(pos, i)
+    {
+        scalar pi = eos.backgroundPressure();
+        if (hydrostatic && gMag > 0)
+        {
+            pi += eos.rho0()*gMag*max(H - (pos[i] & up), 0.0);
+        }
+        p[i] = pi;
+        rho[i] = eos.density(pi);
+        mass[i] = rho[i]*V;
+    }
+
+    const word timeName(runTime.timeName());
+    const fileName tmp(SPH::cloudIO::writingDir(runTime, timeName));
+    if (isDir(runTime.path()/tmp)) rmDir(runTime.path()/tmp);
+    SPH::cloudIO::writeCloud
+    (
+        runTime, tmp, timeName, cloudName,
+        pos, vectorField(n, Zero), rho, p, mass, labelField(type),
+        labelField(identity(n))
+    );
+    // Keep anything else of the start time (e.g. a mesh or fields)
+    if (isDir(runTime.path()/timeName))
+    {
+        for
+        (
+            const fileName& sub
+          : {
+                fileName("lagrangian")/cloudName,
+                fileName("uniform")/"lagrangian"/cloudName
+            }
+        )
+        {
+            const fileName to(runTime.path()/timeName/sub);
+            if (isDir(to)) rmDir(to);
+            mkDir(to.path());
+            mv(runTime.path()/tmp/sub, to);
+        }
+        rmDir(runTime.path()/tmp);
+    }
+    else
+    {
+        SPH::cloudIO::commit(runTime, timeName);
+    }
+
+    label nFluid = 0;
+    for (const label t : type) nFluid += (t == 0);
+    Info<< nl << "Wrote " << n << " particles (" << nFluid << " fluid, "
+        << n - nFluid << " wall) to "
+        << runTime.path()/timeName/"lagrangian"/cloudName << nl
+        << "    dx = " << dx << ", c0 = " << eos.c0()
+        << (hydrostatic ? ", hydrostatic density" : "")
+        << (latticeOnly ? ", cut lattice (not packed)" : "") << nl << endl;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Fill fluid and wall regions of any geometry with particles, pack"
+        " them (Colagrossi et al. 2012) and write the start time of an"
+        " sphFoam case"
+    );
+    argList::noParallel();
+    argList::addOption
+    (
+        "dict",
+        "file",
+        "Alternative to system/sphPackingDict"
+    );
+    argList::addBoolOption
+    (
+        "lattice",
+        "Write the cut lattice (body-fitted wall layers, no packing)"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createFields.H"
+
+    const bool latticeOnly = args.found("lattice");
+
+    if (dim == 2)
+    {
+        run<2>
+        (
+            runTime, packingDict, kernelPtr(), eos(), dx, g, cloudName,
+            latticeOnly
+        );
+    }
+    else
+    {
+        run<3>
+        (
+            runTime, packingDict, kernelPtr(), eos(), dx, g, cloudName,
+            latticeOnly
+        );
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,99 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::shapes::triSurfaceShape
+
+Description
+    A closed triangulated surface read with OpenFOAM's triSurface (STL,
+    OBJ, ... by the file extension) and searched with triSurfaceSearch (an
+    octree of the triangles): d(x) = +-|x - x_s|, x_s the nearest surface
+    point, negative where the octree's volume type is inside.
+
+    The surface is checked on reading: every edge must belong to exactly
+    two triangles (closed and manifold) and the two must run through it in
+    opposite directions (consistently oriented); otherwise FatalIOError
+    with the number of open / non-manifold / misoriented edges.  A surface
+    whose normals point inwards (negative enclosed volume) is flipped.
+
+    In 2D the query point keeps its z, so the surface is cut by that plane;
+    the normal loses its z component.
+
+Usage
+    \verbatim
+    { type triSurface; file "body.stl"; scale 0.001; }
+    \endverbatim
+
+    \table
+        Property | Description                                | Required | Default
+        file     | surface file; relative names are looked up in constant/triSurface of the case | yes |
+        scale    | factor on the points (e.g. mm to m)         | no  | 1
+    \endtable
+
+SourceFiles
+    triSurfaceShape.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_shapes_triSurfaceShape_H
+#define SPH_shapes_triSurfaceShape_H
+
+#include "shape.H"
+#include "triSurface.H"
+#include "triSurfaceSearch.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace shapes
+{
+
+class triSurfaceShape
+:
+    public shape
+{
+    fileName file_;
+    autoPtr<triSurface> surf_;
+    autoPtr<triSurfaceSearch> search_;
+    boundBox bb_;
+    scalar span2_;
+
+public:
+
+    TypeName("triSurface");
+
+    triSurfaceShape
+    (
+        const word& name,
+        const dictionary& dict,
+        const label dim,
+        const fileName& caseDir
+    );
+
+    //- Check that surf is closed, manifold and consistently oriented
+    //  (FatalIOError in dict otherwise); returns its enclosed volume
+    static scalar checkClosed
+    (
+        const triSurface& surf,
+        const fileName& file,
+        const dictionary& dict
+    );
+
+    const triSurface& surface() const { return *surf_; }
+
+    virtual scalar distance(const point& p, vector& n) const;
+
+    virtual bool inside(const point& p) const;
+
+    virtual boundBox bounds() const { return bb_; }
+};
+
+
+} // End namespace shapes
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
