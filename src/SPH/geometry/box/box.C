@@ -28,8 +28,17 @@ Foam::SPH::shapes::box::box
 :
     shape(name, dict, dim),
     min_(dict.get<point>("min")),
-    max_(dict.get<point>("max"))
+    max_(dict.get<point>("max")),
+    round_(false)
 {
+    const word corners(dict.getOrDefault<word>("corners", "sharp"));
+    if (corners != "sharp" && corners != "round")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Box " << name << ": entry 'corners' must be sharp or round,"
+            << " found " << corners << exit(FatalIOError);
+    }
+    round_ = (corners == "round");
     for (label d = 0; d < dim_; ++d)
     {
         if (!(max_[d] > min_[d]))
@@ -68,7 +77,7 @@ Foam::scalar Foam::SPH::shapes::box::distance
         }
     }
 
-    if (qMax > 0)
+    if (qMax > 0 && round_)
     {
         // Outside: distance to the nearest face, edge or corner
         const scalar o = mag(out);
@@ -76,7 +85,8 @@ Foam::scalar Foam::SPH::shapes::box::distance
         return o;
     }
 
-    // Inside (or on the surface): the nearest face
+    // Inside (or on the surface), or outside with sharp corners: the
+    // nearest face plane
     n = Zero;
     n[kMax] = sgn[kMax];
     return qMax;

@@ -3,22 +3,31 @@ Class
     Foam::SPH::shapes::box
 
 Description
-    Axis-aligned box [min, max].  Exact signed distance: with
-    q = |x - c| - s/2 per component (c the centre, s the size),
+    Axis-aligned box [min, max].  With q = |x - c| - s/2 per component (c
+    the centre, s the size; in 2D over x and y only: no z extent):
 
-        d = |max(q, 0)| + min(max_k q_k, 0)
+        corners sharp:  d = max_k q_k                    (default)
+        corners round:  d = |max(q, 0)| + min(max_k q_k, 0)
 
-    (in 2D over x and y only: the box has no z extent).
+    Both are exact inside and in sign.  Outside, 'round' is the Euclidean
+    distance (offsets of the box have rounded edges and corners) and
+    'sharp' the largest distance to a face plane, a lower bound of it
+    (offsets are boxes again).  Wall layers are offsets of the wall's
+    surface, so with 'sharp' the layers of a box-shaped tank are boxes: on
+    a lattice aligned with the box they are lattice rows, exactly as a
+    lattice fill puts them, where rounded layers would leave gaps at the
+    corners of the fluid.
 
 Usage
     \verbatim
-    { type box; min (0 0 0); max (1 0.6 0.4); }
+    { type box; min (0 0 0); max (1 0.6 0.4); corners sharp; }
     \endverbatim
 
     \table
-        Property | Description               | Required | Default
-        min      | lower corner [m]          | yes |
-        max      | upper corner [m]          | yes |
+        Property | Description                         | Required | Default
+        min      | lower corner [m]                    | yes |
+        max      | upper corner [m]                    | yes |
+        corners  | sharp or round (distance outside)   | no  | sharp
     \endtable
     'max' must exceed 'min' in every direction of the run (FatalIOError).
 
@@ -46,6 +55,7 @@ class box
     public shape
 {
     point min_, max_;
+    bool round_;
 
 public:
 

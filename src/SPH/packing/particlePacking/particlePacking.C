@@ -81,6 +81,7 @@ void Foam::SPH::particlePacking<D>::computeGamma()
     gradGamma_.resize(n);
     const std::vector<vec>& x = ps_.x;
     const std::vector<double>& V = ps_.m;   // rho = 1 while packing
+    const std::vector<double>& role = ps_.scalars.at("role");
 
     visitKernel<D>
     (
@@ -90,6 +91,13 @@ void Foam::SPH::particlePacking<D>::computeGamma()
             #pragma omp parallel for schedule(static)
             for (label i = 0; i < n; ++i)
             {
+                // Frozen particles are neighbours only
+                if (packingRole(role[i]) == packFrozen)
+                {
+                    Gamma_[i] = 0;
+                    gradGamma_[i] = vec::zero();
+                    continue;
+                }
                 double G = K.W0()*V[i];
                 vec gG = vec::zero();
                 cells_.forNeighbours
