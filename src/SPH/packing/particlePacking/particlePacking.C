@@ -482,12 +482,16 @@ void Foam::SPH::particlePacking<D>::snapWalls()
 {
     std::vector<double>& role = ps_.scalars.at("role");
     std::vector<double>& snap = ps_.scalars.at("snap");
+    std::vector<double>& mobile = ps_.extraScalar("mobile");
     const std::vector<vec>& nrm = ps_.vectors.at("n");
     label nMoved = 0;
     scalar maxMove = 0;
     for (label i = 0; i < ps_.size(); ++i)
     {
         if (packingRole(role[i]) == packFluid) continue;
+        // A wall particle already on its layer (flat walls on the lattice)
+        // stays; one that was moved packs inside its layer
+        mobile[i] = std::abs(snap[i]) > 1e-9*dx_;
         ps_.x[i] += snap[i]*nrm[i];
         if (std::abs(snap[i]) > 1e-9*dx_)
         {
@@ -578,12 +582,20 @@ Foam::label Foam::SPH::particlePacking<D>::pack()
 
         // Damped pseudo-dynamics
         std::vector<double>& moved = ps_.scalars.at("moved");
+        const std::vector<double>& mobile = ps_.extraScalar("mobile");
         const std::vector<vec>& nrm = ps_.vectors.at("n");
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
             const packingRole r = packingRole(role[i]);
-            if (r == packFrozen || (r == packWall && !moveWalls_)) continue;
+            if
+            (
+                r == packFrozen
+             || (r == packWall && !(moveWalls_ && mobile[i] > 0))
+            )
+            {
+                continue;
+            }
             vec a = -gradGamma_[i];
             vec u = (ps_.U[i] + dt*a)*relax;
             if (r == packWall)

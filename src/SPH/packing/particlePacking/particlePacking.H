@@ -32,9 +32,9 @@ Description
         kernel support, so that a fluid particle on the wall sees a full
         kernel;
       - freeSurface frozen: the lattice points outside every region within
-        R of a fluid region are a frozen layer, fixed during the packing,
-        counted in Gamma and dropped from the output, so that a free surface
-        is packed as if the fluid continued (the frozen-layer variant).
+        R of one are a frozen layer, fixed during the packing, counted in
+        Gamma and dropped from the output, so that a free surface is packed
+        as if the fluid continued (the frozen-layer variant).
 
     Constraints during the packing: fluid particles stay inside their
     region (a particle that crosses its surface is put back on it and loses
@@ -42,7 +42,14 @@ Description
     moved further than its distance to the surface at the last ask); wall
     particles move only tangentially and are projected back onto their
     layer surface (moveWalls yes, the default), or stay where they were put
-    (moveWalls no).
+    (moveWalls no).  Wall particles that were already on their layer (flat
+    walls aligned with the lattice) do not move either.
+
+    Frozen particles (fixed, counted in Gamma, not written): the wall
+    lattice points below the wall layers down to a further R (so that the
+    deepest wall layer sees a full kernel), and with freeSurface frozen the
+    lattice points outside every region within R of one (a free surface,
+    and the outer faces of the walls).
 
     Stops when max |Gamma_i - 1| < tolGamma and max |grad Gamma_i| h <
     tolGradGamma over the fluid particles, or after maxIter iterations.
