@@ -74,7 +74,7 @@ void Foam::SPH::particlePacking<D>::buildCells(const bool sort)
 
 
 template<int D>
-void Foam::SPH::particlePacking<D>::computeGamma()
+void Foam::SPH::particlePacking<D>::computeGamma(const bool all)
 {
     const label n = ps_.size();
     Gamma_.resize(n);
@@ -82,6 +82,7 @@ void Foam::SPH::particlePacking<D>::computeGamma()
     const std::vector<vec>& x = ps_.x;
     const std::vector<double>& V = ps_.m;   // rho = 1 while packing
     const std::vector<double>& role = ps_.scalars.at("role");
+    const std::vector<double>& mobile = ps_.extraScalar("mobile");
 
     visitKernel<D>
     (
@@ -91,8 +92,14 @@ void Foam::SPH::particlePacking<D>::computeGamma()
             #pragma omp parallel for schedule(static)
             for (label i = 0; i < n; ++i)
             {
-                // Frozen particles are neighbours only
-                if (packingRole(role[i]) == packFrozen)
+                // Frozen particles are neighbours only; fixed wall
+                // particles too while packing (all false)
+                const packingRole r = packingRole(role[i]);
+                if
+                (
+                    r == packFrozen
+                 || (!all && r == packWall && !(moveWalls_ && mobile[i] > 0))
+                )
                 {
                     Gamma_[i] = 0;
                     gradGamma_[i] = vec::zero();
@@ -545,7 +552,7 @@ Foam::label Foam::SPH::particlePacking<D>::pack()
     for (;; ++it)
     {
         buildCells(it % sortInterval_ == 0);
-        computeGamma();
+        computeGamma(false);
 
         const std::vector<double>& role = ps_.scalars.at("role");
         double maxDev = 0, maxG = 0, Ek = 0;
@@ -625,7 +632,7 @@ template<int D>
 Foam::SPH::packingMetrics Foam::SPH::particlePacking<D>::metrics()
 {
     buildCells(false);
-    computeGamma();
+    computeGamma(true);
 
     const label n = ps_.size();
     const std::vector<double>& role = ps_.scalars.at("role");

@@ -229,8 +229,9 @@ private:
         //- Rebuild the cell list (sorting the particles first if asked)
         void buildCells(const bool sort);
 
-        //- Gamma and grad Gamma of every particle (one gathered pass)
-        void computeGamma();
+        //- Gamma and grad Gamma (one gathered pass) of the fluid and wall
+        //  particles (all), or of those that move (fluid and mobile wall)
+        void computeGamma(const bool all);
 
         //- Enforce the region constraints of particle i
         void constrain(const label i);
