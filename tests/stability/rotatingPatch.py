@@ -10,6 +10,7 @@ the tensile instability there.
 Schemes:
     standard   the notes' scheme (+ delta-SPH), no shifting, no TIC
     tic        + tensile instability control only
+    shifting   + delta-plus shifting only
     deltaPlus  + TIC + delta-plus shifting (Sun et al. 2017): the recommended
 
 Per write time: the smallest pair distance over dx, the number of particles
@@ -40,24 +41,9 @@ hdx = 2.0
 SCHEMES = {
     "standard": {},
     "tic": {"tensileInstabilityControl": True},
+    "shifting": {"shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1}},
     "deltaPlus": {"tensileInstabilityControl": True,
                   "shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1}},
-    "dpS0": {"tensileInstabilityControl": True,
-                  "shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1, "gammaSurface": 0}},
-    "dpS0av": {"tensileInstabilityControl": True,
-               "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                     "viscosity": {"type": "artificial", "alpha": 0.02}},
-                  "shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1, "gammaSurface": 0}},
-    "gi85": {"tensileInstabilityControl": True,
-               "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                     "viscosity": {"type": "artificial", "alpha": 0.02}},
-                  "shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1, "gammaSurface": 0, "gammaInterior": 0.85}},
-    "gi85A8": {"tensileInstabilityControl": True,
-               "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                     "viscosity": {"type": "artificial", "alpha": 0.02}},
-                  "shifting": {"type": "deltaPlus", "A": 8, "R": 0.2, "maxShift": 0.1, "gammaSurface": 0, "gammaInterior": 0.85}},
-    "stdav": {"fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                     "viscosity": {"type": "artificial", "alpha": 0.02}}},
 }
 
 
@@ -122,13 +108,16 @@ def run(scheme, n, tEnd, writeInterval=0.1):
         L0 = Lz if L0 is None else L0
         w = wendland(np.hypot(x[:, 0], x[:, 1]), h)*m/cl["rho"]
         pc = (w*p).sum()/w.sum() if w.sum() > 0 else np.nan
-        # Voids: empty dx-cells inside the circle of radius 0.35 L, which
-        # the patch covers at all times (its inscribed circle is 0.5 L)
-        occ = set(map(tuple, np.floor(x/dx).astype(int)))
+        # Voids: empty 2dx-cells inside the circle of radius 0.35 L, which
+        # the patch covers at all times (its inscribed circle is 0.5 L); a
+        # regular distribution leaves none empty, clumping does
+        occ = set(map(tuple, np.floor(x/(2*dx)).astype(int)))
         cells = [(i, j) for i in range(-n, n) for j in range(-n, n)
-                 if np.hypot((i + 0.5)*dx, (j + 0.5)*dx) < 0.35*L]
+                 if np.hypot((i + 1)*2*dx, (j + 1)*2*dx) < 0.35*L and np.hypot(i*2*dx, j*2*dx) < 0.35*L]
         voids = sum(1 for c in cells if c not in occ)/len(cells)
-        hist.append((t, d.min()/dx, int((d > 1.5*dx).sum()), Lz/L0 - 1, pc/abs(p0Centre), voids))
+        core = np.hypot(x[:, 0], x[:, 1]) < 0.35*L
+        hist.append((t, d.min()/dx, int((d > 1.5*dx).sum()), Lz/L0 - 1, pc/abs(p0Centre), voids,
+                     d[core].min()/dx if core.any() else np.nan))
     hist = np.array(hist)
     summary = {"scheme": scheme, "n": n, "tEnd": hist[-1, 0] if len(hist) else 0,
                "completed": rc == 0 and abs(hist[-1, 0] - tEnd) < 1e-6,
@@ -136,6 +125,7 @@ def run(scheme, n, tEnd, writeInterval=0.1):
                "angularMomentumDriftMax": np.abs(hist[:, 3]).max(),
                "centrePressureEarly": hist[hist[:, 0] <= 0.5 + 1e-9, 4].mean(),
                "voidFractionMax": hist[:, 5].max(),
+               "minPairCoreOverDx": np.nanmin(hist[:, 6]),
                "particleStepsPerS": np.mean(rates[1:]) if len(rates) > 1 else (rates[0] if rates else 0),
                "wall_s": wall}
     return hist, summary
@@ -145,22 +135,22 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=40)
     ap.add_argument("--tEnd", type=float, default=5.0)
-    ap.add_argument("--schemes", default="standard,tic,deltaPlus")
+    ap.add_argument("--schemes", default="standard,tic,shifting,deltaPlus")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     rows = []
     for s in a.schemes.split(","):
         hist, summ = run(s, a.n, a.tEnd)
         rows.append(summ)
-        print("  %-9s n %d: t %.2f  min pair %.3f dx  separated %d  |dL/L| %.2e  p_c(t<=0.5) %.3f of |p0|"
-              "  voids %.3f  %.2e particle-steps/s" % (
-                  s, a.n, summ["tEnd"], summ["minPairOverDx"], summ["separatedMax"],
+        print("  %-9s n %d: t %.2f  min pair %.3f dx (core %.3f dx)  separated %d  |dL/L| %.2e"
+              "  p_c(t<=0.5) %.3f of |p0|  voids %.3f  %.2e particle-steps/s" % (
+                  s, a.n, summ["tEnd"], summ["minPairOverDx"], summ["minPairCoreOverDx"], summ["separatedMax"],
                   summ["angularMomentumDriftMax"], summ["centrePressureEarly"],
                   summ["voidFractionMax"], summ["particleStepsPerS"]))
         if a.out:
             os.makedirs(a.out, exist_ok=True)
             np.savetxt(os.path.join(a.out, "rotatingPatch_%s_%d.csv" % (s, a.n)), hist, delimiter=",",
-                       header="t,minPairOverDx,separated,dL_over_L0,pCentre_over_absP0,voidFraction",
+                       header="t,minPairOverDx,separated,dL_over_L0,pCentre_over_absP0,voidFraction,minPairCoreOverDx",
                        comments="")
     return rows
 

@@ -58,6 +58,7 @@ private:
     std::vector<label> cellStart_;
     std::vector<label> order_;
     std::vector<label> cellOf_;
+    std::vector<label> fill_;
 
 public:
 
@@ -134,10 +135,12 @@ public:
             cellStart_[c + 1] += cellStart_[c];
         }
         order_.resize(n);
-        std::vector<label> fill(cellStart_.begin(), cellStart_.end() - 1);
+        // Slots: a member, so that no large block is allocated (and page
+        // faulted in) every step
+        fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
         for (label i = 0; i < n; ++i)
         {
-            order_[fill[cellOf_[i]]++] = i;
+            order_[fill_[cellOf_[i]]++] = i;
         }
     }
 

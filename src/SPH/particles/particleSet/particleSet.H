@@ -167,6 +167,32 @@ public:
             }
         }
 
+        //- Copy of another set, field by field with OpenMP (an assignment
+        //  is one serial memmove per field: the blow-up backup is taken
+        //  every step)
+        void copyFrom(const particleSet& o)
+        {
+            copyField(x, o.x); copyField(U, o.U); copyField(Uw, o.Uw);
+            copyField(rho, o.rho); copyField(p, o.p); copyField(m, o.m);
+            copyField(type, o.type); copyField(id, o.id);
+            // Extras: same names as the source, unused ones dropped
+            for (auto it = scalars.begin(); it != scalars.end();)
+            {
+                if (!o.scalars.count(it->first)) it = scalars.erase(it);
+                else ++it;
+            }
+            for (auto it = vectors.begin(); it != vectors.end();)
+            {
+                if (!o.vectors.count(it->first)) it = vectors.erase(it);
+                else ++it;
+            }
+            for (const auto& f : o.scalars) copyField(scalars[f.first], f.second);
+            for (const auto& f : o.vectors) copyField(vectors[f.first], f.second);
+            nOwned = o.nOwned;
+            haloSource = o.haloSource;
+            haloShift = o.haloShift;
+        }
+
         //- Reorder the owned particles: new entry k is old entry order[k].
         //  Halos are dropped (rebuild them after).
         void permute(const std::vector<label>& order)
@@ -215,11 +241,26 @@ private:
             const std::vector<label>& order
         )
         {
-            std::vector<T> g(order.size());
+            // A scratch buffer kept between calls (it holds the previous
+            // storage of a field of the same type after the swap), so that
+            // reordering allocates nothing once the sizes are steady
+            static std::vector<T> g;
             const label n = label(order.size());
+            g.resize(n);
             #pragma omp parallel for schedule(static)
             for (label k = 0; k < n; ++k) g[k] = f[order[k]];
             f.swap(g);
+        }
+
+        template<class T>
+        static void copyField(std::vector<T>& f, const std::vector<T>& src)
+        {
+            const label n = label(src.size());
+            f.resize(n);
+            T* __restrict__ d = f.data();
+            const T* __restrict__ s = src.data();
+            #pragma omp parallel for schedule(static)
+            for (label k = 0; k < n; ++k) d[k] = s[k];
         }
 };
 

@@ -1280,7 +1280,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
 {
     const scalar dt = runTime_.deltaTValue();
 
-    backup_ = ps_;
+    backup_.copyFrom(ps_);
     backupTime_ = runTime_.value() - dt;
 
     if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
