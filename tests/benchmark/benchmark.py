@@ -34,11 +34,29 @@ ap.add_argument("--hdx", type=float, default=1.414)
 ap.add_argument("--diffusion", default="fourtakas",
                 help="density diffusion model (DualSPHysics default: Fourtakas)")
 ap.add_argument("--out", default=os.path.join(ROOT, "tests", "results", "benchmark"))
+ap.add_argument("--switches", action="store_true",
+                help="cost of each switch: the configuration with one option changed at a time")
 args = ap.parse_args()
+
+# One option changed at a time from the reference configuration (--switches)
+SWITCHES = [
+    ("reference (fourtakas, artificial viscosity)", {}),
+    ("densityDiffusion none", {"densityDiffusion": {"type": "none"}}),
+    ("densityDiffusion molteniColagrossi", {"densityDiffusion": {"type": "molteniColagrossi", "delta": 0.1}}),
+    ("densityDiffusion antuono", {"densityDiffusion": {"type": "antuono", "delta": 0.1}}),
+    ("viscosity laminar", {"fluid": "laminar"}),
+    ("shifting fickian", {"shifting": {"type": "fickian", "A": 2}}),
+    ("shifting deltaPlus", {"shifting": {"type": "deltaPlus"}}),
+    ("tensileInstabilityControl", {"tensileInstabilityControl": True}),
+    ("deltaPlus + TIC", {"shifting": {"type": "deltaPlus"}, "tensileInstabilityControl": True}),
+    ("kernelCorrection continuity + momentum", {"kernelCorrection": {"continuity": True, "momentum": True}}),
+    ("walls dynamic (DBC)", {"walls": {"type": "dynamic"}}),
+    ("timeScheme predictorCorrector", {"timeScheme": {"type": "predictorCorrector"}}),
+]
 os.makedirs(args.out, exist_ok=True)
 
 
-def make_case(nFluid, dim):
+def make_case(nFluid, dim, changes=None, tag=""):
     """Dam-break column (width a, height 2a; depth a in 3D) in a 4a tank."""
     per = nFluid/2.0 if dim == 2 else nFluid/2.0
     n = int(round(math.sqrt(per))) if dim == 2 else int(round((nFluid/2.0)**(1/3)))
@@ -50,17 +68,23 @@ def make_case(nFluid, dim):
     h = args.hdx*dx
     dt = 0.2*h/c0
     z0, z1 = (0, 0) if dim == 2 else (0, a)
-    case = Case("benchmark_%dD_%d" % (dim, nFluid))
-    case.setup(
-        {"endTime": args.steps*dt, "deltaT": dt, "adjustTimeStep": False,
-         "writeControl": "timeStep", "writeInterval": 10*args.steps + 1},
-        {"dimension": dim, "dx": dx, "logInterval": max(args.steps//4, 1),
+    case = Case("benchmark_%dD_%d%s" % (dim, nFluid, tag))
+    sph = {"dimension": dim, "dx": dx, "logInterval": max(args.steps//4, 1),
          "kernel": {"type": "wendlandC2", "hdx": args.hdx},
          "fluid": {"rho0": 1000, "equationOfState": {"type": "tait", "c0": c0},
                    "viscosity": {"type": "artificial", "alpha": 0.02}},
          "densityDiffusion": {"type": args.diffusion, "delta": 0.1},
          "walls": {"type": "adami", "slip": "freeSlip"},
-         "timeScheme": {"type": "kickDriftKick"}},
+         "timeScheme": {"type": "kickDriftKick"}}
+    for k, v in (changes or {}).items():
+        if k == "fluid":
+            sph["fluid"]["viscosity"] = {"type": "laminar", "nu": 1e-6}
+        else:
+            sph[k] = v
+    case.setup(
+        {"endTime": args.steps*dt, "deltaT": dt, "adjustTimeStep": False,
+         "writeControl": "timeStep", "writeInterval": 10*args.steps + 1},
+        sph,
         {"hydrostatic": True,
          "regions": {"tank": {"type": "wall", "min": (-L, -L, z0 - (L if dim == 3 else 0)),
                               "max": (4*a + L, 3*a, z1 + (L if dim == 3 else 0)),
@@ -90,6 +114,25 @@ def run(case, threads):
     rate = sum(rates[1:])/len(rates[1:]) if len(rates) > 1 else rates[0]
     return rate, rss, nf, ntot, wall
 
+
+if args.switches:
+    n = int(args.sizes.split(",")[0])
+    th = int(args.threads.split(",")[0])
+    out = []
+    for k, (name, changes) in enumerate(SWITCHES):
+        case = make_case(n, args.dim, changes, "_switch%d" % k)
+        case.run("sphSetParticles")
+        rate, rss, nf, ntot, wall = run(case, th)
+        out.append((name, 1e9/rate))
+        print("%-45s %7.1f ns/particle-step  (%+.0f %%)" % (name, out[-1][1], 100*(out[-1][1]/out[0][1] - 1)))
+        sys.stdout.flush()
+    with open(os.path.join(args.out, "switches.md"), "w") as f:
+        f.write("%dD dam break, %d fluid particles, %d thread(s), %d steps\n\n" % (args.dim, n, th, args.steps))
+        f.write("| configuration | ns/particle-step | vs reference |\n|---|---|---|\n")
+        for name, ns in out:
+            f.write("| %s | %.1f | %+.0f %% |\n" % (name, ns, 100*(ns/out[0][1] - 1)))
+    print("wrote", os.path.join(args.out, "switches.md"))
+    sys.exit(0)
 
 rows = []
 baseline = {}

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Dam break in the Lobovsky et al. (2014) geometry (H = 0.3 m water column
 2H long in a 1.61 m tank) run to T = t sqrt(g/H) = 8, past the overturning
-wave and the second impact on the downstream wall: no NaN (the run ends
+wave and the second impact on the downstream wall (closed tank 3H high):
+no NaN (the run ends
 normally), no fluid particle inside a wall or out of the tank, mass exact,
 and the wall-pressure noise at y = 0.2 H (Buchner 2002's sensor): the
 standard deviation of the probe signal minus its running mean over 0.1
@@ -20,7 +21,8 @@ sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
 from sphcase import Case, np  # noqa: E402
 
 H, g, rho0 = 0.3, 9.81, 1000.0
-Lt, Ht = 1.61, 0.6
+Lt, Ht = 1.61, 0.9   # a closed tank 3H high: the thin run-up jet on the
+                     # downstream wall would climb over open walls
 hdx = 2.0
 
 
@@ -40,14 +42,14 @@ def run(diffusion, n, TEnd):
            "timeScheme": {"type": "kickDriftKick"}}
     case = Case("damBreakLong_%s_%d" % (diffusion, n))
     case.setup(
-        {"endTime": tEnd, "writeInterval": tEnd/4, "maxCo": 0.25,
+        {"endTime": tEnd, "writeInterval": tEnd/float(os.environ.get("SPH_DBL_WRITES", "4")), "maxCo": 0.25,
          "functions": {"probes": {"type": "sphProbes", "libs": "(SPH)", "fields": "(p)",
                                   "points": "((%g %g 0))" % (Lt, yProbe),
                                   "writeControl": "runTime", "writeInterval": 0.001}}},
         sph,
         {"hydrostatic": True,
-         "regions": {"tank": {"type": "wall", "min": (-Lw, -Lw, 0), "max": (Lt + Lw, Ht, 0),
-                              "holes": [{"min": (0, 0, 0), "max": (Lt, 10, 0)}]},
+         "regions": {"tank": {"type": "wall", "min": (-Lw, -Lw, 0), "max": (Lt + Lw, Ht + Lw, 0),
+                              "holes": [{"min": (0, 0, 0), "max": (Lt, Ht, 0)}]},
                      "column": {"type": "fluid", "min": (0, 0, 0), "max": (2*H, H, 0)}}},
         g=(0, -g, 0))
     case.run("sphSetParticles")
@@ -59,8 +61,10 @@ def run(diffusion, n, TEnd):
     last = case.cloud(times[-1][1])
     fl = last["type"] == 0
     x = last["positions"][fl]
-    inside = ((x[:, 0] > 0) & (x[:, 0] < Lt) & (x[:, 1] > 0)).all()
-    print("  fluid x in [%.4f, %.4f], y in [%.4f, %.4f]" % (x[:, 0].min(), x[:, 0].max(), x[:, 1].min(), x[:, 1].max()))
+    # Depth beyond the wall surfaces (the wall guard leaves a particle on
+    # the surface, to 1e-3 dx at corners); a crossing is a depth over 1e-2 dx
+    depth = max(0.0, -x[:, 0].min(), x[:, 0].max() - Lt, -x[:, 1].min(), x[:, 1].max() - Ht)
+    inside = depth < 1e-2*dx
     # Same particles with the same masses (the order changes with reordering)
     massExact = np.array_equal(np.sort(first["mass"][first["type"] == 0]), np.sort(last["mass"][fl]))
     # Probe signal
@@ -76,7 +80,7 @@ def run(diffusion, n, TEnd):
     noise = np.std((p - smooth)[sel])/(rho0*g*H)
     return {"diffusion": diffusion, "n": n, "TEnd": T[-1] if len(T) else 0,
             "completed": rc == 0 and abs(times[-1][0] - tEnd) < 1e-6,
-            "inside": bool(inside), "massExact": bool(massExact),
+            "inside": bool(inside), "depthOverDx": depth/dx, "massExact": bool(massExact),
             "nFluid": int(fl.sum()), "nFluid0": int((first["type"] == 0).sum()),
             "noise": noise, "wall_s": wall}
 
@@ -91,9 +95,9 @@ def main():
     for d in a.diffusions.split(","):
         s = run(d, a.n, a.TEnd)
         rows.append(s)
-        print("  %-12s H/dx %d: T %.2f completed %s inside %s mass exact %s (%d of %d fluid)"
+        print("  %-12s H/dx %d: T %.2f completed %s inside %s (depth %.1e dx) mass exact %s (%d of %d fluid)"
               "  wall-pressure noise %.4f rho g H  (%.0f s)" % (
-                  d, a.n, s["TEnd"], s["completed"], s["inside"], s["massExact"],
+                  d, a.n, s["TEnd"], s["completed"], s["inside"], s["depthOverDx"], s["massExact"],
                   s["nFluid"], s["nFluid0"], s["noise"], s["wall_s"]))
     return rows
 

@@ -9,14 +9,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from sphcase import Case, Checks, np, REFDATA, need_refdata
 
 need_refdata(os.path.join(REFDATA, "taylor_green_2d.txt"))
-Re, U, L = 100.0, 1.0, 1.0
+Re, U, L = float(os.environ.get("SPH_TG_RE", "100")), 1.0, 1.0
 nu = U*L/Re
 n = int(os.environ.get("SPH_TG_N", "50"))
 dx = L/n
 c0 = float(os.environ.get("SPH_TG_C0", "10.0"))
 b = -8*np.pi**2/Re
 
-case = Case("taylorGreen")
+case = Case("taylorGreen" + ("" if Re == 100 else "_Re%g" % Re))
 case.setup(
     {"endTime": float(os.environ.get("SPH_TG_TEND", "1.0")), "writeInterval": 0.1, "maxCo": 0.25},
     {"dimension": 2, "dx": dx, "logInterval": 1000,
@@ -49,6 +49,16 @@ for t, name in case.times():
     ue = -U*np.exp(b*t)*np.cos(2*np.pi*x[:, 0])*np.sin(2*np.pi*x[:, 1])
     ve = U*np.exp(b*t)*np.sin(2*np.pi*x[:, 0])*np.cos(2*np.pi*x[:, 1])
     L1 = np.abs(np.sqrt((u**2).sum(axis=1)) - np.sqrt(ue**2 + ve**2)).mean()/np.sqrt(ue**2 + ve**2).mean()
-    print("  t = %.2f  amplitude/exact = %.4f  L1(velocity) = %.4f" % (t, ratio, L1))
-c.check("decay within 5 % of exp(-8 pi^2 t/Re) up to t = 1", worst < 0.05, "(worst %.2f %%)" % (100*worst))
+    # Clustering: the smallest distance between two particles (periodic)
+    xp = np.mod(x[:, :2], L)
+    dmin = np.inf
+    for k0 in range(0, len(xp), 500):
+        dd = xp[k0:k0 + 500, None, :] - xp[None, :, :]
+        dd -= L*np.round(dd/L)
+        r = np.sqrt((dd**2).sum(axis=2))
+        r[r == 0] = np.inf
+        dmin = min(dmin, r.min())
+    dmin /= dx
+    print("  t = %.2f  amplitude/exact = %.4f  L1(velocity) = %.4f  min pair %.3f dx" % (t, ratio, L1, dmin))
+c.check("decay within 5 %% of exp(-8 pi^2 t/Re) up to t = %g" % t, worst < 0.05, "(worst %.2f %%)" % (100*worst))
 c.finish()

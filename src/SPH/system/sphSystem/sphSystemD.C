@@ -36,6 +36,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     ratesFromRestart_(false),
     step_(0),
     nRemoved_(0),
+    wallGuardCount_(0),
     particleSteps_(0),
     lastReportWall_(0),
     lastReportParticleSteps_(0),
@@ -546,6 +547,11 @@ void Foam::SPH::sphSystemD<D>::prePass()
     const bool grad = diffusion_->kind() == diffusionKind::antuono;
     if (!adami && !grad) return;
 
+    if (adami)
+    {
+        nearWall_.assign(ps_.nOwned, 0);
+    }
+
     visitKernel<D>
     (
         kernel_(), h_,
@@ -580,6 +586,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
     const vec g = gravityNow();
     const double pb = eos.backgroundPressure();
     const double rho0 = eos.rho0();
+    std::uint8_t* near = adami ? nearWall_.data() : nullptr;
 
     #pragma omp parallel for schedule(dynamic, 256)
     for (label i = 0; i < n; ++i)
@@ -595,6 +602,12 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
                 [&](const label j, const vec& rij, const double r2)
                 {
                     if (type[j] != fluidParticle) return;
+                    // Fluid within the support of a wall: checked by
+                    // the wall guard after the step (the same value from
+                    // every writer)
+                    const label src = j < n ? j : ps_.haloSource[j - n];
+                    #pragma omp atomic write
+                    near[src] = 1;
                     const double W = kern.W(std::sqrt(r2));
                     sumW += W;
                     sumPW += p[j]*W;
@@ -688,6 +701,68 @@ Foam::label Foam::SPH::sphSystemD<D>::checkState() const
         if (!ok) first = std::min(first, i);
     }
     return first < n ? first : -1;
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::wallGuard()
+{
+    if (walls_->kind() != wallKind::adami || nearWall_.size() != size_t(ps_.nOwned))
+    {
+        return;
+    }
+    visitKernel<D>
+    (
+        kernel_(), h_,
+        [&](const auto& K) { this->wallGuardLoop(K); }
+    );
+}
+
+
+template<int D>
+template<class K>
+void Foam::SPH::sphSystemD<D>::wallGuardLoop(const K& kern)
+{
+    const label n = ps_.nOwned;
+    const auto& type = ps_.type;
+    const std::vector<double>& V = ps_.extraScalar("V");
+    const double halfDx = 0.5*dx_;
+    label nFixed = 0;
+
+    #pragma omp parallel for schedule(dynamic, 64) reduction(+: nFixed)
+    for (label i = 0; i < n; ++i)
+    {
+        if (!nearWall_[i] || type[i] != fluidParticle) continue;
+        const vec xi = ps_.x[i];
+        vec gW = vec::zero();
+        double best = GREAT;
+        label jw = -1;
+        cells_.forNeighbours
+        (
+            xi, ps_.x,
+            [&](const label j, const vec& rij, const double r2)
+            {
+                if (type[j] != wallParticle) return;
+                gW += (kern.F(std::sqrt(r2))*V[j])*rij;
+                if (r2 < best) { best = r2; jw = j; }
+            }
+        );
+        const double g = mag(gW);
+        if (jw < 0 || !(g > 0)) continue;
+        // Unit normal out of the wall (grad_i W points toward the walls)
+        const vec nw = (-1.0/g)*gW;
+        // Distance to the wall surface, half a spacing beyond the nearest
+        // wall particle's centre
+        const double d = dot(xi - ps_.x[jw], nw) - halfDx;
+        if (d < 0)
+        {
+            ps_.x[i] = xi - d*nw;
+            const double un = dot(ps_.U[i], nw);
+            if (un < 0) ps_.U[i] -= un*nw;
+            ++nFixed;
+        }
+    }
+    wallGuardCount_ += nFixed;
 }
 
 
@@ -1318,6 +1393,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
             << exit(FatalError);
     }
 
+    wallGuard();
     removeEscaped();
 
     // Warn when the Mach number passes 0.1, and again each time it grows by
@@ -1400,7 +1476,12 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
         << "  Ma = " << umax/eos_->c0()
         << "  rho [" << rmin << ", " << rmax << "]"
         << "  " << rate << " particle-steps/s"
-        << "  ETA " << eta << " s" << endl;
+        << "  ETA " << eta << " s";
+    if (wallGuardCount_)
+    {
+        Info<< "  wall guard " << wallGuardCount_;
+    }
+    Info<< endl;
 }
 
 

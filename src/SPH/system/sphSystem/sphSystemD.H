@@ -127,6 +127,11 @@ private:
 
         label step_;
         label nRemoved_;
+        //- Wall-guard corrections so far
+        label wallGuardCount_;
+        //- Fluid particles within the support of a wall particle (set by
+        //  the Adami pre-pass, used by the wall guard)
+        std::vector<std::uint8_t> nearWall_;
         label particleSteps_;
         clockTime clock_;
         scalar lastReportWall_;
@@ -175,6 +180,17 @@ private:
         label checkState() const;
 
         void removeEscaped();
+
+        //- Wall guard (Adami walls): a fluid particle that has passed the
+        //  wall surface (half a spacing beyond the centre of the nearest
+        //  wall particle, along the normal -sum_w grad W V_w) is put back on
+        //  it and its velocity into the wall removed.  The extrapolated wall
+        //  pressure cannot hold a lone particle or a thin film against
+        //  gravity or a fast impact; in a resolved flow it never acts.
+        void wallGuard();
+
+        template<class K>
+        void wallGuardLoop(const K& kern);
 
         //- Outside the domain bounds along a non-periodic direction
         inline bool escaped(const vec& x) const

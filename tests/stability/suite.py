@@ -1,0 +1,108 @@
+#!/usr/bin/python3
+"""The stability suite, full versions (the short ones are case tests in
+./Alltest: rotatingPatch, damBreakLong, hydrostaticTank, taylorGreen).
+Runs each hard case with and without the switches it needs and writes
+doc/stability/results.md (the table committed with the code) and the
+history CSVs beside it.
+
+    rotating square patch, 50 particles per side, to t = 5
+    dam break (Lobovsky geometry), H/dx = 30, to T = 8
+    hydrostatic tank held for t sqrt(g/H) = 100
+    Taylor-Green at Re = 100 and 1000 to t = 2, with and without shifting
+
+usage: tests/stability/suite.py [--only rotatingPatch,damBreak,tank,taylorGreen]
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
+import rotatingPatch  # noqa: E402
+import damBreakLong  # noqa: E402
+from sphcase import np  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--only", default="rotatingPatch,damBreak,tank,taylorGreen")
+ap.add_argument("--out", default=os.path.join(ROOT, "doc", "stability"))
+a = ap.parse_args()
+os.makedirs(a.out, exist_ok=True)
+only = a.only.split(",")
+md = []
+
+
+def section(title, lines):
+    md.append("## " + title + "\n\n" + "\n".join(lines) + "\n")
+    print("\n".join(lines))
+    sys.stdout.flush()
+
+
+if "rotatingPatch" in only:
+    n, tEnd = 50, 5.0
+    rows = ["Command: `tests/stability/rotatingPatch.py --n %d --tEnd %g`\n" % (n, tEnd),
+            "| scheme | reaches t = 5 | min pair / dx (all) | min pair / dx (core r < 0.35 L) | separated | max abs(dL/L) | p_centre(t <= 0.5) / abs(p0) | ns/particle-step |",
+            "|---|---|---|---|---|---|---|---|"]
+    for s in ("standard", "tic", "shifting", "deltaPlus"):
+        hist, r = rotatingPatch.run(s, n, tEnd)
+        np.savetxt(os.path.join(a.out, "rotatingPatch_%s_%d.csv" % (s, n)), hist, delimiter=",",
+                   header="t,minPairOverDx,separated,dL_over_L0,pCentre_over_absP0,voidFraction,minPairCoreOverDx",
+                   comments="")
+        rows.append("| %s | %s | %.3f | %.3f | %d | %.2e | %.3f | %.0f |" % (
+            s, "yes" if r["completed"] else "no (t = %.2f)" % r["tEnd"], r["minPairOverDx"],
+            r["minPairCoreOverDx"], r["separatedMax"], r["angularMomentumDriftMax"],
+            r["centrePressureEarly"], 1e9/r["particleStepsPerS"] if r["particleStepsPerS"] else 0))
+    section("Rotating square patch (L = 1, omega = 1, c0 = 10 U_max, inviscid, delta-SPH antuono 0.1)", rows)
+
+if "damBreak" in only:
+    n = 30
+    rows = ["Command: `tests/stability/damBreakLong.py --n %d --TEnd 8`\n" % n,
+            "| densityDiffusion | reaches T = 8 | depth beyond walls / dx | mass exact | wall-pressure noise / (rho g H) | wall time [s] |",
+            "|---|---|---|---|---|---|"]
+    for d in ("none", "fourtakas", "antuono"):
+        r = damBreakLong.run(d, n, 8.0)
+        rows.append("| %s | %s | %.1e | %s | %.4f | %.1f |" % (
+            d, "yes" if r["completed"] else "no (T = %.2f)" % r["TEnd"], r["depthOverDx"],
+            "yes" if r["massExact"] and r["nFluid"] == r["nFluid0"] else "no", r["noise"], r["wall_s"]))
+    section("Dam break to T = 8 (H = 0.3 m, H/dx = 30, closed tank 3H high, Adami free-slip walls)", rows)
+
+
+def case_test(name, env):
+    e = dict(os.environ, **env)
+    t0 = time.time()
+    r = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tests", "cases", name, "test.py")],
+                       env=e, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return r.returncode, r.stdout, time.time() - t0
+
+
+if "tank" in only:
+    tEnd = 100*np.sqrt(0.5/9.81)
+    rc, out, wall = case_test("hydrostaticTank", {"SPH_TANK_TEND": "%.4f" % tEnd})
+    rows = ["Command: `SPH_TANK_TEND=%.2f tests/cases/hydrostaticTank/test.py` (t sqrt(g/H) = 100)\n" % tEnd,
+            "```"] + [l for l in out.splitlines() if "[" in l or "densityDiffusion" in l] + ["```"]
+    section("Hydrostatic tank held for t sqrt(g/H) = 100 (H/dx = 25)", rows)
+
+if "taylorGreen" in only:
+    rows = ["| Re | shifting | t | amplitude / exact | L1 velocity error | min pair / dx over the run |",
+            "|---|---|---|---|---|---|"]
+    for Re in ("100", "1000"):
+        for sh in ("fickian", "none"):
+            rc, out, wall = case_test("taylorGreen", {"SPH_TG_RE": Re, "SPH_TG_TEND": "2", "SPH_TG_SHIFT": sh})
+            lines = re.findall(r"t = ([0-9.]+)  amplitude/exact = ([0-9.]+)  L1\(velocity\) = ([0-9.]+)  min pair ([0-9.]+) dx", out)
+            if not lines:
+                rows.append("| %s | %s | failed | | | |" % (Re, sh))
+                continue
+            t, amp, l1, _ = lines[-1]
+            dmin = min(float(l[3]) for l in lines)
+            rows.append("| %s | %s | %s | %s | %s | %.3f |" % (Re, sh, t, amp, l1, dmin))
+    section("Taylor-Green vortex to t = 2 (50 x 50, periodic, c0 = 10, background pressure 1)",
+            ["Command: `SPH_TG_RE=<Re> SPH_TG_TEND=2 SPH_TG_SHIFT=<fickian|none> tests/cases/taylorGreen/test.py`\n"] + rows)
+
+with open(os.path.join(a.out, "results.md"), "w") as f:
+    f.write("# Stability suite: results\n\nWritten by `tests/stability/suite.py` (%s).\n\n" % time.strftime("%Y-%m-%d"))
+    f.write("\n".join(md))
+print("wrote", os.path.join(a.out, "results.md"))
