@@ -3,14 +3,15 @@
 
 The configuration of the DualSPHysics reference run: a 2D dam break, Wendland
 C2 with h = 1.414 dx, artificial viscosity alpha = 0.02, delta-SPH density
-diffusion delta = 0.1 (here the Antuono form), walls (here Adami et al.),
+diffusion delta = 0.1 (Fourtakas et al. 2019, as DualSPHysics), walls (here Adami et al.),
 fixed time step from CFL 0.2, no output.  For each particle count and thread
 count it runs a fixed number of steps and reports fluid particle-steps per
 second, ns per particle-step and peak memory per particle (resident set of the
 run minus that of a 1-particle-column run, over the particle count).
 
 usage: tests/benchmark/benchmark.py [--sizes 20000,80000] [--threads 1,2]
-                                    [--steps 200] [--dim 2] [--out DIR]
+                                    [--steps 200] [--dim 2] [--repeat 3]
+                                    [--switches] [--out DIR]
 Writes DIR/benchmark.csv and DIR/benchmark.md (default tests/results/benchmark).
 """
 import argparse
@@ -34,6 +35,7 @@ ap.add_argument("--hdx", type=float, default=1.414)
 ap.add_argument("--diffusion", default="fourtakas",
                 help="density diffusion model (DualSPHysics default: Fourtakas)")
 ap.add_argument("--out", default=os.path.join(ROOT, "tests", "results", "benchmark"))
+ap.add_argument("--repeat", type=int, default=3, help="runs per configuration, alternating (the best counts)")
 ap.add_argument("--switches", action="store_true",
                 help="cost of each switch: the configuration with one option changed at a time")
 args = ap.parse_args()
@@ -118,16 +120,26 @@ def run(case, threads):
 if args.switches:
     n = int(args.sizes.split(",")[0])
     th = int(args.threads.split(",")[0])
-    out = []
+    cases = []
     for k, (name, changes) in enumerate(SWITCHES):
         case = make_case(n, args.dim, changes, "_switch%d" % k)
         case.run("sphSetParticles")
-        rate, rss, nf, ntot, wall = run(case, th)
-        out.append((name, 1e9/rate))
+        cases.append(case)
+    # Round robin over the configurations, --repeat times, the best run of
+    # each counting: the machine's noise only slows a run down, and comes
+    # in spells that a round robin spreads over all configurations
+    best = [0.0]*len(cases)
+    for r in range(args.repeat):
+        for k, case in enumerate(cases):
+            best[k] = max(best[k], run(case, th)[0])
+    out = []
+    for k, (name, changes) in enumerate(SWITCHES):
+        out.append((name, 1e9/best[k]))
         print("%-45s %7.1f ns/particle-step  (%+.0f %%)" % (name, out[-1][1], 100*(out[-1][1]/out[0][1] - 1)))
-        sys.stdout.flush()
+    sys.stdout.flush()
     with open(os.path.join(args.out, "switches.md"), "w") as f:
-        f.write("%dD dam break, %d fluid particles, %d thread(s), %d steps\n\n" % (args.dim, n, th, args.steps))
+        f.write("%dD dam break, %d fluid particles, %d thread(s), %d steps, best of %d runs\n\n"
+                % (args.dim, n, th, args.steps, args.repeat))
         f.write("| configuration | ns/particle-step | vs reference |\n|---|---|---|\n")
         for name, ns in out:
             f.write("| %s | %.1f | %+.0f %% |\n" % (name, ns, 100*(ns/out[0][1] - 1)))
@@ -143,8 +155,17 @@ for dim in [args.dim]:
     for n in [int(s) for s in args.sizes.split(",")]:
         case = make_case(n, dim)
         case.run("sphSetParticles")
-        for th in [int(t) for t in args.threads.split(",")]:
-            rate, rss, nf, ntot, wall = run(case, th)
+        # --repeat runs alternating over the thread counts, the fastest
+        # counting (host noise only ever slows a run down)
+        threads = [int(t) for t in args.threads.split(",")]
+        best = {}
+        for r in range(args.repeat):
+            for th in threads:
+                res = run(case, th)
+                if th not in best or res[0] > best[th][0]:
+                    best[th] = res
+        for th in threads:
+            rate, rss, nf, ntot, wall = best[th]
             bpp = (rss - base_rss)/ntot
             rows.append((dim, nf, ntot, th, rate, 1e9/rate, bpp, wall))
             print("%dD  fluid %8d  total %8d  threads %d  %.3e particle-steps/s  %6.1f ns/particle-step"

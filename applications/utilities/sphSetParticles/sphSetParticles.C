@@ -46,6 +46,16 @@ Usage
             // pressure { type rotatingSquarePatch; L 1; omega 1; centre (0 0 0); }
             //    (incompressible pressure of a rotating square patch)
         }
+        lid
+        {
+            type    wall;
+            min     (0 1 0);
+            max     (1 1.1 0);
+            // On a wall region: the wall velocity of the no-slip condition
+            // (wall particles never move; give a velocity tangential to
+            // the wall: a lid, a belt, a spinning cylinder with rotation)
+            velocity { type uniform; U (1 0 0); }
+        }
     }
     \endverbatim
 
@@ -354,7 +364,10 @@ int main(int argc, char *argv[])
                 vector u(Zero);
                 const dictionary* vd =
                     regions[ri].dict->findDict("velocity");
-                if (vd && regions[ri].fluid)
+                // On a wall region the velocity is the wall's for the
+                // no-slip condition: the particles stay where they are
+                // (a lid, a belt, a spinning cylinder)
+                if (vd)
                 {
                     const word vt(vd->get<word>("type"));
                     if (vt == "uniform")

@@ -8,7 +8,7 @@ from sphcase import Checks, ROOT
 
 out = os.path.join(ROOT, "tests", "results", "run", "benchmarkSmoke")
 r = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tests", "benchmark", "benchmark.py"),
-                    "--sizes", "2000", "--threads", "1,2", "--steps", "20", "--out", out],
+                    "--sizes", "2000", "--threads", "1,2", "--steps", "20", "--repeat", "1", "--out", out],
                    capture_output=True, text=True)
 print(r.stdout[-2000:], r.stderr[-2000:])
 c = Checks()

@@ -20,7 +20,7 @@ case = Case("taylorGreen" + ("" if Re == 100 else "_Re%g" % Re))
 case.setup(
     {"endTime": float(os.environ.get("SPH_TG_TEND", "1.0")), "writeInterval": 0.1, "maxCo": 0.25},
     {"dimension": 2, "dx": dx, "logInterval": 1000,
-     "kernel": {"type": "wendlandC2", "hdx": float(os.environ.get("SPH_TG_HDX", "2.0"))},
+     "kernel": {"type": os.environ.get("SPH_TG_KERNEL", "wendlandC2"), "hdx": float(os.environ.get("SPH_TG_HDX", "2.0"))},
      "fluid": {"rho0": 1.0, "equationOfState": {"type": "linear", "c0": c0, "Uref": U,
                                                 "backgroundPressure": float(os.environ.get("SPH_TG_PB", "1.0"))},
                "viscosity": {"type": "laminar", "nu": nu} if os.environ.get("SPH_TG_VISC", "1") == "1" else {"type": "none"}},

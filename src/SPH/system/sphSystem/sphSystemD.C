@@ -588,7 +588,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
     const double rho0 = eos.rho0();
     std::uint8_t* near = adami ? nearWall_.data() : nullptr;
 
-    #pragma omp parallel for schedule(dynamic, 256)
+    #pragma omp parallel for schedule(guided, 64)
     for (label i = 0; i < n; ++i)
     {
         if (type[i] == wallParticle)
@@ -822,6 +822,7 @@ void Foam::SPH::sphSystemD<D>::wallForceLoop
     const double h = h_;
     const double c0 = eos_->c0();
     const double eta2 = 0.01*h*h;
+    const double eta2Laminar = 1e-4*h*h;   // as in the rate loop
     const double alphaHc0 = viscosity_->alpha()*h*c0;
     const double nu = viscosity_->nu();
 
@@ -868,7 +869,7 @@ void Foam::SPH::sphSystemD<D>::wallForceLoop
                 else if (vk == viscosityKind::laminar)
                 {
                     const double c =
-                        ps_.m[w]*nu*(rhof + rhow)/(rhof*rhow)*F*r2/(r2 + eta2);
+                        ps_.m[w]*nu*(rhof + rhow)/(rhof*rhow)*F*r2/(r2 + eta2Laminar);
                     fv -= (mf*c)*vfw;
                 }
             }

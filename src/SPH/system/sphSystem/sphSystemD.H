@@ -161,7 +161,16 @@ private:
         //- The fused rate loop
         void computeRates();
 
-        template<class K, viscosityKind VK, diffusionKind DK, bool SH>
+        //- Extra sums of the rate loop, compiled in only where an option
+        //  needs them (bits of its EX parameter)
+        enum extraSums
+        {
+            gammaSums = 1,      //!< Gamma, grad Gamma (shifting, TIC)
+            clusterSum = 2,     //!< delta-plus anti-clustering term
+            matrixSum = 4       //!< renormalisation matrix (KGC, TIC)
+        };
+
+        template<class K, viscosityKind VK, diffusionKind DK, int EX>
         void rateLoop(const K& kern);
 
         //- Move the fluid particles by the shifting displacement

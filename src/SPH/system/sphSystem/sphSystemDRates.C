@@ -91,9 +91,13 @@ static constexpr double ticSurfaceEigenvalue = 0.75;
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<int D>
-template<class K, Foam::SPH::viscosityKind VK, Foam::SPH::diffusionKind DK, bool SH>
+template<class K, Foam::SPH::viscosityKind VK, Foam::SPH::diffusionKind DK, int EX>
 void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
 {
+    constexpr bool SH = (EX & gammaSums) != 0;
+    constexpr bool CL = (EX & clusterSum) != 0;
+    constexpr bool MX = (EX & matrixSum) != 0;
+
     const label n = ps_.nOwned;
     const vec* __restrict__ x = ps_.x.data();
     const vec* __restrict__ U = ps_.U.data();
@@ -108,7 +112,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     vec* __restrict__ a = ps_.extraVector("dUdt").data();
     double* __restrict__ dr = ps_.extraScalar("dRhodt").data();
     vec* gradGamma = SH ? ps_.extraVector("gradGamma").data() : nullptr;
-    // grad Gamma + R G (delta-plus shifting), only with shifting
+    // grad Gamma (+ R G, delta-plus), only with shifting
     const bool shifting = shifting_->kind() != shiftingKind::none;
     vec* shiftGrad =
         SH && shifting ? ps_.extraVector("shiftGradient").data() : nullptr;
@@ -122,6 +126,9 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     const double h = h_;
     const double c0 = eos_->c0();
     const double eta2 = 0.01*h*h;
+    // Laminar term: eta only guards r -> 0; 0.01 h^2 would take about 1.5 %
+    // off the Laplacian at every resolution (its neighbours sit at r ~ h)
+    const double eta2Laminar = 1e-4*h*h;
     const double alphaHc0 = viscosity_->alpha()*h*c0;
     const double nu = viscosity_->nu();
     const double deltaHc0 = diffusion_->delta()*h*c0;
@@ -129,7 +136,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     const bool kgcMomentum = kgcMomentum_;
     const vec gHydro = (2.0*eos_->rho0()/(c0*c0))*g;
 
-    #pragma omp parallel for schedule(dynamic, 128)
+    #pragma omp parallel for schedule(guided, 64)
     for (label i = 0; i < n; ++i)
     {
         const bool fluid = (type[i] == fluidParticle);
@@ -159,7 +166,10 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         cells_.forNeighbours
         (
             xi, ps_.x,
+            // Forced inline: the compiler gives up on a pair body this
+            // large, and a call per pair costs more than the extra sums
             [&](const label j, const vec& rij, const double r2)
+            __attribute__((always_inline))
             {
                 if (j == i) return;
                 const double r = std::sqrt(r2);
@@ -176,8 +186,14 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                     gG += FV*rij;
                     const double W = kern.W(r);
                     Gam += W*Vj;
-                    const double w2 = W*invWdx*W*invWdx;
-                    gC += (w2*w2*FV)*rij;
+                    if (CL)
+                    {
+                        const double w2 = W*invWdx*W*invWdx;
+                        gC += (w2*w2*FV)*rij;
+                    }
+                }
+                if (MX)
+                {
                     for (int a = 0; a < D; ++a)
                         for (int b = 0; b < D; ++b)
                             M[a][b] -= FV*rij[a]*rij[b];
@@ -197,9 +213,10 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                 else if (VK == viscosityKind::laminar)
                 {
                     const vec vij = ui - Uw[j];
-                    // m_j (mu_i + mu_j)/(rho_i rho_j) F r2/(r2 + eta2) u_ij
+                    // m_j (mu_i + mu_j)/(rho_i rho_j) F r2/(r2 + eta^2) u_ij
                     const double c =
-                        m[j]*nu*(rhoi + rho[j])/(rhoi*rho[j])*F*r2/(r2 + eta2);
+                        m[j]*nu*(rhoi + rho[j])/(rhoi*rho[j])*F*r2
+                       /(r2 + eta2Laminar);
                     accV += c*vij;
                 }
 
@@ -227,13 +244,13 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         double div = 0;
         bool corrected = false;
         double L[D][D] = {};
-        if (SH && (kgcContinuity || kgcMomentum))
+        if (MX && (kgcContinuity || kgcMomentum))
         {
             corrected = invertRenormalisation<D>(M, L);
         }
         // Tensile instability control: (p_j - p_i) = (p_i + p_j) - 2 p_i
         // for particles under tension away from the free surface
-        if (SH && tic && pi < 0 && fluid
+        if (MX && SH && tic && pi < 0 && fluid
          && minEigenvalue<D>(M) >= ticSurfaceEigenvalue)
         {
             accP -= (2.0*pi)*gG;
@@ -261,7 +278,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         {
             gradGamma[i] = gG;
             Gamma[i] = Gam;
-            if (shifting) shiftGrad[i] = gG + Rw*gC;
+            if (shifting) shiftGrad[i] = CL ? gG + Rw*gC : gG;
         }
         if (fluid)
         {
@@ -280,11 +297,11 @@ void Foam::SPH::sphSystemD<D>::computeRates()
 {
     const viscosityKind vk = viscosity_->kind();
     const diffusionKind dk = diffusion_->kind();
-    // The extra accumulations (Gamma, grad Gamma, renormalisation matrix)
-    // are compiled in only when shifting or kernel correction is on
-    const bool sh =
-        shifting_->kind() != shiftingKind::none
-     || kgcContinuity_ || kgcMomentum_ || tic_;
+    // The extra sums are compiled in only where an option needs them:
+    // fickian shifting Gamma and grad Gamma, delta-plus shifting also the
+    // anti-clustering term, TIC and kernel correction the matrix as well
+    const bool kgcOrTic = kgcContinuity_ || kgcMomentum_ || tic_;
+    const shiftingKind sk = shifting_->kind();
 
     // kernel x viscosity x diffusion x shifting: each combination is one
     // instantiation of the fused loop, chosen here once per evaluation
@@ -298,8 +315,15 @@ void Foam::SPH::sphSystemD<D>::computeRates()
             {
                 constexpr viscosityKind VK = decltype(vkc)::value;
                 constexpr diffusionKind DK = decltype(dkc)::value;
-                if (sh) this->template rateLoop<KT, VK, DK, true>(K);
-                else this->template rateLoop<KT, VK, DK, false>(K);
+                constexpr int all = gammaSums | clusterSum | matrixSum;
+                if (kgcOrTic)
+                    this->template rateLoop<KT, VK, DK, all>(K);
+                else if (sk == shiftingKind::deltaPlus)
+                    this->template rateLoop<KT, VK, DK, gammaSums | clusterSum>(K);
+                else if (sk == shiftingKind::fickian)
+                    this->template rateLoop<KT, VK, DK, gammaSums>(K);
+                else
+                    this->template rateLoop<KT, VK, DK, 0>(K);
             };
             auto withDiffusion = [&](auto vkc)
             {

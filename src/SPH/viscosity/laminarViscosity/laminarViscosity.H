@@ -7,8 +7,13 @@ Description
     (J. Comput. Phys. 136 (1997) 214-226):
 
         a_i += sum_j m_j (mu_i + mu_j)/(rho_i rho_j)
-               (x_ij.grad_i W_ij)/(|x_ij|^2 + 0.01 h^2) (u_i - u_j),
-        mu = rho nu.
+               (x_ij.grad_i W_ij)/(|x_ij|^2 + eta^2) (u_i - u_j),
+        mu = rho nu, eta = 0.01 h.
+
+    eta only keeps the term finite as |x_ij| -> 0.  Morris et al.'s
+    eta^2 = 0.01 h^2 lowers the Laplacian by about 1.5 % at every resolution
+    (h/dx fixed), which the Poiseuille test saw as an error that did not
+    fall with dx; eta^2 = 1e-4 h^2 leaves 0.02 %.
 
 Usage
     viscosity { type laminar; nu 1e-6; }

@@ -1,0 +1,227 @@
+#!/usr/bin/python3
+"""Speed against error: runs benchmark cases at several resolutions and
+configurations, records wall time, particle-steps per second, peak memory
+and the error against the reference, and writes a CSV, a markdown table and
+log-log plots of error against wall time (one curve per configuration,
+the Pareto front marked) into a results folder.
+
+Cases (each the case test of tests/cases/<name>, driven by its environment
+variables, so that the study measures exactly what the tests check):
+    taylorGreen   Re = 100, L1 velocity error at t = 1 (refdata
+                  taylor_green_2d.txt) and the amplitude (decay) error
+    poiseuille    L-infinity error of the profile over nu t/L^2 = 0.02-1
+                  (Morris et al. 1997 series), over u_max
+    hydrostatic   largest pressure error on the centre line over rho0 g H
+    cavity        lid-driven cavity at Re = 100: RMS of u along x = L/2
+                  against Ghia et al. 1982 over U (RMS of v along y = L/2
+                  in the 'extra' column)
+
+Configurations: kernel x h/dx, and for Taylor-Green the schemes of
+TG_SCHEMES (time integrator, shifting, kernel correction, delta-SPH).
+
+usage: tests/study/study.py [--quick] [--out DIR]
+    --quick   Wendland C2, h/dx 2, three resolutions of Taylor-Green and
+              Poiseuille; asserts an observed order >= 0.8 (from the two
+              finest resolutions) and errors that fall with resolution
+              (exit 1 otherwise)
+    full      (default) the kernels wendlandC2, wendlandC4, quinticSpline,
+              cubicSpline at h/dx 1.3, 1.5 and 2.0, the schemes for the
+              default kernel, results in doc/validation/
+"""
+import argparse
+import os
+import re
+import resource
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "tests", "cases", "lib"))
+from sphcase import np  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--quick", action="store_true")
+ap.add_argument("--out", default=None)
+a = ap.parse_args()
+out = a.out or (os.path.join(ROOT, "tests", "results", "study") if a.quick
+                else os.path.join(ROOT, "doc", "validation"))
+os.makedirs(out, exist_ok=True)
+
+CASES = {
+    # name: (test directory, resolution variable, resolutions quick, full)
+    "taylorGreen": ("taylorGreen", "SPH_TG_N", [30, 45, 68], [20, 30, 45, 68]),
+    "poiseuille": ("poiseuille", "SPH_POIS_N", [10, 20, 40], [10, 20, 40, 80]),
+    "hydrostatic": ("hydrostaticTank", "SPH_TANK_NH", [], [12, 25, 50]),
+    "cavity": ("cavity", "SPH_CAV_N", [], [20, 30, 40]),
+}
+KERNEL_VAR = {"taylorGreen": "SPH_TG_KERNEL", "poiseuille": "SPH_POIS_KERNEL", "hydrostatic": None,
+              "cavity": "SPH_CAV_KERNEL"}
+HDX_VAR = {"taylorGreen": "SPH_TG_HDX", "poiseuille": "SPH_POIS_HDX", "hydrostatic": "SPH_TANK_HDX",
+           "cavity": "SPH_CAV_HDX"}
+RUN_DIR = {"taylorGreen": "taylorGreen", "poiseuille": "poiseuille",
+           "hydrostatic": "hydrostaticTank_fourtakas", "cavity": "cavity_study"}
+ERROR_NAME = {"taylorGreen": "L1 velocity error at t = 1", "poiseuille": "max profile error over u_max",
+              "hydrostatic": "max pressure error over rho0 g H", "cavity": "RMS(u on x = L/2) over U"}
+EXTRA_NAME = {"taylorGreen": "abs(amplitude/exact - 1)", "cavity": "RMS(v on y = L/2) over U"}
+KERNELS = ["wendlandC2", "wendlandC4", "quinticSpline", "cubicSpline"]
+# Scheme variants of the Taylor-Green test (its environment variables);
+# "reference" is the test's own: kick-drift-kick, fickian shifting
+TG_SCHEMES = {
+    "reference": {},
+    "predictorCorrector": {"SPH_TG_SCHEME": "predictorCorrector"},
+    "deltaPlusShifting": {"SPH_TG_SHIFT": "deltaPlus"},
+    "kernelCorrection": {"SPH_TG_KC": "1", "SPH_TG_KM": "1"},
+    "deltaSPH": {"SPH_TG_DIFF": "molteniColagrossi"},
+    "noShifting": {"SPH_TG_SHIFT": "none"},
+}
+
+
+def configs(case):
+    """(kernel, h/dx, scheme) triples of a case."""
+    if a.quick:
+        return [("wendlandC2", 2.0, "reference")]
+    if case in ("hydrostatic", "cavity"):
+        return [("wendlandC2", hdx, "reference") for hdx in (1.5, 2.0)]
+    out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.3, 1.5, 2.0)]
+    if case == "taylorGreen":
+        out += [("wendlandC2", 2.0, s) for s in TG_SCHEMES if s != "reference"]
+    return out
+
+
+def run_one(case, kernel, hdx, scheme, n):
+    tdir, nvar, _, _ = CASES[case]
+    env = dict(os.environ)
+    # One thread by default: comparable wall times, and small cases are not
+    # held up by a busy second core (SPH_STUDY_THREADS to change it)
+    env["OMP_NUM_THREADS"] = os.environ.get("SPH_STUDY_THREADS", "1")
+    env[nvar] = str(n)
+    env[HDX_VAR[case]] = str(hdx)
+    if KERNEL_VAR[case]:
+        env[KERNEL_VAR[case]] = kernel
+    if case == "taylorGreen":
+        env.update(TG_SCHEMES[scheme])
+    if case == "cavity":
+        env["SPH_CAV_NAME"] = "cavity_study"
+    logFile = os.path.join(ROOT, "tests", "results", "run", RUN_DIR[case], "log.sphFoam")
+    if os.path.exists(logFile):
+        os.remove(logFile)      # never read a previous run's log
+    t0 = time.time()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    r = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tests", "cases", tdir, "test.py")],
+                       env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    wall = time.time() - t0
+    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss*1024
+    text = r.stdout
+    log = open(logFile).read() if os.path.exists(logFile) else ""
+    rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
+    solver = [float(x) for x in re.findall(r"sphFoam: exit 0, ([0-9.]+) s", text)]
+    if case == "taylorGreen":
+        rows = re.findall(r"t = ([0-9.]+)  amplitude/exact = ([0-9.]+)  L1\(velocity\) = ([0-9.]+)", text)
+        err = float(rows[-1][2]) if rows else np.nan
+        extra = abs(float(rows[-1][1]) - 1) if rows else np.nan
+    elif case == "poiseuille":
+        errs = [float(x) for x in re.findall(r"max error ([0-9.]+) %", text)]
+        err = max(errs)/100 if errs else np.nan
+        extra = np.nan
+    elif case == "cavity":
+        m = re.findall(r"RMS\(u on x=0.5\)/U = ([0-9.]+)  RMS\(v on y=0.5\)/U = ([0-9.]+)", text)
+        err = float(m[-1][0]) if m else np.nan
+        extra = float(m[-1][1]) if m else np.nan
+    else:
+        m = re.findall(r"fourtakas: pressure within 2 % of rho0 g H \(max ([0-9.]+) %\)", text)
+        err = float(m[0])/100 if m else np.nan
+        extra = np.nan
+    return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
+            "error": err, "extra": extra, "wall_s": solver[-1] if solver else wall,
+            "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else (rates[0] if rates else np.nan),
+            "peak_rss_MB": rss/1e6}
+
+
+rows = []
+for case, (tdir, nvar, quick, full) in CASES.items():
+    ns = quick if a.quick else full
+    for (kernel, hdx, scheme) in configs(case):
+        for n in ns:
+            r = run_one(case, kernel, hdx, scheme, n)
+            rows.append(r)
+            print("%-11s %-13s h/dx %.1f %-18s n %3d  error %.4g  solver %.1f s  %.3g particle-steps/s" % (
+                case, kernel, hdx, scheme, n, r["error"], r["wall_s"], r["particle_steps_per_s"]))
+            sys.stdout.flush()
+
+keys = ["case", "kernel", "hdx", "scheme", "n", "error", "extra", "wall_s", "particle_steps_per_s", "peak_rss_MB"]
+with open(os.path.join(out, "study.csv"), "w") as f:
+    f.write(",".join(keys) + "\n")
+    for r in rows:
+        f.write(",".join(str(r[k]) for k in keys) + "\n")
+
+
+def order(rs):
+    """Observed order from the two finest resolutions: error ~ dx^p."""
+    rs = sorted(rs, key=lambda r: r["n"])
+    if len(rs) < 2:
+        return np.nan
+    e1, e2 = rs[-2]["error"], rs[-1]["error"]
+    return np.log(e1/e2)/np.log(rs[-1]["n"]/rs[-2]["n"])
+
+
+def pareto(points):
+    """Indices of the points not dominated in (time, error)."""
+    idx = []
+    for i, (t, e) in enumerate(points):
+        if not any((t2 <= t and e2 <= e) and (t2 < t or e2 < e) for j, (t2, e2) in enumerate(points) if j != i):
+            idx.append(i)
+    return idx
+
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+md = ["# Speed against error\n", "Written by `tests/study/study.py%s`.\n" % (" --quick" if a.quick else "")]
+failures = []
+for case in CASES:
+    rs = [r for r in rows if r["case"] == case]
+    if not rs:
+        continue
+    md.append("## %s\n" % case)
+    md.append("Error: %s.\n" % ERROR_NAME[case])
+    md.append("| kernel | h/dx | scheme | n | error | %s | solver wall [s] | particle-steps/s | observed order |"
+              % EXTRA_NAME.get(case, "-"))
+    md.append("|---|---|---|---|---|---|---|---|---|")
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    cfgs = sorted(set((r["kernel"], r["hdx"], r["scheme"]) for r in rs))
+    for cfg in cfgs:
+        cr = sorted([r for r in rs if (r["kernel"], r["hdx"], r["scheme"]) == cfg], key=lambda r: r["n"])
+        p = order(cr)
+        for r in cr:
+            md.append("| %s | %.1f | %s | %d | %.4g | %.4g | %.2f | %.3g | %s |" % (
+                r["kernel"], r["hdx"], r["scheme"], r["n"], r["error"], r["extra"], r["wall_s"],
+                r["particle_steps_per_s"], "%.2f" % p if r is cr[-1] else ""))
+        ax.loglog([r["wall_s"] for r in cr], [r["error"] for r in cr], "o-",
+                  label="%s h/dx %.1f %s" % cfg)
+        if a.quick:
+            if not (p >= 0.8):
+                failures.append("%s %s: observed order %.2f < 0.8" % (case, cfg, p))
+            if any(cr[k + 1]["error"] >= cr[k]["error"] for k in range(len(cr) - 1)):
+                failures.append("%s %s: error does not fall with resolution" % (case, cfg))
+    pts = [(r["wall_s"], r["error"]) for r in rs]
+    front = sorted((pts[i] for i in pareto(pts)), key=lambda q: q[0])
+    ax.loglog([q[0] for q in front], [q[1] for q in front], "k--", lw=2, alpha=0.5, label="Pareto front")
+    ax.set_xlabel("solver wall time [s]")
+    ax.set_ylabel(ERROR_NAME[case])
+    ax.set_title(case)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "%s.png" % case), dpi=90)
+    plt.close(fig)
+    on = [rs[i] for i in pareto(pts)]
+    md.append("\nOn the Pareto front: " + "; ".join("%s h/dx %.1f %s n %d" % (r["kernel"], r["hdx"], r["scheme"], r["n"]) for r in on) + "\n")
+    md.append("![%s](%s.png)\n" % (case, case))
+with open(os.path.join(out, "study.md"), "w") as f:
+    f.write("\n".join(md) + "\n")
+print("wrote", os.path.join(out, "study.md"))
+for msg in failures:
+    print("FAIL", msg)
+sys.exit(1 if failures else 0)
