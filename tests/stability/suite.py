@@ -7,7 +7,8 @@ history CSVs beside it.
 
     rotating square patch, 50 particles per side, to t = 5
     dam break (Lobovsky geometry), H/dx = 30, to T = 8
-    hydrostatic tank held for t sqrt(g/H) = 100
+    hydrostatic tank held for t sqrt(g/H) = 100 (pressure; and with shifting:
+        kinetic energy, surface drift, tests/stability/hydrostaticLong.py)
     Taylor-Green at Re = 100 and 1000 to t = 2, with and without shifting
 
 usage: tests/stability/suite.py [--only rotatingPatch,damBreak,tank,taylorGreen]
@@ -25,6 +26,7 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
 import rotatingPatch  # noqa: E402
 import damBreakLong  # noqa: E402
+import hydrostaticLong  # noqa: E402
 from sphcase import np  # noqa: E402
 
 ap = argparse.ArgumentParser()
@@ -85,6 +87,19 @@ if "tank" in only:
     rows = ["Command: `SPH_TANK_TEND=%.2f tests/cases/hydrostaticTank/test.py` (t sqrt(g/H) = 100)\n" % tEnd,
             "```"] + [l for l in out.splitlines() if "[" in l or "densityDiffusion" in l] + ["```"]
     section("Hydrostatic tank held for t sqrt(g/H) = 100 (H/dx = 25)", rows)
+    rows = ["Command: `tests/stability/hydrostaticLong.py --n 25 --T 100` (Fourtakas diffusion; KE over m g H;"
+            " surface drift: the top layer's mean displacement since the end of the gravity ramp)\n",
+            "| shifting | reaches T = 100 | max KE after T = 2 | KE at the end | KE last / second quarter |"
+            " pressure error at the end | surface drift / dx | vertical / dx |",
+            "|---|---|---|---|---|---|---|---|"]
+    for s in ("none", "fickian", "deltaPlus"):
+        hist, r = hydrostaticLong.run(s, 25, 100.0)
+        np.savetxt(os.path.join(a.out, "hydrostaticLong_%s_25.csv" % s), hist, delimiter=",",
+                   header="T,KE_over_mgH,pressureError,surfaceDrift_over_dx,surfaceDriftY_over_dx", comments="")
+        rows.append("| %s | %s | %.2e | %.2e | %.2f | %.2f %% | %.3f | %+.3f |" % (
+            s, "yes" if r["completed"] else "no (T = %.1f)" % r["T"], r["KEmax"], r["KEend"], r["KEdecay"],
+            100*r["pErrEnd"], r["driftEnd"], r["driftYEnd"]))
+    section("Hydrostatic tank to t sqrt(g/H) = 100 with shifting: kinetic energy and surface drift", rows)
 
 if "taylorGreen" in only:
     rows = ["| Re | shifting | t | amplitude / exact | L1 velocity error | min pair / dx over the run |",

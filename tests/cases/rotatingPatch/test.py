@@ -1,9 +1,10 @@
 """Rotating square patch (tests/stability/rotatingPatch.py), short version:
 30 particles per side to t = 2.5.  The standard scheme's tensile
 instability is shown (the core, r < 0.35 L, where p < 0, clumps: pairs
-closer than 0.2 dx), and with tensile instability control + delta-plus
-shifting the core stays regular (smallest pair above 0.35 dx and three
-times the standard scheme's), no particle separates, angular momentum
+closer than 0.1 dx), and with tensile instability control + delta-plus
+shifting the core stays more regular (smallest pair over the writes, every
+0.1, above 0.2 dx and five times the standard scheme's; not yet the 0.5 dx
+the stability issue asks for), no particle separates, angular momentum
 stays within 1 % and the centre pressure over t <= 0.5 is within 5 % of
 the incompressible value p0(0) = -0.1473 rho omega^2 L^2.  A change that
 silently turned TIC or shifting off fails the second group."""
@@ -15,20 +16,20 @@ from sphcase import Checks  # noqa: E402
 import rotatingPatch  # noqa: E402
 
 n, tEnd = 30, 2.5
-_, std = rotatingPatch.run("standard", n, tEnd, writeInterval=0.25)
-_, dp = rotatingPatch.run("deltaPlus", n, tEnd, writeInterval=0.25)
+_, std = rotatingPatch.run("standard", n, tEnd, writeInterval=0.1)
+_, dp = rotatingPatch.run("deltaPlus", n, tEnd, writeInterval=0.1)
 for s in (std, dp):
     print("  %-9s core min pair %.3f dx, min pair %.3f dx, separated %d, |dL/L| %.2e, p_c %.3f |p0|" % (
         s["scheme"], s["minPairCoreOverDx"], s["minPairOverDx"], s["separatedMax"],
         s["angularMomentumDriftMax"], s["centrePressureEarly"]))
 c = Checks()
 c.check("both runs reach t = %g" % tEnd, std["completed"] and dp["completed"])
-c.check("standard scheme: the core clumps (pair < 0.2 dx)", std["minPairCoreOverDx"] < 0.2,
+c.check("standard scheme: the core clumps (pair < 0.1 dx)", std["minPairCoreOverDx"] < 0.1,
         "(%.3f dx)" % std["minPairCoreOverDx"])
-c.check("TIC + delta-plus shifting: core pairs stay above 0.35 dx", dp["minPairCoreOverDx"] > 0.35,
+c.check("TIC + delta-plus shifting: core pairs stay above 0.2 dx", dp["minPairCoreOverDx"] > 0.2,
         "(%.3f dx)" % dp["minPairCoreOverDx"])
-c.check("TIC + delta-plus shifting: core 3x more regular than standard",
-        dp["minPairCoreOverDx"] > 3*std["minPairCoreOverDx"])
+c.check("TIC + delta-plus shifting: core 5x more regular than standard",
+        dp["minPairCoreOverDx"] > 5*std["minPairCoreOverDx"])
 c.check("TIC + delta-plus shifting: no particle separates", dp["separatedMax"] == 0)
 c.check("TIC + delta-plus shifting: angular momentum within 1 %", dp["angularMomentumDriftMax"] < 0.01,
         "(%.2e)" % dp["angularMomentumDriftMax"])

@@ -1,0 +1,127 @@
+#!/usr/bin/python3
+"""Hydrostatic tank held for t sqrt(g/H) = 100 (the set-up of
+tests/cases/hydrostaticTank: W = 1, H = 0.5, c0 = 35, gravity ramped over
+1 s, Adami no-slip walls, artificial viscosity 0.02, Fourtakas density
+diffusion), with and without particle shifting.  Per write time:
+
+    KE        kinetic energy of the fluid over m g H (m: fluid mass)
+    pErr      largest centre-line pressure error over rho0 g H (Shepard)
+    drift     the free-surface particles (the top layer at the start,
+              followed by origId): mean displacement since the end of the
+              ramp over dx, and the mean vertical part over dx
+
+Reports: the largest KE after settling (bounded), the mean KE of the last
+quarter against the second quarter (decaying when below 1), the final
+pressure error and the surface drift.
+
+usage: hydrostaticLong.py [--n 25] [--T 100] [--schemes none,fickian,deltaPlus]
+Importable: run(scheme, n, T) returns (history array, summary dict).
+"""
+import argparse
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
+from sphcase import Case, np  # noqa: E402
+
+W, H, g, rho0, c0, tRamp, hdx = 1.0, 0.5, 9.81, 1000.0, 35.0, 1.0, 2.0
+SHIFTING = {"none": {"type": "none"}, "fickian": {"type": "fickian"}, "deltaPlus": {"type": "deltaPlus"}}
+
+
+def wendland(r, hk):
+    q = r/hk
+    return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
+
+
+def run(scheme, n, T, writes=50):
+    dx = H/n
+    L = max(3, int(np.ceil(2*hdx)))*dx
+    tEnd = T/np.sqrt(g/H)
+    case = Case("hydrostaticLong_%s_%d" % (scheme, n))
+    case.setup(
+        {"endTime": tEnd, "writeInterval": tEnd/writes, "maxCo": 0.25},
+        {"dimension": 2, "dx": dx, "logInterval": 20000, "gravityRampTime": tRamp,
+         "kernel": {"type": "wendlandC2", "hdx": hdx},
+         "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
+                   "viscosity": {"type": "artificial", "alpha": 0.02}},
+         "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
+         "shifting": SHIFTING[scheme],
+         "walls": {"type": "adami", "slip": "noSlip"},
+         "timeScheme": {"type": "kickDriftKick"}},
+        {"hydrostatic": False,
+         "regions": {"tank": {"type": "wall", "min": (-L, -L, 0), "max": (W + L, H + 0.5, 0),
+                              "holes": [{"min": (0, 0, 0), "max": (W, 10, 0)}]},
+                     "water": {"type": "fluid", "min": (0, 0, 0), "max": (W, H, 0)}}},
+        g=(0, -g, 0))
+    case.run("sphSetParticles")
+    case.run("sphFoam", check=False)
+    hk = hdx*dx
+    hist = []
+    ref = None
+    surf = None
+    mTot = None
+    for t, name in case.times():
+        t = float(t)
+        cl = case.cloud(name)
+        fl = cl["type"] == 0
+        ids = cl["origId"][fl]
+        order = np.argsort(ids)
+        x = cl["positions"][fl][order, :2]
+        u = cl["U"][fl][order, :2]
+        m = cl["mass"][fl][order]
+        p = cl["p"][fl][order]
+        V = m/cl["rho"][fl][order]
+        if surf is None:
+            surf = x[:, 1] > H - dx
+            mTot = m.sum()
+        KE = 0.5*(m*(u**2).sum(axis=1)).sum()/(mTot*g*H)
+        if t >= tRamp - 1e-12 and ref is None:
+            ref = x.copy()
+        err = np.nan
+        if t >= tRamp:
+            ys = np.linspace(hk, x[:, 1].max() + dx/2 - 2*hk, 15)
+            e = []
+            for yy in ys:
+                w = wendland(np.hypot(x[:, 0] - W/2, x[:, 1] - yy), hk)*V
+                e.append(abs((w*p).sum()/w.sum() - rho0*g*(H - yy))/(rho0*g*H))
+            err = max(e)
+        d = (x - ref)[surf] if ref is not None else np.zeros((surf.sum(), 2))
+        hist.append((t*np.sqrt(g/H), KE, err, np.hypot(*d.T).mean()/dx, d[:, 1].mean()/dx))
+    hist = np.array(hist)
+    after = hist[hist[:, 0] >= 2*tRamp*np.sqrt(g/H)]
+    q = len(after)//4
+    summ = {"scheme": scheme, "n": n, "T": hist[-1, 0],
+            "completed": abs(hist[-1, 0] - T) < 1e-6*T,
+            "KEmax": after[:, 1].max(), "KEend": after[-1, 1],
+            "KEdecay": after[-q:, 1].mean()/after[q:2*q, 1].mean() if q > 0 else np.nan,
+            "pErrEnd": after[-1, 2], "driftEnd": after[-1, 3], "driftYEnd": after[-1, 4]}
+    return hist, summ
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--n", type=int, default=25)
+    ap.add_argument("--T", type=float, default=100.0)
+    ap.add_argument("--schemes", default="none,fickian,deltaPlus")
+    ap.add_argument("--out", default=None)
+    a = ap.parse_args()
+    rows = []
+    for s in a.schemes.split(","):
+        hist, r = run(s, a.n, a.T)
+        rows.append(r)
+        print("  shifting %-9s H/dx %d: T %.1f  KE/(m g H) max %.2e end %.2e  last/second quarter %.2f"
+              "  pressure error %.2f %%  surface drift %.3f dx (vertical %+.3f dx)" % (
+                  s, a.n, r["T"], r["KEmax"], r["KEend"], r["KEdecay"], 100*r["pErrEnd"],
+                  r["driftEnd"], r["driftYEnd"]))
+        sys.stdout.flush()
+        if a.out:
+            os.makedirs(a.out, exist_ok=True)
+            np.savetxt(os.path.join(a.out, "hydrostaticLong_%s_%d.csv" % (s, a.n)), hist, delimiter=",",
+                       header="T,KE_over_mgH,pressureError,surfaceDrift_over_dx,surfaceDriftY_over_dx",
+                       comments="")
+    return rows
+
+
+if __name__ == "__main__":
+    main()
