@@ -19,7 +19,7 @@ variables, so that the study measures exactly what the tests check):
 Configurations: kernel x h/dx, and for Taylor-Green the schemes of
 TG_SCHEMES (time integrator, shifting, kernel correction, delta-SPH).
 
-usage: tests/study/study.py [--quick] [--out DIR]
+usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL],...]
     --quick   Wendland C2, h/dx 2, three resolutions of Taylor-Green and
               Poiseuille; asserts an observed order >= 0.8 (from the two
               finest resolutions) and errors that fall with resolution
@@ -44,6 +44,9 @@ from sphcase import np  # noqa: E402
 ap = argparse.ArgumentParser()
 ap.add_argument("--quick", action="store_true")
 ap.add_argument("--out", default=None)
+ap.add_argument("--only", default=None,
+                help="comma-separated 'case' or 'case:kernel' to rerun; the other rows are kept from the "
+                     "results folder's study.csv and the tables and plots are rewritten from all of them")
 a = ap.parse_args()
 out = a.out or (os.path.join(ROOT, "tests", "results", "study") if a.quick
                 else os.path.join(ROOT, "doc", "validation"))
@@ -139,10 +142,32 @@ def run_one(case, kernel, hdx, scheme, n):
             "peak_rss_MB": rss/1e6}
 
 
+KEYS = ["case", "kernel", "hdx", "scheme", "n", "error", "extra", "wall_s", "particle_steps_per_s", "peak_rss_MB"]
+only = [tuple(x.split(":")) for x in a.only.split(",")] if a.only else None
+
+
+def selected(case, kernel):
+    return only is None or any(o[0] == case and (len(o) == 1 or o[1] == kernel) for o in only)
+
+
 rows = []
+if only:
+    csv = os.path.join(out, "study.csv")
+    if not os.path.exists(csv):
+        sys.exit("--only needs a previous %s" % csv)
+    lines = open(csv).read().splitlines()
+    head = lines[0].split(",")
+    for l in lines[1:]:
+        v = dict(zip(head, l.split(",")))
+        if selected(v["case"], v["kernel"]):
+            continue
+        rows.append({k: (v[k] if k in ("case", "kernel", "scheme") else
+                         int(v[k]) if k == "n" else float(v[k])) for k in KEYS})
 for case, (tdir, nvar, quick, full) in CASES.items():
     ns = quick if a.quick else full
     for (kernel, hdx, scheme) in configs(case):
+        if not selected(case, kernel):
+            continue
         for n in ns:
             r = run_one(case, kernel, hdx, scheme, n)
             rows.append(r)
@@ -150,7 +175,8 @@ for case, (tdir, nvar, quick, full) in CASES.items():
                 case, kernel, hdx, scheme, n, r["error"], r["wall_s"], r["particle_steps_per_s"]))
             sys.stdout.flush()
 
-keys = ["case", "kernel", "hdx", "scheme", "n", "error", "extra", "wall_s", "particle_steps_per_s", "peak_rss_MB"]
+keys = KEYS
+rows.sort(key=lambda r: (list(CASES).index(r["case"]), r["kernel"], r["hdx"], r["scheme"], r["n"]))
 with open(os.path.join(out, "study.csv"), "w") as f:
     f.write(",".join(keys) + "\n")
     for r in rows:
@@ -190,7 +216,9 @@ for case in CASES:
     md.append("| kernel | h/dx | scheme | n | error | %s | solver wall [s] | particle-steps/s | observed order |"
               % EXTRA_NAME.get(case, "-"))
     md.append("|---|---|---|---|---|---|---|---|---|")
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    fig, ax = plt.subplots(figsize=(9, 5))
+    colours = plt.cm.tab20(np.linspace(0, 1, 20))
+    markers = "osD^v<>px*h"
     cfgs = sorted(set((r["kernel"], r["hdx"], r["scheme"]) for r in rs))
     for cfg in cfgs:
         cr = sorted([r for r in rs if (r["kernel"], r["hdx"], r["scheme"]) == cfg], key=lambda r: r["n"])
@@ -199,25 +227,33 @@ for case in CASES:
             md.append("| %s | %.1f | %s | %d | %.4g | %.4g | %.2f | %.3g | %s |" % (
                 r["kernel"], r["hdx"], r["scheme"], r["n"], r["error"], r["extra"], r["wall_s"],
                 r["particle_steps_per_s"], "%.2f" % p if r is cr[-1] else ""))
-        ax.loglog([r["wall_s"] for r in cr], [r["error"] for r in cr], "o-",
-                  label="%s h/dx %.1f %s" % cfg)
+        k = cfgs.index(cfg)
+        ax.loglog([r["wall_s"] for r in cr], [r["error"] for r in cr], "-", marker=markers[k % len(markers)],
+                  color=colours[k % 20], label="%s h/dx %.1f %s" % cfg)
         if a.quick:
             if not (p >= 0.8):
                 failures.append("%s %s: observed order %.2f < 0.8" % (case, cfg, p))
             if any(cr[k + 1]["error"] >= cr[k]["error"] for k in range(len(cr) - 1)):
                 failures.append("%s %s: error does not fall with resolution" % (case, cfg))
-    pts = [(r["wall_s"], r["error"]) for r in rs]
+    rs_ok = [r for r in rs if np.isfinite(r["error"])]     # failed runs have no error
+    pts = [(r["wall_s"], r["error"]) for r in rs_ok]
     front = sorted((pts[i] for i in pareto(pts)), key=lambda q: q[0])
     ax.loglog([q[0] for q in front], [q[1] for q in front], "k--", lw=2, alpha=0.5, label="Pareto front")
     ax.set_xlabel("solver wall time [s]")
     ax.set_ylabel(ERROR_NAME[case])
     ax.set_title(case)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     fig.tight_layout()
     fig.savefig(os.path.join(out, "%s.png" % case), dpi=90)
     plt.close(fig)
-    on = [rs[i] for i in pareto(pts)]
-    md.append("\nOn the Pareto front: " + "; ".join("%s h/dx %.1f %s n %d" % (r["kernel"], r["hdx"], r["scheme"], r["n"]) for r in on) + "\n")
+    on = sorted((rs_ok[i] for i in pareto(pts)), key=lambda r: r["wall_s"])
+    md.append("\nOn the Pareto front (by wall time): " + "; ".join(
+        "%s h/dx %.1f %s n %d (%.3g, %.1f s)" % (r["kernel"], r["hdx"], r["scheme"], r["n"], r["error"], r["wall_s"])
+        for r in on) + "\n")
+    failed = [r for r in rs if not np.isfinite(r["error"])]
+    if failed:
+        md.append("Runs without a result (refused at set-up or blown up; see the case test): " + "; ".join(
+            "%s h/dx %.1f %s n %d" % (r["kernel"], r["hdx"], r["scheme"], r["n"]) for r in failed) + "\n")
     md.append("![%s](%s.png)\n" % (case, case))
 with open(os.path.join(out, "study.md"), "w") as f:
     f.write("\n".join(md) + "\n")

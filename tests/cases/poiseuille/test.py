@@ -11,8 +11,10 @@ L, nu, umax = 1.0, 0.1, 1.0
 F = 8*nu*umax/L**2
 n = int(os.environ.get("SPH_POIS_N", "30"))
 dx = L/n
-Lx = 10*dx
-nl = int(np.ceil(2*float(os.environ.get("SPH_POIS_HDX", "2.0"))))   # wall layers
+kernel = os.environ.get("SPH_POIS_KERNEL", "wendlandC2")
+qMax = 3.0 if kernel == "quinticSpline" else 2.0     # support / h
+Lx = max(10, int(np.ceil(2*qMax*float(os.environ.get("SPH_POIS_HDX", "2.0")))) + 2)*dx   # periodic length > 2 supports
+nl = int(np.ceil(qMax*float(os.environ.get("SPH_POIS_HDX", "2.0")) - 1e-9))   # wall layers
 c0 = 10.0
 times = [0.02, 0.1, 0.2, 1.0]    # nu t / L^2
 
@@ -36,7 +38,7 @@ case.setup(
     {"endTime": times[-1]*L**2/nu, "writeControl": "adjustableRunTime",
      "writeInterval": 0.02*L**2/nu, "maxCo": 0.25},
     {"dimension": 2, "dx": dx, "logInterval": 2000,
-     "kernel": {"type": os.environ.get("SPH_POIS_KERNEL", "wendlandC2"), "hdx": float(os.environ.get("SPH_POIS_HDX", "2.0"))},
+     "kernel": {"type": kernel, "hdx": float(os.environ.get("SPH_POIS_HDX", "2.0"))},
      "fluid": {"rho0": 1.0, "equationOfState": {"type": "linear", "c0": c0, "Uref": umax,
                                                 "backgroundPressure": 0.1*c0**2},
                "viscosity": {"type": "laminar", "nu": nu}},
