@@ -75,6 +75,8 @@ Usage
         dx         | particle spacing [m], > 0                 | yes |
         cloudName  | name of the cloud directory               | no  | particles
         logInterval | steps between log lines                  | no  | 100
+        minParticlesPerThread | fewer particles per thread than
+                     this: fewer OpenMP threads than OMP_NUM_THREADS | no | 1000
         maxDensityVariation | blow-up threshold on rho/rho0    | no  | 0.5
         gravityRampTime | g(t) = g (sin((t/tr - 1/2) pi) + 1)/2 for t < tr
                      (Adami et al. 2012), settles a tank at rest  | no  | 0

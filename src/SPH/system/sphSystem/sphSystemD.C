@@ -9,6 +9,9 @@
 #include <cmath>
 #include <limits>
 #include <algorithm>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -19,6 +22,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     dx_(0),
     h_(0),
     logInterval_(100),
+    minParticlesPerThread_(1000),
     maxDensityVariation_(0.5),
     kgcContinuity_(false),
     kgcMomentum_(false),
@@ -120,6 +124,14 @@ void Foam::SPH::sphSystemD<D>::readSettings()
         FatalIOErrorInFunction(dict)
             << "Entry 'logInterval' must be >= 1, found " << logInterval_
             << exit(FatalIOError);
+    }
+    minParticlesPerThread_ =
+        dict.getOrDefault<label>("minParticlesPerThread", 1000);
+    if (minParticlesPerThread_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'minParticlesPerThread' must be >= 1, found "
+            << minParticlesPerThread_ << exit(FatalIOError);
     }
     maxDensityVariation_ =
         dict.getOrDefault<scalar>("maxDensityVariation", 0.5);
@@ -1281,6 +1293,24 @@ void Foam::SPH::sphSystemD<D>::initialise()
     readParticles();
     checkInput();
 
+    #ifdef _OPENMP
+    // A thread's share of a small system's step is shorter than waking it
+    // costs, and with a busy core one descheduled thread stalls every
+    // parallel loop (a hundredfold slow-down measured on 2000 particles)
+    const int maxThreads = omp_get_max_threads();
+    const int nThreads = std::max
+    (
+        1,
+        std::min(maxThreads, int(ps_.nOwned/minParticlesPerThread_))
+    );
+    if (nThreads < maxThreads)
+    {
+        omp_set_num_threads(nThreads);
+    }
+    #else
+    const int maxThreads = 1, nThreads = 1;
+    #endif
+
     Info<< "SPH system: " << D << "D, " << ps_.nOwned << " particles ("
         << ps_.nFluid() << " fluid, " << ps_.nOwned - ps_.nFluid()
         << " wall)" << nl
@@ -1299,7 +1329,14 @@ void Foam::SPH::sphSystemD<D>::initialise()
         << ", tensile instability control " << tic_ << nl
         << "    gravity (";
     for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << g_[d];
-    Info<< ")" << endl;
+    Info<< ")" << nl
+        << "    threads " << nThreads << " of " << maxThreads;
+    if (nThreads < maxThreads)
+    {
+        Info<< " (fewer than minParticlesPerThread "
+            << minParticlesPerThread_ << " particles per thread)";
+    }
+    Info<< endl;
 
     // Rates of the initial state (the kickDriftKick scheme needs them)
     if (ratesFromRestart_)

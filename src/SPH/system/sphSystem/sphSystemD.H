@@ -68,6 +68,9 @@ private:
         scalar h_;
         word cloudName_;
         label logInterval_;
+
+        //- Fewer particles than this per thread: fewer threads
+        label minParticlesPerThread_;
         scalar maxDensityVariation_;
 
         autoPtr<kernel> kernel_;
