@@ -12,6 +12,8 @@ variables, so that the study measures exactly what the tests check):
     poiseuille    L-infinity error of the profile over nu t/L^2 = 0.02-1
                   (Morris et al. 1997 series), over u_max
     hydrostatic   largest pressure error on the centre line over rho0 g H
+    damBreak      the damBreak2D tutorial (Martin & Moyce): the largest
+                  deviation of the surge front for T <= 2.5, at a/dx = n
     cavity        lid-driven cavity at Re = 100: RMS of u along x = L/2
                   against Ghia et al. 1982 over U (RMS of v along y = L/2
                   in the 'extra' column)
@@ -58,16 +60,20 @@ CASES = {
     "poiseuille": ("poiseuille", "SPH_POIS_N", [10, 20, 40], [10, 20, 40, 80]),
     "hydrostatic": ("hydrostaticTank", "SPH_TANK_NH", [], [12, 25, 50]),
     "cavity": ("cavity", "SPH_CAV_N", [], [20, 30, 40]),
+    "damBreak": ("damBreak2D", None, [], [40, 60, 80]),
 }
 KERNEL_VAR = {"taylorGreen": "SPH_TG_KERNEL", "poiseuille": "SPH_POIS_KERNEL", "hydrostatic": None,
-              "cavity": "SPH_CAV_KERNEL"}
+              "cavity": "SPH_CAV_KERNEL", "damBreak": None}
 HDX_VAR = {"taylorGreen": "SPH_TG_HDX", "poiseuille": "SPH_POIS_HDX", "hydrostatic": "SPH_TANK_HDX",
-           "cavity": "SPH_CAV_HDX"}
+           "cavity": "SPH_CAV_HDX", "damBreak": None}
 RUN_DIR = {"taylorGreen": "taylorGreen", "poiseuille": "poiseuille",
-           "hydrostatic": "hydrostaticTank_fourtakas", "cavity": "cavity_study"}
+           "hydrostatic": "hydrostaticTank_fourtakas", "cavity": "cavity_study",
+           "damBreak": "damBreak_study"}
 ERROR_NAME = {"taylorGreen": "L1 velocity error at t = 1", "poiseuille": "max profile error over u_max",
-              "hydrostatic": "max pressure error over rho0 g H", "cavity": "RMS(u on x = L/2) over U"}
-EXTRA_NAME = {"taylorGreen": "abs(amplitude/exact - 1)", "cavity": "RMS(v on y = L/2) over U"}
+              "hydrostatic": "max pressure error over rho0 g H", "cavity": "RMS(u on x = L/2) over U",
+              "damBreak": "largest front deviation from Martin & Moyce, T <= 2.5"}
+EXTRA_NAME = {"taylorGreen": "abs(amplitude/exact - 1)", "cavity": "RMS(v on y = L/2) over U",
+              "damBreak": "the same with the gate delay (T - 0.175)"}
 KERNELS = ["wendlandC2", "wendlandC4", "quinticSpline", "cubicSpline"]
 # Scheme variants of the Taylor-Green test (its environment variables);
 # "reference" is the test's own: kick-drift-kick, fickian shifting
@@ -87,14 +93,58 @@ def configs(case):
         return [("wendlandC2", 2.0, "reference")]
     if case in ("hydrostatic", "cavity"):
         return [("wendlandC2", hdx, "reference") for hdx in (1.5, 2.0)]
+    if case == "damBreak":
+        # the tutorial's scheme (Antuono diffusion), and Fourtakas'
+        return [("wendlandC2", 2.0, "reference"), ("wendlandC2", 2.0, "fourtakas")]
     out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.3, 1.5, 2.0)]
     if case == "taylorGreen":
         out += [("wendlandC2", 2.0, s) for s in TG_SCHEMES if s != "reference"]
     return out
 
 
+def run_dam_break(scheme, n):
+    """The damBreak2D tutorial at a/dx = n to T = 2.5 (walls as in the
+    tutorial: 4 layers at a/dx 40, more at finer spacing)."""
+    import shutil
+    a0 = 0.05715
+    src = os.path.join(ROOT, "tutorials", "damBreak2D")
+    path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR["damBreak"])
+    if os.path.isdir(path):
+        shutil.rmtree(path)
+    shutil.copytree(src, path, ignore=shutil.ignore_patterns("0", "[0-9].*", "log.*", "postProcessing"))
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
+
+    def fd(*args):
+        subprocess.run(["foamDictionary"] + list(args), cwd=path, env=env, check=True,
+                       stdout=subprocess.DEVNULL)
+    fd("constant/sphProperties", "-entry", "dx", "-set", "%.17g" % (a0/n))
+    if scheme == "fourtakas":
+        fd("constant/sphProperties", "-entry", "densityDiffusion/type", "-set", "fourtakas")
+    fd("system/controlDict", "-entry", "endTime", "-set", "%.6g" % (2.55/np.sqrt(2*9.81/a0)))
+    for app in ("sphSetParticles", "sphFoam"):
+        with open(os.path.join(path, "log." + app), "w") as f:
+            t0 = time.time()
+            r = subprocess.run([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
+            wall = time.time() - t0
+        if r.returncode != 0:
+            return np.nan, np.nan, wall, ""
+    r = subprocess.run(["/usr/bin/python3", os.path.join(path, "validation", "front.py"), path,
+                        "--tmax", "2.5", "--time-shift", "0.175", "--no-plot"],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    m = re.findall(r"largest deviation ([0-9.]+) %.*without shift ([0-9.]+) %", r.stdout)
+    log = open(os.path.join(path, "log.sphFoam")).read()
+    return (float(m[-1][1])/100, float(m[-1][0])/100, wall, log) if m else (np.nan, np.nan, wall, log)
+
+
 def run_one(case, kernel, hdx, scheme, n):
     tdir, nvar, _, _ = CASES[case]
+    if case == "damBreak":
+        err, extra, wall, log = run_dam_break(scheme, n)
+        rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
+        return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
+                "error": err, "extra": extra, "wall_s": wall,
+                "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else np.nan,
+                "peak_rss_MB": np.nan}
     env = dict(os.environ)
     # One thread by default: comparable wall times, and small cases are not
     # held up by a busy second core (SPH_STUDY_THREADS to change it)
