@@ -1239,6 +1239,8 @@ void Foam::SPH::sphSystemD<D>::writeState
     vectorField pos(n), U(n);
     scalarField rho(n), p(n), m(n);
     labelField type(n), id(n);
+    // Packing into OpenFOAM fields: every particle on its own
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         vector xi(Zero), ui(Zero);
@@ -1270,6 +1272,7 @@ void Foam::SPH::sphSystemD<D>::writeState
         {
             vectorField a(n, Zero);
             scalarField dr(n);
+            #pragma omp parallel for schedule(static)
             for (label i = 0; i < n; ++i)
             {
                 for (int d = 0; d < D; ++d) a[i][d] = ia->second[i][d];
