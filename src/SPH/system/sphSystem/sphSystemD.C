@@ -833,8 +833,7 @@ void Foam::SPH::sphSystemD<D>::wallForceLoop
     const viscosityKind vk = viscosity_->kind();
     const double h = h_;
     const double c0 = eos_->c0();
-    const double eta2 = 0.01*h*h;
-    const double eta2Laminar = 1e-4*h*h;   // as in the rate loop
+    const double eta2 = viscosity_->eta2OverH2()*h*h;
     const double alphaHc0 = viscosity_->alpha()*h*c0;
     const double nu = viscosity_->nu();
 
@@ -881,7 +880,7 @@ void Foam::SPH::sphSystemD<D>::wallForceLoop
                 else if (vk == viscosityKind::laminar)
                 {
                     const double c =
-                        ps_.m[w]*nu*(rhof + rhow)/(rhof*rhow)*F*r2/(r2 + eta2Laminar);
+                        ps_.m[w]*nu*(rhof + rhow)/(rhof*rhow)*F*r2/(r2 + eta2);
                     fv -= (mf*c)*vfw;
                 }
             }

@@ -125,10 +125,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     const vec g = gravityNow();
     const double h = h_;
     const double c0 = eos_->c0();
-    const double eta2 = 0.01*h*h;
-    // Laminar term: eta only guards r -> 0; 0.01 h^2 would take about 1.5 %
-    // off the Laplacian at every resolution (its neighbours sit at r ~ h)
-    const double eta2Laminar = 1e-4*h*h;
+    const double eta2 = viscosity_->eta2OverH2()*h*h;
     const double alphaHc0 = viscosity_->alpha()*h*c0;
     const double nu = viscosity_->nu();
     const double deltaHc0 = diffusion_->delta()*h*c0;
@@ -215,8 +212,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                     const vec vij = ui - Uw[j];
                     // m_j (mu_i + mu_j)/(rho_i rho_j) F r2/(r2 + eta^2) u_ij
                     const double c =
-                        m[j]*nu*(rhoi + rho[j])/(rhoi*rho[j])*F*r2
-                       /(r2 + eta2Laminar);
+                        m[j]*nu*(rhoi + rho[j])/(rhoi*rho[j])*F*r2/(r2 + eta2);
                     accV += c*vij;
                 }
 

@@ -13,7 +13,8 @@ Description
     eta only keeps the term finite as |x_ij| -> 0.  Morris et al.'s
     eta^2 = 0.01 h^2 lowers the Laplacian by about 1.5 % at every resolution
     (h/dx fixed), which the Poiseuille test saw as an error that did not
-    fall with dx; eta^2 = 1e-4 h^2 leaves 0.02 %.
+    fall with dx (1.90/1.54/1.48 % at 20/40/80 particles across); with
+    eta^2 = 1e-4 h^2 it falls: 1.18/0.41/0.16 %.
 
 Usage
     viscosity { type laminar; nu 1e-6; }

@@ -103,6 +103,15 @@ public:
 
         //- Kinematic viscosity [m^2/s] (0 unless laminar)
         scalar nu() const { return nu_; }
+
+        //- eta^2/h^2 of the 1/(|x_ij|^2 + eta^2) factor: 0.01 for the
+        //  artificial term (Monaghan's), 1e-4 for the laminar one, where
+        //  eta only guards |x_ij| -> 0 (0.01 would lower the Laplacian by
+        //  about 1.5 % at every resolution)
+        scalar eta2OverH2() const
+        {
+            return kind() == viscosityKind::laminar ? 1e-4 : 0.01;
+        }
 };
 
 
