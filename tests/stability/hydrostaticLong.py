@@ -15,6 +15,7 @@ quarter against the second quarter (decaying when below 1), the final
 pressure error and the surface drift.
 
 usage: hydrostaticLong.py [--n 25] [--T 100] [--schemes none,fickian,deltaPlus]
+                          [--alpha 0.02] [--out DIR]
 Importable: run(scheme, n, T) returns (history array, summary dict).
 """
 import argparse
@@ -34,17 +35,17 @@ def wendland(r, hk):
     return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
 
 
-def run(scheme, n, T, writes=50):
+def run(scheme, n, T, writes=50, alpha=0.02):
     dx = H/n
     L = max(3, int(np.ceil(2*hdx)))*dx
     tEnd = T/np.sqrt(g/H)
-    case = Case("hydrostaticLong_%s_%d" % (scheme, n))
+    case = Case("hydrostaticLong_%s_%d%s" % (scheme, n, "" if alpha == 0.02 else "_alpha%g" % alpha))
     case.setup(
         {"endTime": tEnd, "writeInterval": tEnd/writes, "maxCo": 0.25},
         {"dimension": 2, "dx": dx, "logInterval": 20000, "gravityRampTime": tRamp,
          "kernel": {"type": "wendlandC2", "hdx": hdx},
          "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                   "viscosity": {"type": "artificial", "alpha": 0.02}},
+                   "viscosity": {"type": "artificial", "alpha": alpha}},
          "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
          "shifting": SHIFTING[scheme],
          "walls": {"type": "adami", "slip": "noSlip"},
@@ -105,10 +106,11 @@ def main():
     ap.add_argument("--T", type=float, default=100.0)
     ap.add_argument("--schemes", default="none,fickian,deltaPlus")
     ap.add_argument("--out", default=None)
+    ap.add_argument("--alpha", type=float, default=0.02, help="artificial viscosity (default 0.02)")
     a = ap.parse_args()
     rows = []
     for s in a.schemes.split(","):
-        hist, r = run(s, a.n, a.T)
+        hist, r = run(s, a.n, a.T, alpha=a.alpha)
         rows.append(r)
         print("  shifting %-9s H/dx %d: T %.1f  KE/(m g H) max %.2e end %.2e  last/second quarter %.2f"
               "  pressure error %.2f %%  surface drift %.3f dx (vertical %+.3f dx)" % (

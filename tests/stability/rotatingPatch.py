@@ -14,7 +14,9 @@ Schemes:
     deltaPlus  + TIC + delta-plus shifting (Sun et al. 2017): the recommended
 
 Per write time: the smallest pair distance over dx, the number of particles
-separated from the patch (no other particle within 1.5 dx), the angular
+detached from the patch (no other particle within the kernel support 2h:
+it no longer interacts with the fluid), the number stretched apart (no
+other particle within 1.5 dx: the tips of the thinning arms), the angular
 momentum, the centre pressure (Shepard over the support) and the void
 fraction (the area of the lattice cells of side dx inside the initial
 inscribed circle that hold no particle: a void, or a clump with its hole).
@@ -41,14 +43,20 @@ hdx = 2.0
 SCHEMES = {
     "standard": {},
     "tic": {"tensileInstabilityControl": True},
-    "shifting": {"shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1}},
+    "shifting": {"shifting": {"type": "deltaPlus", "A": 4, "R": 0.4, "maxShift": 0.1}},
     "deltaPlus": {"tensileInstabilityControl": True,
-                  "shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1}},
+                  "shifting": {"type": "deltaPlus", "A": 4, "R": 0.4, "maxShift": 0.1}},
+    # Sun et al.'s shift alone near the surface (no close-pair repulsion,
+    # surface particles not shifted): the pairs close up in the arms
+    "deltaPlusSun": {"tensileInstabilityControl": True,
+                     "shifting": {"type": "deltaPlus", "A": 4, "R": 0.2, "maxShift": 0.1,
+                                  "closePairRadius": 0, "gammaSurface": 0.75}},
 }
 
 
 def nearest(x, dx):
-    """Smallest distance to another particle, per particle (cell binning)."""
+    """Smallest distance to another particle, per particle (cell binning
+    of side dx: exact up to 2 dx, inf beyond 2 dx)."""
     from collections import defaultdict
     cell = np.floor(x/dx).astype(int)
     bins = defaultdict(list)
@@ -104,6 +112,8 @@ def run(scheme, n, tEnd, writeInterval=0.1):
         cl = case.cloud(name)
         x, u, m, p = cl["positions"][:, :2], cl["U"][:, :2], cl["mass"], cl["p"]
         d = nearest(x, dx)
+        far = d > 2*dx
+        dFar = nearest(x, 2*h) if far.any() else d   # exact up to 4 h
         Lz = (m*(x[:, 0]*u[:, 1] - x[:, 1]*u[:, 0])).sum()
         L0 = Lz if L0 is None else L0
         w = wendland(np.hypot(x[:, 0], x[:, 1]), h)*m/cl["rho"]
@@ -116,12 +126,13 @@ def run(scheme, n, tEnd, writeInterval=0.1):
                  if np.hypot((i + 1)*2*dx, (j + 1)*2*dx) < 0.35*L and np.hypot(i*2*dx, j*2*dx) < 0.35*L]
         voids = sum(1 for c in cells if c not in occ)/len(cells)
         core = np.hypot(x[:, 0], x[:, 1]) < 0.35*L
-        hist.append((t, d.min()/dx, int((d > 1.5*dx).sum()), Lz/L0 - 1, pc/abs(p0Centre), voids,
-                     d[core].min()/dx if core.any() else np.nan))
+        hist.append((t, d.min()/dx, int((dFar > 2*h).sum()), Lz/L0 - 1, pc/abs(p0Centre), voids,
+                     d[core].min()/dx if core.any() else np.nan, int((d > 1.5*dx).sum())))
     hist = np.array(hist)
     summary = {"scheme": scheme, "n": n, "tEnd": hist[-1, 0] if len(hist) else 0,
                "completed": rc == 0 and abs(hist[-1, 0] - tEnd) < 1e-6,
                "minPairOverDx": hist[:, 1].min(), "separatedMax": int(hist[:, 2].max()),
+               "stretchedMax": int(hist[:, 7].max()),
                "angularMomentumDriftMax": np.abs(hist[:, 3]).max(),
                "centrePressureEarly": hist[hist[:, 0] <= 0.5 + 1e-9, 4].mean(),
                "voidFractionMax": hist[:, 5].max(),
@@ -135,22 +146,24 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=40)
     ap.add_argument("--tEnd", type=float, default=5.0)
-    ap.add_argument("--schemes", default="standard,tic,shifting,deltaPlus")
+    ap.add_argument("--schemes", default="standard,tic,shifting,deltaPlusSun,deltaPlus")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     rows = []
     for s in a.schemes.split(","):
         hist, summ = run(s, a.n, a.tEnd)
         rows.append(summ)
-        print("  %-9s n %d: t %.2f  min pair %.3f dx (core %.3f dx)  separated %d  |dL/L| %.2e"
+        print("  %-9s n %d: t %.2f  min pair %.3f dx (core %.3f dx)  detached %d (stretched %d)  |dL/L| %.2e"
               "  p_c(t<=0.5) %.3f of |p0|  voids %.3f  %.2e particle-steps/s" % (
                   s, a.n, summ["tEnd"], summ["minPairOverDx"], summ["minPairCoreOverDx"], summ["separatedMax"],
+                  summ["stretchedMax"],
                   summ["angularMomentumDriftMax"], summ["centrePressureEarly"],
                   summ["voidFractionMax"], summ["particleStepsPerS"]))
         if a.out:
             os.makedirs(a.out, exist_ok=True)
             np.savetxt(os.path.join(a.out, "rotatingPatch_%s_%d.csv" % (s, a.n)), hist, delimiter=",",
-                       header="t,minPairOverDx,separated,dL_over_L0,pCentre_over_absP0,voidFraction,minPairCoreOverDx",
+                       header="t,minPairOverDx,detached,dL_over_L0,pCentre_over_absP0,voidFraction,minPairCoreOverDx,"
+                       "stretched",
                        comments="")
     return rows
 

@@ -47,16 +47,17 @@ def section(title, lines):
 if "rotatingPatch" in only:
     n, tEnd = 50, 5.0
     rows = ["Command: `tests/stability/rotatingPatch.py --n %d --tEnd %g`\n" % (n, tEnd),
-            "| scheme | reaches t = 5 | min pair / dx (all) | min pair / dx (core r < 0.35 L) | separated | max abs(dL/L) | p_centre(t <= 0.5) / abs(p0) | ns/particle-step |",
-            "|---|---|---|---|---|---|---|---|"]
-    for s in ("standard", "tic", "shifting", "deltaPlus"):
+            "| scheme | reaches t = 5 | min pair / dx (all) | min pair / dx (core r < 0.35 L) | detached (none within 2h) | stretched (none within 1.5 dx) | max abs(dL/L) | p_centre(t <= 0.5) / abs(p0) | ns/particle-step |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for s in ("standard", "tic", "shifting", "deltaPlusSun", "deltaPlus"):
         hist, r = rotatingPatch.run(s, n, tEnd)
         np.savetxt(os.path.join(a.out, "rotatingPatch_%s_%d.csv" % (s, n)), hist, delimiter=",",
-                   header="t,minPairOverDx,separated,dL_over_L0,pCentre_over_absP0,voidFraction,minPairCoreOverDx",
+                   header="t,minPairOverDx,detached,dL_over_L0,pCentre_over_absP0,voidFraction,minPairCoreOverDx,"
+                          "stretched",
                    comments="")
-        rows.append("| %s | %s | %.3f | %.3f | %d | %.2e | %.3f | %.0f |" % (
+        rows.append("| %s | %s | %.3f | %.3f | %d | %d | %.2e | %.3f | %.0f |" % (
             s, "yes" if r["completed"] else "no (t = %.2f)" % r["tEnd"], r["minPairOverDx"],
-            r["minPairCoreOverDx"], r["separatedMax"], r["angularMomentumDriftMax"],
+            r["minPairCoreOverDx"], r["separatedMax"], r["stretchedMax"], r["angularMomentumDriftMax"],
             r["centrePressureEarly"], 1e9/r["particleStepsPerS"] if r["particleStepsPerS"] else 0))
     section("Rotating square patch (L = 1, omega = 1, c0 = 10 U_max, inviscid, delta-SPH antuono 0.1)", rows)
 

@@ -2,12 +2,13 @@
 30 particles per side to t = 2.5.  The standard scheme's tensile
 instability is shown (the core, r < 0.35 L, where p < 0, clumps: pairs
 closer than 0.1 dx), and with tensile instability control + delta-plus
-shifting the core stays more regular (smallest pair over the writes, every
-0.1, above 0.2 dx and five times the standard scheme's; not yet the 0.5 dx
-the stability issue asks for), no particle separates, angular momentum
-stays within 1 % and the centre pressure over t <= 0.5 is within 5 % of
-the incompressible value p0(0) = -0.1473 rho omega^2 L^2.  A change that
-silently turned TIC or shifting off fails the second group."""
+shifting (R 0.4, close-pair repulsion) every pair of the patch stays above
+0.5 dx (smallest over the writes, every 0.1), no particle detaches (none
+without a neighbour within the support 2h), angular momentum stays within
+1 % and the centre pressure over t <= 0.5 is within 5 % of the
+incompressible value p0(0) = -0.1473 rho omega^2 L^2.  A change that
+silently turned TIC, shifting or its close-pair repulsion off fails the
+second group."""
 import os, sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
@@ -19,18 +20,17 @@ n, tEnd = 30, 2.5
 _, std = rotatingPatch.run("standard", n, tEnd, writeInterval=0.1)
 _, dp = rotatingPatch.run("deltaPlus", n, tEnd, writeInterval=0.1)
 for s in (std, dp):
-    print("  %-9s core min pair %.3f dx, min pair %.3f dx, separated %d, |dL/L| %.2e, p_c %.3f |p0|" % (
-        s["scheme"], s["minPairCoreOverDx"], s["minPairOverDx"], s["separatedMax"],
+    print("  %-9s core min pair %.3f dx, min pair %.3f dx, detached %d (stretched %d), |dL/L| %.2e, "
+          "p_c %.3f |p0|" % (
+        s["scheme"], s["minPairCoreOverDx"], s["minPairOverDx"], s["separatedMax"], s["stretchedMax"],
         s["angularMomentumDriftMax"], s["centrePressureEarly"]))
 c = Checks()
 c.check("both runs reach t = %g" % tEnd, std["completed"] and dp["completed"])
 c.check("standard scheme: the core clumps (pair < 0.1 dx)", std["minPairCoreOverDx"] < 0.1,
         "(%.3f dx)" % std["minPairCoreOverDx"])
-c.check("TIC + delta-plus shifting: core pairs stay above 0.2 dx", dp["minPairCoreOverDx"] > 0.2,
-        "(%.3f dx)" % dp["minPairCoreOverDx"])
-c.check("TIC + delta-plus shifting: core 5x more regular than standard",
-        dp["minPairCoreOverDx"] > 5*std["minPairCoreOverDx"])
-c.check("TIC + delta-plus shifting: no particle separates", dp["separatedMax"] == 0)
+c.check("TIC + delta-plus shifting: every pair stays above 0.5 dx", dp["minPairOverDx"] > 0.5,
+        "(%.3f dx)" % dp["minPairOverDx"])
+c.check("TIC + delta-plus shifting: no particle detaches", dp["separatedMax"] == 0)
 c.check("TIC + delta-plus shifting: angular momentum within 1 %", dp["angularMomentumDriftMax"] < 0.01,
         "(%.2e)" % dp["angularMomentumDriftMax"])
 c.check("centre pressure (t <= 0.5) within 5 % of the incompressible value",

@@ -14,11 +14,25 @@ Description
     G_i), A = 4, R = 0.2 and n = 4, G_i = sum_j (W_ij/W(dx))^4 grad_i W_ij V_j.
     The R term is a short-range repulsion that keeps pairs from clumping
     where the pressure is negative (the Fickian term alone only evens out
-    the concentration).  Near the free surface only the tangential part is
-    applied (normal from grad Gamma), on it nothing, as in
-    Foam::SPH::particleShifting; |dr_i| <= maxShift dx.  The fields are
-    not corrected for the shift (Sun et al. do not either).  n is fixed at
-    4 (a power of the kernel already evaluated: no pow in the pair loop).
+    the concentration).  Near the free surface (Gamma_i < gammaInterior)
+    only the tangential part is applied (normal n from grad Gamma), as in
+    Foam::SPH::particleShifting, the surface particles included (gammaSurface
+    0 by default), plus the normal part of the repulsion of close pairs
+
+        dr_i,c = -A h U_max dt R sum_{r_ij < rc} [(W_ij/W(dx))^4
+                 - (W(rc)/W(dx))^4] grad_i W_ij V_j,   rc = closePairRadius dx
+
+    which vanishes on a lattice and between pairs farther apart than rc.
+    Without it a pair aligned with the surface normal is never separated:
+    in the stretching arms of the rotating square patch (tests/stability)
+    such pairs, pulled together by the negative pressure of the (p_i + p_j)
+    form that the surface keeps, closed to 0.02 dx; with it the smallest
+    pair distance stays above 0.6 dx to t = 5 (R 0.4).  rc = dx also
+    separates them but pushes the surface outward along the normal, which
+    costs angular momentum (2.5 % against 0.8 % with rc = 0.8 dx).
+    |dr_i| <= maxShift dx.  The fields are not corrected for the shift (Sun
+    et al. do not either).  n is fixed at 4 (a power of the kernel already
+    evaluated: no pow in the pair loop).
 
 Usage
     shifting { type deltaPlus; A 4; R 0.2; maxShift 0.1; }
@@ -30,7 +44,9 @@ Usage
     velocity      | max (U_max) or local (|u_i|)              | no       | max
     maxShift      | largest shift per step over dx            | no       | 0.1
     gammaInterior | Gamma above which the full shift applies  | no       | 0.95
-    gammaSurface  | Gamma below which nothing is shifted      | no       | 0.75
+    gammaSurface  | Gamma below which nothing is shifted      | no       | 0
+    closePairRadius | rc/dx of the close-pair repulsion, [0, 1);
+                    0: Sun et al.'s shift alone               | no       | 0.8
 
 SourceFiles
     deltaPlusShifting.C

@@ -25,9 +25,18 @@ Foam::SPH::particleShifting::particleShifting
     A_(dict.getOrDefault<scalar>("A", defaultA)),
     maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1)),
     gammaInterior_(dict.getOrDefault<scalar>("gammaInterior", 0.95)),
-    gammaSurface_(dict.getOrDefault<scalar>("gammaSurface", 0.75)),
+    // delta-plus shifts the surface particles too (tangentially): its
+    // close-pair repulsion is what keeps them from pairing up
+    gammaSurface_
+    (
+        dict.getOrDefault<scalar>("gammaSurface", antiClustering ? 0 : 0.75)
+    ),
     globalVelocity_(true),
-    R_(antiClustering ? dict.getOrDefault<scalar>("R", 0.2) : 0)
+    R_(antiClustering ? dict.getOrDefault<scalar>("R", 0.2) : 0),
+    closePairRadius_
+    (
+        antiClustering ? dict.getOrDefault<scalar>("closePairRadius", 0.8) : 0
+    )
 {
     const word vel(dict.getOrDefault<word>("velocity", "max"));
     if (vel != "max" && vel != "local")
@@ -42,5 +51,11 @@ Foam::SPH::particleShifting::particleShifting
         FatalIOErrorInFunction(dict)
             << "Entries 'A' (>= 0), 'maxShift' (> 0) and 'R' (>= 0) out of"
             << " range" << exit(FatalIOError);
+    }
+    if (closePairRadius_ < 0 || closePairRadius_ >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'closePairRadius' must be in [0, 1) (a fraction of dx),"
+            << " found " << closePairRadius_ << exit(FatalIOError);
     }
 }

@@ -12,6 +12,8 @@ Description
     Near a free surface (Gamma_i < gammaInterior) only the part of dr_i
     tangential to the surface (normal n = -grad Gamma/|grad Gamma|) is applied,
     and particles on the surface (Gamma_i < gammaSurface) are not shifted.
+    With delta-plus shifting the normal part of the repulsion of pairs
+    closer than closePairRadius dx is kept (see deltaPlusShifting).
 
 Usage
     Dictionary \c shifting of constant/sphProperties:
@@ -27,7 +29,8 @@ Usage
         R        | anti-clustering weight (deltaPlus only)       | no  | 0.2
         maxShift | largest shift per step over dx [-]            | no  | 0.1
         gammaInterior | Gamma above which the full shift applies  | no  | 0.95
-        gammaSurface  | Gamma below which nothing is shifted      | no  | 0.75
+        gammaSurface  | Gamma below which nothing is shifted      | no  | 0.75 (deltaPlus 0)
+        closePairRadius | see deltaPlusShifting (deltaPlus only)  | no  | 0.8
     \endtable
 
 SourceFiles
@@ -82,6 +85,10 @@ protected:
     //- Weight R of the anti-clustering term (W_ij/W(dx))^4 (0: none)
     scalar R_;
 
+    //- Pairs closer than this fraction of dx keep the normal part of
+    //  their repulsion near the surface (0: none; deltaPlus only)
+    scalar closePairRadius_;
+
 
 public:
 
@@ -131,6 +138,7 @@ public:
         //- Weight of the anti-clustering term (0 unless deltaPlus)
         scalar R() const { return R_; }
         scalar maxShift() const { return maxShift_; }
+        scalar closePairRadius() const { return closePairRadius_; }
         scalar gammaInterior() const { return gammaInterior_; }
         scalar gammaSurface() const { return gammaSurface_; }
 };

@@ -118,6 +118,11 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         SH && shifting ? ps_.extraVector("shiftGradient").data() : nullptr;
     const double Rw = shifting_->R();
     const double invWdx = 1.0/kern.W(dx_);
+    // Close-pair repulsion (deltaPlus): (W(rc)/W(dx))^4, rc = closePairRadius dx
+    const double rc = shifting_->closePairRadius()*dx_;
+    vec* closeGrad = CL && shifting && rc > 0
+        ? ps_.extraVector("shiftCloseGradient").data() : nullptr;
+    const double wc4 = rc > 0 ? std::pow(kern.W(rc)*invWdx, 4) : 1e300;
     const bool tic = tic_;
     double* Gamma = SH ? ps_.extraScalar("Gamma").data() : nullptr;
 
@@ -158,6 +163,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
         double diff = 0;          // sum psi_ij.grad W V_j
         vec gG = vec::zero();     // grad Gamma (shifting)
         vec gC = vec::zero();     // sum (W_ij/W(dx))^4 grad W V (deltaPlus)
+        vec gCc = vec::zero();    // its close-pair part, r_ij < rc
         double Gam = SH ? kern.W0()*V[i] : 0;
 
         cells_.forNeighbours
@@ -187,6 +193,9 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                     {
                         const double w2 = W*invWdx*W*invWdx;
                         gC += (w2*w2*FV)*rij;
+                        // Pairs closer than rc: the part above the
+                        // value at rc (zero on a lattice)
+                        gCc += (std::max(w2*w2 - wc4, 0.0)*FV)*rij;
                     }
                 }
                 if (MX)
@@ -275,6 +284,7 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
             gradGamma[i] = gG;
             Gamma[i] = Gam;
             if (shifting) shiftGrad[i] = CL ? gG + Rw*gC : gG;
+            if (closeGrad) closeGrad[i] = Rw*gCc;
         }
         if (fluid)
         {
@@ -366,6 +376,10 @@ void Foam::SPH::sphSystemD<D>::applyShifting(const scalar dt)
     // grad Gamma (fickian), + R G (deltaPlus)
     const std::vector<vec>& gS = ps_.extraVector("shiftGradient");
     const std::vector<double>& Gam = ps_.extraScalar("Gamma");
+    const std::vector<vec>* close =
+        shifting_->kind() == shiftingKind::deltaPlus
+     && shifting_->closePairRadius() > 0
+      ? &ps_.extraVector("shiftCloseGradient") : nullptr;
     const double Ah = shifting_->A()*h_;
     const double maxShift = shifting_->maxShift()*dx_;
     const double gInt = shifting_->gammaInterior();
@@ -377,14 +391,21 @@ void Foam::SPH::sphSystemD<D>::applyShifting(const scalar dt)
     for (label i = 0; i < n; ++i)
     {
         if (ps_.type[i] != fluidParticle || Gam[i] < gSurf) continue;
-        vec dr = (-Ah*(global ? Umax : mag(ps_.U[i]))*dt)*gS[i];
+        const double Ui = Ah*(global ? Umax : mag(ps_.U[i]))*dt;
+        vec dr = -Ui*gS[i];
         if (Gam[i] < gInt)
         {
-            // Near the surface: only the part tangential to it
+            // Near the surface: only the part tangential to it, but the
+            // repulsion of close pairs whole (deltaPlus): a pair aligned
+            // with the normal is otherwise never separated
             const double g2 = magSqr(gG[i]);
             if (g2 > 0)
             {
                 dr -= (dot(dr, gG[i])/g2)*gG[i];
+                if (close)
+                {
+                    dr -= (Ui*dot((*close)[i], gG[i])/g2)*gG[i];
+                }
             }
         }
         const double l = mag(dr);
