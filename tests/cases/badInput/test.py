@@ -52,6 +52,8 @@ cases = [
      [r"Unknown viscosityModel type turbulent", r"artificial", r"laminar"]),
     ("c0 too small for Mach 0.1", setv(["fluid", "equationOfState", "c0"], 5),
      [r"Speed of sound c0 = 5", r"too small", r"sphProperties"]),
+    ("closePairRadius out of range", setv(["shifting"], {"type": "deltaPlus", "closePairRadius": 1.5}),
+     [r"Entry 'closePairRadius'", r"\[0, 1\)", r"sphProperties"]),
 ]
 for name, change, patterns in cases:
     good = small_dam_break("badInput_" + re.sub(r"\W+", "_", name))
