@@ -17,18 +17,33 @@ variables, so that the study measures exactly what the tests check):
     cavity        lid-driven cavity at Re = 100: RMS of u along x = L/2
                   against Ghia et al. 1982 over U (RMS of v along y = L/2
                   in the 'extra' column)
+    cavity1000    the same at Re = 1000 to t U/L = 50, averaged over 40-50:
+                  RMS over both centrelines against Ghia (extra: the largest
+                  change of the sampled profiles between the last two
+                  writes; extra2: between the means over t = 40-45 and
+                  45-50)
+    lobovsky      the damBreakLobovsky tutorial at H/dx = n to T = 5.6:
+                  mean wall pressure at sensor 2 (15 mm) over T in
+                  [3.5, 5.5] relative to the experimental median (extra:
+                  relative to De Courcy et al. 2024's 2D SPH; extra2: the
+                  first peak's time T_sim - T_exp), from the tutorial's
+                  validation/pressure.py
 
 Configurations: kernel x h/dx, and for Taylor-Green the schemes of
 TG_SCHEMES (time integrator, shifting, kernel correction, delta-SPH).
 
-usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL],...]
+usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCHEME]]],...]
     --quick   Wendland C2, h/dx 2, three resolutions of Taylor-Green and
               Poiseuille; asserts an observed order >= 0.8 (from the two
               finest resolutions) and errors that fall with resolution
               (exit 1 otherwise)
     full      (default) the kernels wendlandC2, wendlandC4, quinticSpline,
-              cubicSpline at h/dx 1.3, 1.5 and 2.0, the schemes for the
+              cubicSpline at h/dx 1.2, 1.3, 1.5 and 2.0, the schemes for the
               default kernel, results in doc/validation/
+    --only    rerun the rows that match one of the patterns, keep the
+              others; an empty or '*' field matches anything, e.g.
+              'cavity1000', 'taylorGreen:wendlandC2', 'poiseuille::1.2',
+              'taylorGreen:wendlandC2:2:deltaPlusTIC'
 """
 import argparse
 import os
@@ -47,7 +62,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--quick", action="store_true")
 ap.add_argument("--out", default=None)
 ap.add_argument("--only", default=None,
-                help="comma-separated 'case' or 'case:kernel' to rerun; the other rows are kept from the "
+                help="comma-separated 'case[:kernel[:hdx[:scheme]]]' to rerun (empty or * matches any); the other rows are kept from the "
                      "results folder's study.csv and the tables and plots are rewritten from all of them")
 a = ap.parse_args()
 out = a.out or (os.path.join(ROOT, "tests", "results", "study") if a.quick
@@ -61,19 +76,31 @@ CASES = {
     "hydrostatic": ("hydrostaticTank", "SPH_TANK_NH", [], [12, 25, 50]),
     "cavity": ("cavity", "SPH_CAV_N", [], [20, 30, 40]),
     "damBreak": ("damBreak2D", None, [], [40, 60, 80]),
+    "cavity1000": ("cavity", "SPH_CAV_N", [], [40, 60, 80]),
+    "lobovsky": ("damBreakLobovsky", None, [], [30, 40, 50]),
 }
 KERNEL_VAR = {"taylorGreen": "SPH_TG_KERNEL", "poiseuille": "SPH_POIS_KERNEL", "hydrostatic": None,
-              "cavity": "SPH_CAV_KERNEL", "damBreak": None}
+              "cavity": "SPH_CAV_KERNEL", "damBreak": None,
+              "cavity1000": "SPH_CAV_KERNEL", "lobovsky": None}
 HDX_VAR = {"taylorGreen": "SPH_TG_HDX", "poiseuille": "SPH_POIS_HDX", "hydrostatic": "SPH_TANK_HDX",
-           "cavity": "SPH_CAV_HDX", "damBreak": None}
+           "cavity": "SPH_CAV_HDX", "damBreak": None,
+           "cavity1000": "SPH_CAV_HDX", "lobovsky": None}
 RUN_DIR = {"taylorGreen": "taylorGreen", "poiseuille": "poiseuille",
            "hydrostatic": "hydrostaticTank_fourtakas", "cavity": "cavity_study",
-           "damBreak": "damBreak_study"}
+           "damBreak": "damBreak_study", "cavity1000": "cavity1000_study_n%d",
+           "lobovsky": "lobovsky_study"}
 ERROR_NAME = {"taylorGreen": "L1 velocity error at t = 1", "poiseuille": "max profile error over u_max",
               "hydrostatic": "max pressure error over rho0 g H", "cavity": "RMS(u on x = L/2) over U",
-              "damBreak": "largest front deviation from Martin & Moyce, T <= 2.5"}
+              "damBreak": "largest front deviation from Martin & Moyce, T <= 2.5",
+              "cavity1000": "RMS(u on x = L/2 and v on y = L/2) over U, Re 1000",
+              "lobovsky": "abs(mean P at 15 mm, T 3.5-5.5 / experimental median - 1)"}
 EXTRA_NAME = {"taylorGreen": "abs(amplitude/exact - 1)", "cavity": "RMS(v on y = L/2) over U",
-              "damBreak": "the same with the gate delay (T - 0.175)"}
+              "damBreak": "the same with the gate delay (T - 0.175)",
+              "cavity1000": "max change between the last two writes over U",
+              "lobovsky": "abs(the same / De Courcy 2D SPH - 1)"}
+# A third number, for the cases that have one (a column of its own)
+EXTRA2_NAME = {"cavity1000": "max change between the means over t 40-45 and 45-50, over U",
+               "lobovsky": "first peak T_sim - T_exp"}
 KERNELS = ["wendlandC2", "wendlandC4", "quinticSpline", "cubicSpline"]
 # Scheme variants of the Taylor-Green test (its environment variables);
 # "reference" is the test's own: kick-drift-kick, fickian shifting
@@ -84,6 +111,13 @@ TG_SCHEMES = {
     "kernelCorrection": {"SPH_TG_KC": "1", "SPH_TG_KM": "1"},
     "deltaSPH": {"SPH_TG_DIFF": "molteniColagrossi"},
     "noShifting": {"SPH_TG_SHIFT": "none"},
+    # Tensile instability control with delta-plus shifting (as the notes pair
+    # them): with the test's background pressure (p > 0 everywhere, so TIC
+    # does nothing but cost), and without one (p < 0 over half the domain),
+    # next to delta-plus alone without one
+    "deltaPlusTIC": {"SPH_TG_SHIFT": "deltaPlus", "SPH_TG_TIC": "1"},
+    "deltaPlusTIC_pb0": {"SPH_TG_SHIFT": "deltaPlus", "SPH_TG_TIC": "1", "SPH_TG_PB": "0"},
+    "deltaPlus_pb0": {"SPH_TG_SHIFT": "deltaPlus", "SPH_TG_PB": "0"},
 }
 
 
@@ -96,7 +130,9 @@ def configs(case):
     if case == "damBreak":
         # the tutorial's scheme (Antuono diffusion), and Fourtakas'
         return [("wendlandC2", 2.0, "reference"), ("wendlandC2", 2.0, "fourtakas")]
-    out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.3, 1.5, 2.0)]
+    if case in ("cavity1000", "lobovsky"):
+        return [("wendlandC2", 2.0, "reference")]
+    out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.2, 1.3, 1.5, 2.0)]
     if case == "taylorGreen":
         out += [("wendlandC2", 2.0, s) for s in TG_SCHEMES if s != "reference"]
     return out
@@ -136,13 +172,69 @@ def run_dam_break(scheme, n):
     return (float(m[-1][1])/100, float(m[-1][0])/100, wall, log) if m else (np.nan, np.nan, wall, log)
 
 
+def run_lobovsky(n):
+    """The damBreakLobovsky tutorial at H/dx = n to T = 5.6 (the end of the
+    mean-pressure window 5.5, and a little), walls of 4 layers as in the
+    tutorial (the tank box = interior + 4 dx); the tutorial's
+    validation/pressure.py evaluates it: (mean P at 15 mm over T in
+    [3.5, 5.5] / the experimental median - 1, the same against De Courcy's
+    2D SPH, the first peak's T_sim - T_exp, wall time, log)."""
+    import shutil
+    H, g = 0.3, 9.81
+    dx = H/n
+    src = os.path.join(ROOT, "tutorials", "damBreakLobovsky")
+    path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR["lobovsky"])
+    if os.path.isdir(path):
+        shutil.rmtree(path)
+    shutil.copytree(src, path, ignore=shutil.ignore_patterns("0", "[0-9]*", "log.*", "postProcessing", "*.orig"))
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
+
+    def fd(*args):
+        subprocess.run(["foamDictionary"] + list(args), cwd=path, env=env, check=True,
+                       stdout=subprocess.DEVNULL)
+    fd("constant/sphProperties", "-entry", "dx", "-set", "%.17g" % dx)
+    fd("system/sphSetParticlesDict", "-entry", "regions/tank/min", "-set", "(%.17g %.17g 0)" % (-4*dx, -4*dx))
+    fd("system/sphSetParticlesDict", "-entry", "regions/tank/max", "-set", "(%.17g 0.6 0)" % (1.61 + 4*dx))
+    fd("system/controlDict", "-entry", "endTime", "-set", "%.6g" % (5.6/np.sqrt(g/H)))
+    nan = (np.nan, np.nan, np.nan)
+    for app in ("sphSetParticles", "sphFoam"):
+        with open(os.path.join(path, "log." + app), "w") as f:
+            t0 = time.time()
+            r = subprocess.run([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
+            wall = time.time() - t0
+        if r.returncode != 0:
+            return nan + (wall, "")
+    r = subprocess.run(["/usr/bin/python3", os.path.join(src, "validation", "pressure.py"), path, "--no-plot"]
+                       + (["--refdata", os.environ["SPH_REFDATA"]] if os.environ.get("SPH_REFDATA") else []),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    with open(os.path.join(path, "log.pressure"), "w") as f:
+        f.write(r.stdout)
+    log = open(os.path.join(path, "log.sphFoam")).read()
+    mb = re.findall(r"\(b\) mean P over T in \[[0-9.]+, [0-9.]+\]: sphFoam ([0-9.eE+-]+), experiment median "
+                    r"([0-9.eE+-]+)", r.stdout)
+    md = re.findall(r"De Courcy et al\. 2024 at 0\.05 H: mean ([0-9.eE+-]+)", r.stdout)
+    ma = re.findall(r"\(a\) peak time T_sim - T_exp = ([0-9.eE+-]+)", r.stdout)
+    if not mb:
+        return nan + (wall, log)
+    m_s, m_e = float(mb[-1][0]), float(mb[-1][1])
+    return (abs(m_s/m_e - 1), abs(m_s/float(md[-1]) - 1) if md else np.nan,
+            float(ma[-1]) if ma else np.nan, wall, log)
+
+
 def run_one(case, kernel, hdx, scheme, n):
     tdir, nvar, _, _ = CASES[case]
+    if case == "lobovsky":
+        err, extra, extra2, wall, log = run_lobovsky(n)
+        rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
+        return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
+                "error": err, "extra": extra, "extra2": extra2, "wall_s": wall,
+                "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else np.nan,
+                "peak_rss_MB": np.nan}
     if case == "damBreak":
         err, extra, wall, log = run_dam_break(scheme, n)
         rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
         return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
-                "error": err, "extra": extra, "wall_s": wall,
+                "error": err, "extra": extra, "extra2": np.nan, "wall_s": wall,
                 "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else np.nan,
                 "peak_rss_MB": np.nan}
     env = dict(os.environ)
@@ -157,7 +249,14 @@ def run_one(case, kernel, hdx, scheme, n):
         env.update(TG_SCHEMES[scheme])
     if case == "cavity":
         env["SPH_CAV_NAME"] = "cavity_study"
-    logFile = os.path.join(ROOT, "tests", "results", "run", RUN_DIR[case], "log.sphFoam")
+    run_dir = RUN_DIR[case]
+    if case == "cavity1000":
+        # Re 1000 spins up slowly: to t U/L = 50, the mean over 40-50 (20
+        # writes); a folder per resolution (the logs stay to be read)
+        run_dir = RUN_DIR[case] % n
+        env.update({"SPH_CAV_RE": "1000", "SPH_CAV_TEND": "50", "SPH_CAV_TAVG": "10", "SPH_CAV_WRITE": "0.5",
+                    "SPH_CAV_NAME": run_dir})
+    logFile = os.path.join(ROOT, "tests", "results", "run", run_dir, "log.sphFoam")
     if os.path.exists(logFile):
         os.remove(logFile)      # never read a previous run's log
     t0 = time.time()
@@ -170,6 +269,7 @@ def run_one(case, kernel, hdx, scheme, n):
     log = open(logFile).read() if os.path.exists(logFile) else ""
     rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
     solver = [float(x) for x in re.findall(r"sphFoam: exit 0, ([0-9.]+) s", text)]
+    extra2 = np.nan
     if case == "taylorGreen":
         rows = re.findall(r"t = ([0-9.]+)  amplitude/exact = ([0-9.]+)  L1\(velocity\) = ([0-9.]+)", text)
         err = float(rows[-1][2]) if rows else np.nan
@@ -182,22 +282,44 @@ def run_one(case, kernel, hdx, scheme, n):
         m = re.findall(r"RMS\(u on x=0.5\)/U = ([0-9.]+)  RMS\(v on y=0.5\)/U = ([0-9.]+)", text)
         err = float(m[-1][0]) if m else np.nan
         extra = float(m[-1][1]) if m else np.nan
+    elif case == "cavity1000":
+        with open(os.path.join(ROOT, "tests", "results", "run", run_dir, "log.test"), "w") as f:
+            f.write(text)
+        m = re.findall(r"both centrelines: RMS/U = ([0-9.]+)", text)
+        st = re.findall(r"steady: mean profiles over .* differ by ([0-9.e+-]+) U at most;"
+                        r" last two writes \(t = [^)]*\) by ([0-9.e+-]+) U", text)
+        err = float(m[-1]) if m else np.nan
+        extra = float(st[-1][1]) if st else np.nan
+        extra2 = float(st[-1][0]) if st else np.nan
     else:
         m = re.findall(r"fourtakas: pressure within 2 % of rho0 g H \(max ([0-9.]+) %\)", text)
         err = float(m[0])/100 if m else np.nan
         extra = np.nan
     return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
-            "error": err, "extra": extra, "wall_s": solver[-1] if solver else wall,
+            "error": err, "extra": extra, "extra2": extra2, "wall_s": solver[-1] if solver else wall,
             "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else (rates[0] if rates else np.nan),
             "peak_rss_MB": rss/1e6}
 
 
-KEYS = ["case", "kernel", "hdx", "scheme", "n", "error", "extra", "wall_s", "particle_steps_per_s", "peak_rss_MB"]
+KEYS = ["case", "kernel", "hdx", "scheme", "n", "error", "extra", "extra2", "wall_s", "particle_steps_per_s",
+        "peak_rss_MB"]
 only = [tuple(x.split(":")) for x in a.only.split(",")] if a.only else None
+if only:
+    for o in only:
+        if o[0] not in CASES or len(o) > 4:
+            sys.exit("--only %s: want case[:kernel[:hdx[:scheme]]] with case one of %s" % (":".join(o), " ".join(CASES)))
 
 
-def selected(case, kernel):
-    return only is None or any(o[0] == case and (len(o) == 1 or o[1] == kernel) for o in only)
+def selected(case, kernel, hdx=None, scheme=None):
+    """Whether a row is to be rerun; hdx and scheme None: any (a whole case or
+    case:kernel)."""
+    def match(pat, v, num=False):
+        if pat in ("", "*") or v is None:
+            return True
+        return abs(float(pat) - float(v)) < 1e-9 if num else pat == v
+    return only is None or any(
+        o[0] == case and (len(o) < 2 or match(o[1], kernel)) and (len(o) < 3 or match(o[2], hdx, True))
+        and (len(o) < 4 or match(o[3], scheme)) for o in only)
 
 
 rows = []
@@ -209,14 +331,14 @@ if only:
     head = lines[0].split(",")
     for l in lines[1:]:
         v = dict(zip(head, l.split(",")))
-        if selected(v["case"], v["kernel"]):
+        if selected(v["case"], v["kernel"], v["hdx"], v["scheme"]):
             continue
         rows.append({k: (v[k] if k in ("case", "kernel", "scheme") else
-                         int(v[k]) if k == "n" else float(v[k])) for k in KEYS})
+                         int(v[k]) if k == "n" else float(v.get(k, "nan"))) for k in KEYS})
 for case, (tdir, nvar, quick, full) in CASES.items():
     ns = quick if a.quick else full
     for (kernel, hdx, scheme) in configs(case):
-        if not selected(case, kernel):
+        if not selected(case, kernel, hdx, scheme):
             continue
         for n in ns:
             r = run_one(case, kernel, hdx, scheme, n)
@@ -263,9 +385,10 @@ for case in CASES:
         continue
     md.append("## %s\n" % case)
     md.append("Error: %s.\n" % ERROR_NAME[case])
-    md.append("| kernel | h/dx | scheme | n | error | %s | solver wall [s] | particle-steps/s | observed order |"
-              % EXTRA_NAME.get(case, "-"))
-    md.append("|---|---|---|---|---|---|---|---|---|")
+    x2 = case in EXTRA2_NAME
+    md.append("| kernel | h/dx | scheme | n | error | %s |%s solver wall [s] | particle-steps/s | observed order |"
+              % (EXTRA_NAME.get(case, "-"), " %s |" % EXTRA2_NAME[case] if x2 else ""))
+    md.append("|---|---|---|---|---|---|%s---|---|---|" % ("---|" if x2 else ""))
     fig, ax = plt.subplots(figsize=(9, 5))
     colours = plt.cm.tab20(np.linspace(0, 1, 20))
     markers = "osD^v<>px*h"
@@ -274,8 +397,9 @@ for case in CASES:
         cr = sorted([r for r in rs if (r["kernel"], r["hdx"], r["scheme"]) == cfg], key=lambda r: r["n"])
         p = order(cr)
         for r in cr:
-            md.append("| %s | %.1f | %s | %d | %.4g | %.4g | %.2f | %.3g | %s |" % (
-                r["kernel"], r["hdx"], r["scheme"], r["n"], r["error"], r["extra"], r["wall_s"],
+            md.append("| %s | %.1f | %s | %d | %.4g | %.4g |%s %.2f | %.3g | %s |" % (
+                r["kernel"], r["hdx"], r["scheme"], r["n"], r["error"], r["extra"],
+                " %.4g |" % r["extra2"] if x2 else "", r["wall_s"],
                 r["particle_steps_per_s"], "%.2f" % p if r is cr[-1] else ""))
         k = cfgs.index(cfg)
         ax.loglog([r["wall_s"] for r in cr], [r["error"] for r in cr], "-", marker=markers[k % len(markers)],

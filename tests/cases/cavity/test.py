@@ -236,6 +236,12 @@ half = len(P)//2
 dSteady = np.abs(P[:half].mean(axis=0) - P[-half:].mean(axis=0)).max()
 dLast = np.abs(P[-1] - P[-2]).max()
 noise = P.std(axis=0).max()
+# RMS over both centrelines together; the same for the means over the two
+# halves of the window (does the error still move?)
+eBoth = np.concatenate([eu, ev])
+rmsBoth = np.sqrt(np.mean(eBoth**2))
+ref = np.concatenate([uG[useU], vG[useV]])
+rmsHalf = [np.sqrt(np.mean((Ph.mean(axis=0) - ref)**2)) for Ph in (P[:half], P[-half:])]
 tA, tB = window[0][0], window[-1][0]
 tM = 0.5*(window[half - 1][0] + window[-half][0])
 
@@ -260,6 +266,8 @@ rhoMean = cl["rho"][fl].mean()
 
 print("Re %g  n %d  RMS(u on x=0.5)/U = %.4f  RMS(v on y=0.5)/U = %.4f  max = %.4f (%s)"
       % (Re, n, rmsU, rmsV, emax, worst))
+print("  both centrelines: RMS/U = %.4f over %d points; first-half and second-half window means: %.4f, %.4f"
+      % (rmsBoth, len(eBoth), rmsHalf[0], rmsHalf[1]))
 print("  with the walls' ghost velocities in the Shepard sum: RMS(u)/U = %.4f  RMS(v)/U = %.4f" % (rmsUg, rmsVg))
 print("  steady: mean profiles over t U/L <= %.3g and >= %.3g differ by %.2e U at most;"
       " last two writes (t = %s, %s) by %.2e U; fluctuation (std) %.2e U"

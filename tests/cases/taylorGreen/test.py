@@ -3,7 +3,12 @@ amplitude decays as exp(-8 pi^2 t/Re) within 5 % up to t = 1
 (shared/refdata/taylor_green_2d.txt).  Lagrangian particles cluster along
 the outflow axes of the stagnation points (strain rate 2 pi U/L), so the
 case runs with particle shifting (fickian, A = 40); without it the
-amplitude is 30 % low at t = 1 (SPH_TG_SHIFT=none shows it)."""
+amplitude is 30 % low at t = 1 (SPH_TG_SHIFT=none shows it).
+
+SPH_TG_TIC=1 switches tensile instability control on
+(tensileInstabilityControl yes; it acts only where p < 0 away from a free
+surface, so with the default background pressure SPH_TG_PB=1 it changes
+nothing: set SPH_TG_PB=0 to have negative pressures)."""
 import os, sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, REFDATA, need_refdata
@@ -28,6 +33,7 @@ case.setup(
      "densityDiffusion": {"type": os.environ.get("SPH_TG_DIFF", "none"), "delta": 0.1},
      "shifting": {"type": os.environ.get("SPH_TG_SHIFT", "fickian"), "A": float(os.environ.get("SPH_TG_A", "40"))},
      "kernelCorrection": {"continuity": os.environ.get("SPH_TG_KC", "0") == "1", "momentum": os.environ.get("SPH_TG_KM", "0") == "1"},
+     **({"tensileInstabilityControl": True} if os.environ.get("SPH_TG_TIC", "0") == "1" else {}),
      "domain": {"min": (0, 0, 0), "max": (L, L, 0), "periodic": ["x", "y"]}},
     {"regions": {"fluid": {"type": "fluid", "min": (0, 0, 0), "max": (L, L, 0),
                            "velocity": {"type": "taylorGreen", "U": U, "L": L}}}})
