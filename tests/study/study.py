@@ -28,6 +28,12 @@ variables, so that the study measures exactly what the tests check):
                   relative to De Courcy et al. 2024's 2D SPH; extra2: the
                   first peak's time T_sim - T_exp), from the tutorial's
                   validation/pressure.py
+    sphericTest2  the damBreakBox3D tutorial (SPHERIC Test 2, Kleefsman et
+                  al. 2005) at dx = H/n (H = 0.55 m) to t = 6 s: mean P1
+                  over t in [0.8, 1.2] s relative to the experiment's
+                  (extra: RMS of the H2 depth error over 0-6 s over H;
+                  extra2: the P1 first peak's t_sim - t_exp), from the
+                  tutorial's validation/compare.py; full mode only
 
 Configurations: kernel x h/dx, and for Taylor-Green the schemes of
 TG_SCHEMES (time integrator, shifting, kernel correction, delta-SPH).
@@ -78,29 +84,33 @@ CASES = {
     "damBreak": ("damBreak2D", None, [], [40, 60, 80]),
     "cavity1000": ("cavity", "SPH_CAV_N", [], [40, 60, 80]),
     "lobovsky": ("damBreakLobovsky", None, [], [30, 40, 50]),
+    "sphericTest2": ("damBreakBox3D", None, [], [8, 10]),
 }
 KERNEL_VAR = {"taylorGreen": "SPH_TG_KERNEL", "poiseuille": "SPH_POIS_KERNEL", "hydrostatic": None,
               "cavity": "SPH_CAV_KERNEL", "damBreak": None,
-              "cavity1000": "SPH_CAV_KERNEL", "lobovsky": None}
+              "cavity1000": "SPH_CAV_KERNEL", "lobovsky": None, "sphericTest2": None}
 HDX_VAR = {"taylorGreen": "SPH_TG_HDX", "poiseuille": "SPH_POIS_HDX", "hydrostatic": "SPH_TANK_HDX",
            "cavity": "SPH_CAV_HDX", "damBreak": None,
-           "cavity1000": "SPH_CAV_HDX", "lobovsky": None}
+           "cavity1000": "SPH_CAV_HDX", "lobovsky": None, "sphericTest2": None}
 RUN_DIR = {"taylorGreen": "taylorGreen", "poiseuille": "poiseuille",
            "hydrostatic": "hydrostaticTank_fourtakas", "cavity": "cavity_study",
            "damBreak": "damBreak_study", "cavity1000": "cavity1000_study_n%d",
-           "lobovsky": "lobovsky_study"}
+           "lobovsky": "lobovsky_study", "sphericTest2": "sphericTest2_study"}
 ERROR_NAME = {"taylorGreen": "L1 velocity error at t = 1", "poiseuille": "max profile error over u_max",
               "hydrostatic": "max pressure error over rho0 g H", "cavity": "RMS(u on x = L/2) over U",
               "damBreak": "largest front deviation from Martin & Moyce, T <= 2.5",
               "cavity1000": "RMS(u on x = L/2 and v on y = L/2) over U, Re 1000",
-              "lobovsky": "abs(mean P at 15 mm, T 3.5-5.5 / experimental median - 1)"}
+              "lobovsky": "abs(mean P at 15 mm, T 3.5-5.5 / experimental median - 1)",
+              "sphericTest2": "abs(mean P1, t 0.8-1.2 s / experiment - 1)"}
 EXTRA_NAME = {"taylorGreen": "abs(amplitude/exact - 1)", "cavity": "RMS(v on y = L/2) over U",
               "damBreak": "the same with the gate delay (T - 0.175)",
               "cavity1000": "max change between the last two writes over U",
-              "lobovsky": "abs(the same / De Courcy 2D SPH - 1)"}
+              "lobovsky": "abs(the same / De Courcy 2D SPH - 1)",
+              "sphericTest2": "RMS(H2 - experiment), t 0-6 s, over H"}
 # A third number, for the cases that have one (a column of its own)
 EXTRA2_NAME = {"cavity1000": "max change between the means over t 40-45 and 45-50, over U",
-               "lobovsky": "first peak T_sim - T_exp"}
+               "lobovsky": "first peak T_sim - T_exp",
+               "sphericTest2": "P1 first peak t_sim - t_exp [s]"}
 KERNELS = ["wendlandC2", "wendlandC4", "quinticSpline", "cubicSpline"]
 # Scheme variants of the Taylor-Green test (its environment variables);
 # "reference" is the test's own: kick-drift-kick, fickian shifting
@@ -130,7 +140,7 @@ def configs(case):
     if case == "damBreak":
         # the tutorial's scheme (Antuono diffusion), and Fourtakas'
         return [("wendlandC2", 2.0, "reference"), ("wendlandC2", 2.0, "fourtakas")]
-    if case in ("cavity1000", "lobovsky"):
+    if case in ("cavity1000", "lobovsky", "sphericTest2"):
         return [("wendlandC2", 2.0, "reference")]
     out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.2, 1.3, 1.5, 2.0)]
     if case == "taylorGreen":
@@ -221,8 +231,75 @@ def run_lobovsky(n):
             float(ma[-1]) if ma else np.nan, wall, log)
 
 
+def run_spheric_test2(n):
+    """The damBreakBox3D tutorial (SPHERIC Test 2) at dx = H/n to t = 6 s,
+    in a copy (tests/results/run/sphericTest2_study): the geometry for the
+    spacing is set by the tutorial's own setResolution (the function of its
+    Allrun, the code of `Allrun -res n`), sphSetParticles and sphFoam are
+    run here (wall time and peak memory of sphFoam), the tutorial's
+    validation/compare.py evaluates it: (abs(mean P1 over t in [0.8, 1.2] s
+    / experiment - 1), H2 RMS depth error over 0-6 s / H, P1 first peak
+    t_sim - t_exp, wall time, peak RSS of sphFoam in bytes, log)."""
+    import shutil
+    H = 0.55
+    src = os.path.join(ROOT, "tutorials", "damBreakBox3D")
+    path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR["sphericTest2"])
+    if os.path.isdir(path):
+        shutil.rmtree(path)
+    shutil.copytree(src, path, ignore=shutil.ignore_patterns("[0-9]*", "log.*", "postProcessing", "VTK", "*.orig"))
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
+    nan = (np.nan, np.nan, np.nan)
+    allrun = open(os.path.join(path, "Allrun")).read()
+    fn = re.search(r"^setResolution\(\)\n\{\n.*?^\}\n", allrun, re.M | re.S)
+    if not fn:
+        sys.exit("sphericTest2: no setResolution() in %s/Allrun" % src)
+    r = subprocess.run(["bash", "-c", fn.group(0) + 'setResolution "$1"', "setResolution", str(n)], cwd=path,
+                       env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    with open(os.path.join(path, "log.setResolution"), "w") as f:
+        f.write(r.stdout)
+    if r.returncode != 0:
+        return nan + (np.nan, np.nan, "")
+    wall, rss = np.nan, np.nan
+    for app in ("sphSetParticles", "sphFoam"):
+        with open(os.path.join(path, "log." + app), "w") as f:
+            t0 = time.time()
+            p = subprocess.Popen([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
+            _, status, ru = os.wait4(p.pid, 0)     # this child's own rusage (peak RSS)
+            p.returncode = os.waitstatus_to_exitcode(status)
+            wall = time.time() - t0
+        rss = ru.ru_maxrss*1024
+        if p.returncode != 0:
+            return nan + (wall, rss, "")
+    r = subprocess.run(["/usr/bin/python3", os.path.join(src, "validation", "compare.py"), path, "--no-plot"]
+                       + (["--refdata", os.environ["SPH_REFDATA"]] if os.environ.get("SPH_REFDATA") else []),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    with open(os.path.join(path, "log.compare"), "w") as f:
+        f.write(r.stdout)
+    log = open(os.path.join(path, "log.sphFoam")).read()
+    met = {}
+    for l in r.stdout.splitlines():
+        w = l.split()
+        if len(w) >= 2 and w[0] == "metric":
+            met[w[1]] = dict(zip(w[2::2], w[3::2]))
+
+    def num(name, key):
+        try:
+            return float(met[name][key])
+        except (KeyError, ValueError):
+            return np.nan
+    err = abs(num("P1mean", "sim")/num("P1mean", "exp") - 1)
+    return (err, num("H2rms", "m")/H, num("P1peakTime", "sim") - num("P1peakTime", "exp"), wall, rss, log)
+
+
 def run_one(case, kernel, hdx, scheme, n):
     tdir, nvar, _, _ = CASES[case]
+    if case == "sphericTest2":
+        err, extra, extra2, wall, rss, log = run_spheric_test2(n)
+        rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
+        return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
+                "error": err, "extra": extra, "extra2": extra2, "wall_s": wall,
+                "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else np.nan,
+                "peak_rss_MB": rss/1e6}
     if case == "lobovsky":
         err, extra, extra2, wall, log = run_lobovsky(n)
         rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
