@@ -35,18 +35,18 @@ def wendland(r, hk):
     return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
 
 
-def run(scheme, n, T, writes=50, alpha=0.02):
+def run(scheme, n, T, writes=50, alpha=0.02, diffusion="fourtakas", eos="tait", tag="", viscosity=None):
     dx = H/n
     L = max(3, int(np.ceil(2*hdx)))*dx
     tEnd = T/np.sqrt(g/H)
-    case = Case("hydrostaticLong_%s_%d%s" % (scheme, n, "" if alpha == 0.02 else "_alpha%g" % alpha))
+    case = Case("hydrostaticLong_%s_%d%s%s" % (scheme, n, "" if alpha == 0.02 else "_alpha%g" % alpha, tag))
     case.setup(
         {"endTime": tEnd, "writeInterval": tEnd/writes, "maxCo": 0.25},
         {"dimension": 2, "dx": dx, "logInterval": 20000, "gravityRampTime": tRamp,
          "kernel": {"type": "wendlandC2", "hdx": hdx},
-         "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                   "viscosity": {"type": "artificial", "alpha": alpha}},
-         "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
+         "fluid": {"rho0": rho0, "equationOfState": {"type": eos, "c0": c0},
+                   "viscosity": viscosity or {"type": "artificial", "alpha": alpha}},
+         "densityDiffusion": {"type": diffusion, "delta": 0.1},
          "shifting": SHIFTING[scheme],
          "walls": {"type": "adami", "slip": "noSlip"},
          "timeScheme": {"type": "kickDriftKick"}},
