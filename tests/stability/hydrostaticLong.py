@@ -35,7 +35,7 @@ def wendland(r, hk):
     return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
 
 
-def run(scheme, n, T, writes=50, alpha=0.02, diffusion="fourtakas", eos="tait", tag="", viscosity=None):
+def run(scheme, n, T, writes=50, alpha=0.02, diffusion="fourtakas", eos="tait", tag="", viscosity=None, slip="noSlip"):
     dx = H/n
     L = max(3, int(np.ceil(2*hdx)))*dx
     tEnd = T/np.sqrt(g/H)
@@ -48,7 +48,7 @@ def run(scheme, n, T, writes=50, alpha=0.02, diffusion="fourtakas", eos="tait", 
                    "viscosity": viscosity or {"type": "artificial", "alpha": alpha}},
          "densityDiffusion": {"type": diffusion, "delta": 0.1},
          "shifting": SHIFTING[scheme],
-         "walls": {"type": "adami", "slip": "noSlip"},
+         "walls": {"type": "adami", "slip": slip},
          "timeScheme": {"type": "kickDriftKick"}},
         {"hydrostatic": False,
          "regions": {"tank": {"type": "wall", "min": (-L, -L, 0), "max": (W + L, H + 0.5, 0),

@@ -27,6 +27,7 @@ SourceFiles
 #include "sphVector.H"
 #include "label.H"
 #include <vector>
+#include <cstdint>
 #include <algorithm>
 #include <limits>
 
@@ -59,6 +60,8 @@ private:
     std::vector<label> order_;
     std::vector<label> cellOf_;
     std::vector<label> fill_;
+    //- Marked points before sorted position k (countMarked)
+    std::vector<label> markedBefore_;
 
 public:
 
@@ -203,6 +206,34 @@ public:
             }
         }
         return nr;
+    }
+
+    //- Count the points with flag[j] == value in sorted order, for
+    //  anyMarkedAround (after the last build or markSorted)
+    void countMarked(const std::uint8_t* flag, const std::uint8_t value)
+    {
+        const label n = label(order_.size());
+        markedBefore_.resize(n + 1);
+        markedBefore_[0] = 0;
+        for (label k = 0; k < n; ++k)
+        {
+            markedBefore_[k + 1] =
+                markedBefore_[k] + (flag[order_[k]] == value ? 1 : 0);
+        }
+    }
+
+    //- Is a marked point in the cells around x?  One look-up per row of
+    //  cells instead of a distance per candidate: a superset of the
+    //  marked points within R
+    inline bool anyMarkedAround(const vec& x) const
+    {
+        label b[maxRanges], e[maxRanges];
+        const int nr = candidateRanges(x, b, e);
+        for (int r = 0; r < nr; ++r)
+        {
+            if (markedBefore_[e[r]] > markedBefore_[b[r]]) return true;
+        }
+        return false;
     }
 
     //- Call f(j) for every point j in the cells around x (candidates; the

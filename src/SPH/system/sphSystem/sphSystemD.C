@@ -530,6 +530,12 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     {
         cells_.markSorted();
     }
+    // Adami walls: the pre-pass skips wall particles with no fluid in
+    // their cells (most of a 3D tank's walls)
+    if (walls_->kind() == wallKind::adami)
+    {
+        cells_.countMarked(ps_.type.data(), fluidParticle);
+    }
 }
 
 
@@ -607,6 +613,15 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
         {
             if (!adami) continue;
             double sumW = 0, sumPW = 0;
+            if (!cells_.anyMarkedAround(x[i]))
+            {
+                // No fluid in the cells around: as for an empty support
+                ps_.p[i] = pb;
+                ps_.rho[i] = rho0;
+                ps_.Uw[i] = U[i];
+                Vol[i] = m[i]/ps_.rho[i];
+                continue;
+            }
             vec sumRhoRW = vec::zero(), sumUW = vec::zero();
             cells_.forNeighbours
             (
