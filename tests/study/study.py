@@ -148,36 +148,67 @@ def configs(case):
     return out
 
 
-def run_dam_break(scheme, n):
-    """The damBreak2D tutorial at a/dx = n to T = 2.5 (walls as in the
-    tutorial: 4 layers at a/dx 40, more at finer spacing)."""
+def copy_tutorial(tutorial, case, ignore):
+    """A fresh copy of tutorials/<tutorial> in tests/results/run/RUN_DIR[case]
+    (never run in the tutorial itself): (source, path, environment with
+    the study's thread count, foamDictionary runner in the copy)."""
     import shutil
-    a0 = 0.05715
-    src = os.path.join(ROOT, "tutorials", "damBreak2D")
-    path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR["damBreak"])
+    src = os.path.join(ROOT, "tutorials", tutorial)
+    path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR[case])
     if os.path.isdir(path):
         shutil.rmtree(path)
-    shutil.copytree(src, path, ignore=shutil.ignore_patterns("0", "[0-9].*", "log.*", "postProcessing"))
+    shutil.copytree(src, path, ignore=shutil.ignore_patterns(*ignore))
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
 
     def fd(*args):
         subprocess.run(["foamDictionary"] + list(args), cwd=path, env=env, check=True,
                        stdout=subprocess.DEVNULL)
+    return src, path, env, fd
+
+
+def run_apps(path, env, apps=("sphSetParticles", "sphFoam")):
+    """Run the applications in turn, each with its log.<app>: (all exited 0,
+    wall time and peak RSS in bytes of the last one run)."""
+    wall, rss = np.nan, np.nan
+    for app in apps:
+        with open(os.path.join(path, "log." + app), "w") as f:
+            t0 = time.time()
+            p = subprocess.Popen([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
+            _, status, ru = os.wait4(p.pid, 0)     # this child's own rusage (peak RSS)
+            wall = time.time() - t0
+        rss = ru.ru_maxrss*1024
+        if os.waitstatus_to_exitcode(status) != 0:
+            return False, wall, rss
+    return True, wall, rss
+
+
+def validation_output(script, path, *args):
+    """stdout of a tutorial's validation script run on the copy (the
+    reference data from SPH_REFDATA where set), also kept in log.<name>."""
+    r = subprocess.run(["/usr/bin/python3", script, path] + list(args)
+                       + (["--refdata", os.environ["SPH_REFDATA"]] if os.environ.get("SPH_REFDATA") else []),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    name = os.path.splitext(os.path.basename(script))[0]
+    with open(os.path.join(path, "log." + name), "w") as f:
+        f.write(r.stdout)
+    return r.stdout
+
+
+def run_dam_break(scheme, n):
+    """The damBreak2D tutorial at a/dx = n to T = 2.5 (walls as in the
+    tutorial: 4 layers at a/dx 40, more at finer spacing)."""
+    a0 = 0.05715
+    src, path, env, fd = copy_tutorial("damBreak2D", "damBreak", ("0", "[0-9].*", "log.*", "postProcessing"))
     fd("constant/sphProperties", "-entry", "dx", "-set", "%.17g" % (a0/n))
     if scheme == "fourtakas":
         fd("constant/sphProperties", "-entry", "densityDiffusion/type", "-set", "fourtakas")
     fd("system/controlDict", "-entry", "endTime", "-set", "%.6g" % (2.55/np.sqrt(2*9.81/a0)))
-    for app in ("sphSetParticles", "sphFoam"):
-        with open(os.path.join(path, "log." + app), "w") as f:
-            t0 = time.time()
-            r = subprocess.run([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
-            wall = time.time() - t0
-        if r.returncode != 0:
-            return np.nan, np.nan, wall, ""
-    r = subprocess.run(["/usr/bin/python3", os.path.join(path, "validation", "front.py"), path,
-                        "--tmax", "2.5", "--time-shift", "0.175", "--no-plot"],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    m = re.findall(r"largest deviation ([0-9.]+) %.*without shift ([0-9.]+) %", r.stdout)
+    ok, wall, _ = run_apps(path, env)
+    if not ok:
+        return np.nan, np.nan, wall, ""
+    out = validation_output(os.path.join(path, "validation", "front.py"), path,
+                            "--tmax", "2.5", "--time-shift", "0.175", "--no-plot")
+    m = re.findall(r"largest deviation ([0-9.]+) %.*without shift ([0-9.]+) %", out)
     log = open(os.path.join(path, "log.sphFoam")).read()
     return (float(m[-1][1])/100, float(m[-1][0])/100, wall, log) if m else (np.nan, np.nan, wall, log)
 
@@ -189,41 +220,24 @@ def run_lobovsky(n):
     validation/pressure.py evaluates it: (mean P at 15 mm over T in
     [3.5, 5.5] / the experimental median - 1, the same against De Courcy's
     2D SPH, the first peak's T_sim - T_exp, wall time, log)."""
-    import shutil
     H, g = 0.3, 9.81
     dx = H/n
-    src = os.path.join(ROOT, "tutorials", "damBreakLobovsky")
-    path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR["lobovsky"])
-    if os.path.isdir(path):
-        shutil.rmtree(path)
-    shutil.copytree(src, path, ignore=shutil.ignore_patterns("0", "[0-9]*", "log.*", "postProcessing", "*.orig"))
-    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
-
-    def fd(*args):
-        subprocess.run(["foamDictionary"] + list(args), cwd=path, env=env, check=True,
-                       stdout=subprocess.DEVNULL)
+    src, path, env, fd = copy_tutorial("damBreakLobovsky", "lobovsky",
+                                       ("0", "[0-9]*", "log.*", "postProcessing", "*.orig"))
     fd("constant/sphProperties", "-entry", "dx", "-set", "%.17g" % dx)
     fd("system/sphSetParticlesDict", "-entry", "regions/tank/min", "-set", "(%.17g %.17g 0)" % (-4*dx, -4*dx))
     fd("system/sphSetParticlesDict", "-entry", "regions/tank/max", "-set", "(%.17g 0.6 0)" % (1.61 + 4*dx))
     fd("system/controlDict", "-entry", "endTime", "-set", "%.6g" % (5.6/np.sqrt(g/H)))
     nan = (np.nan, np.nan, np.nan)
-    for app in ("sphSetParticles", "sphFoam"):
-        with open(os.path.join(path, "log." + app), "w") as f:
-            t0 = time.time()
-            r = subprocess.run([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
-            wall = time.time() - t0
-        if r.returncode != 0:
-            return nan + (wall, "")
-    r = subprocess.run(["/usr/bin/python3", os.path.join(src, "validation", "pressure.py"), path, "--no-plot"]
-                       + (["--refdata", os.environ["SPH_REFDATA"]] if os.environ.get("SPH_REFDATA") else []),
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    with open(os.path.join(path, "log.pressure"), "w") as f:
-        f.write(r.stdout)
+    ok, wall, _ = run_apps(path, env)
+    if not ok:
+        return nan + (wall, "")
+    out = validation_output(os.path.join(src, "validation", "pressure.py"), path, "--no-plot")
     log = open(os.path.join(path, "log.sphFoam")).read()
     mb = re.findall(r"\(b\) mean P over T in \[[0-9.]+, [0-9.]+\]: sphFoam ([0-9.eE+-]+), experiment median "
-                    r"([0-9.eE+-]+)", r.stdout)
-    md = re.findall(r"De Courcy et al\. 2024 at 0\.05 H: mean ([0-9.eE+-]+)", r.stdout)
-    ma = re.findall(r"\(a\) peak time T_sim - T_exp = ([0-9.eE+-]+)", r.stdout)
+                    r"([0-9.eE+-]+)", out)
+    md = re.findall(r"De Courcy et al\. 2024 at 0\.05 H: mean ([0-9.eE+-]+)", out)
+    ma = re.findall(r"\(a\) peak time T_sim - T_exp = ([0-9.eE+-]+)", out)
     if not mb:
         return nan + (wall, log)
     m_s, m_e = float(mb[-1][0]), float(mb[-1][1])
@@ -240,14 +254,9 @@ def run_spheric_test2(n):
     validation/compare.py evaluates it: (abs(mean P1 over t in [0.8, 1.2] s
     / experiment - 1), H2 RMS depth error over 0-6 s / H, P1 first peak
     t_sim - t_exp, wall time, peak RSS of sphFoam in bytes, log)."""
-    import shutil
     H = 0.55
-    src = os.path.join(ROOT, "tutorials", "damBreakBox3D")
-    path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR["sphericTest2"])
-    if os.path.isdir(path):
-        shutil.rmtree(path)
-    shutil.copytree(src, path, ignore=shutil.ignore_patterns("[0-9]*", "log.*", "postProcessing", "VTK", "*.orig"))
-    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
+    src, path, env, fd = copy_tutorial("damBreakBox3D", "sphericTest2",
+                                       ("[0-9]*", "log.*", "postProcessing", "VTK", "*.orig"))
     nan = (np.nan, np.nan, np.nan)
     allrun = open(os.path.join(path, "Allrun")).read()
     fn = re.search(r"^setResolution\(\)\n\{\n.*?^\}\n", allrun, re.M | re.S)
@@ -259,25 +268,13 @@ def run_spheric_test2(n):
         f.write(r.stdout)
     if r.returncode != 0:
         return nan + (np.nan, np.nan, "")
-    wall, rss = np.nan, np.nan
-    for app in ("sphSetParticles", "sphFoam"):
-        with open(os.path.join(path, "log." + app), "w") as f:
-            t0 = time.time()
-            p = subprocess.Popen([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
-            _, status, ru = os.wait4(p.pid, 0)     # this child's own rusage (peak RSS)
-            p.returncode = os.waitstatus_to_exitcode(status)
-            wall = time.time() - t0
-        rss = ru.ru_maxrss*1024
-        if p.returncode != 0:
-            return nan + (wall, rss, "")
-    r = subprocess.run(["/usr/bin/python3", os.path.join(src, "validation", "compare.py"), path, "--no-plot"]
-                       + (["--refdata", os.environ["SPH_REFDATA"]] if os.environ.get("SPH_REFDATA") else []),
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    with open(os.path.join(path, "log.compare"), "w") as f:
-        f.write(r.stdout)
+    ok, wall, rss = run_apps(path, env)
+    if not ok:
+        return nan + (wall, rss, "")
+    out = validation_output(os.path.join(src, "validation", "compare.py"), path, "--no-plot")
     log = open(os.path.join(path, "log.sphFoam")).read()
     met = {}
-    for l in r.stdout.splitlines():
+    for l in out.splitlines():
         w = l.split()
         if len(w) >= 2 and w[0] == "metric":
             met[w[1]] = dict(zip(w[2::2], w[3::2]))
@@ -337,7 +334,6 @@ def run_one(case, kernel, hdx, scheme, n):
     if os.path.exists(logFile):
         os.remove(logFile)      # never read a previous run's log
     t0 = time.time()
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     r = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tests", "cases", tdir, "test.py")],
                        env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.time() - t0
