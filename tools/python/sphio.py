@@ -1,7 +1,10 @@
-"""Read the particle clouds that sphFoam writes (OpenFOAM lagrangian layout).
+"""Read the particle clouds that sphFoam writes (OpenFOAM lagrangian layout),
+and the sample files of its probe and wave-gauge function objects.
 
     <case>/<time>/lagrangian/<cloud>/positions   legacy Cloud<passiveParticle>, ascii
     <case>/<time>/lagrangian/<cloud>/<field>     IOField, ascii or binary
+    <case>/postProcessing/<name>/<startTime>/<file>   '# Probe i (x y z)' or
+                                                '# Gauge i (x y z)' header, rows 'time v0 v1 ...'
 
 Used by the tutorials' validation scripts and by the tests.  Needs numpy
 (Debian's python3-numpy, i.e. /usr/bin/python3).
@@ -86,3 +89,54 @@ def read_cloud(case, time_name, cloud="particles", fields=("U", "rho", "p", "mas
         if os.path.exists(p):
             out[f] = read_field(p)
     return out
+
+
+def read_samples(path):
+    """Points (n, 3), times (m,) and values (m, n) of one probes or
+    wave-gauge file; an incomplete last row (a running case) is skipped."""
+    pts, rows = [], []
+    with open(path) as f:
+        for line in f:
+            s = line.strip()
+            if not s:
+                continue
+            if s.startswith("#"):
+                w = s[1:].split()
+                if len(w) >= 2 and w[0] in ("Probe", "Gauge") and "(" in s:
+                    pts.append([float(v) for v in s[s.index("(") + 1:s.index(")")].split()])
+                continue
+            try:
+                row = [float(v) for v in s.split()]
+            except ValueError:
+                continue
+            if len(row) == len(pts) + 1:
+                rows.append(row)
+    if not pts or not rows:
+        raise ValueError("no points or no samples in %s" % path)
+    a = np.array(rows)
+    return np.array(pts), a[:, 0], a[:, 1:]
+
+
+def sample_files(case, name, file):
+    """<case>/postProcessing/<name>/<startTime>/<file>, earliest start first."""
+    import glob
+
+    def start(f):
+        try:
+            return float(os.path.basename(os.path.dirname(f)))
+        except ValueError:
+            return 0.0
+    return sorted(glob.glob(os.path.join(case, "postProcessing", name, "*", file)), key=start)
+
+
+def read_sample_series(files):
+    """read_samples over the files of a restarted run (sample_files): where
+    they overlap the later file wins.  ValueError if the points differ."""
+    pts, t, v = read_samples(files[0])
+    for f in files[1:]:
+        pts2, t2, v2 = read_samples(f)
+        if pts2.shape != pts.shape or np.abs(pts2 - pts).max() > 1e-9:
+            raise ValueError("points of %s differ from %s" % (f, files[0]))
+        keep = t < t2[0] - 1e-12
+        t, v = np.concatenate([t[keep], t2]), np.vstack([v[keep], v2])
+    return pts, t, v

@@ -41,7 +41,6 @@ Exit status: 0 (metrics are information, no pass/fail), 2 when an input
 file is missing or unreadable.
 """
 import argparse
-import glob
 import math
 import os
 import sys
@@ -50,11 +49,13 @@ here = os.path.dirname(os.path.abspath(__file__))
 # the project root: from the environment (etc/bashrc), else this script's
 # place in it (tutorials/damBreakBox3D/validation)
 root = os.environ.get("SPH_PROJECT_DIR") or os.path.abspath(os.path.join(here, "..", "..", ".."))
+sys.path.insert(0, os.path.join(root, "tools", "python"))
 try:
     import numpy as np
 except ImportError:
     print("compare.py needs numpy: run it with Debian's /usr/bin/python3 (python3-numpy)")
     sys.exit(2)
+import sphio  # noqa: E402
 
 H = 0.55            # water height [m]
 RHO, G = 1000.0, 9.81
@@ -93,62 +94,23 @@ if not os.path.exists(f_exp):
 # ---------------------------------------------------------------------------
 # Input
 
-def read_table(path):
-    """Header points ('# Probe i (x y z)' or '# Gauge i (x y z)') and the
-    rows 'time v0 v1 ...' of a probes or wave-gauge file; an incomplete
-    last row (a running case) is skipped."""
-    pts, rows = [], []
-    with open(path) as f:
-        for line in f:
-            s = line.strip()
-            if not s:
-                continue
-            if s.startswith("#"):
-                w = s[1:].split()
-                if len(w) >= 2 and w[0] in ("Probe", "Gauge") and "(" in s:
-                    xyz = s[s.index("(") + 1:s.index(")")].split()
-                    pts.append([float(v) for v in xyz])
-                continue
-            try:
-                row = [float(v) for v in s.split()]
-            except ValueError:
-                continue
-            if len(row) == len(pts) + 1:
-                rows.append(row)
-    if not pts or not rows:
-        raise ValueError("no points or no samples in %s" % path)
-    a = np.array(rows)
-    return np.array(pts), a[:, 0], a[:, 1:]
-
-
-def read_series(pattern, what):
-    def start(f):
-        try:
-            return float(os.path.basename(os.path.dirname(f)))
-        except ValueError:
-            return 0.0
-    files = sorted(glob.glob(os.path.join(case, "postProcessing", pattern)), key=start)
+def read_series(name, file, what):
+    """The samples of function object <name> (restarts merged, sphio)."""
+    files = sphio.sample_files(case, name, file)
     if not files:
         print("no %s file %s: run the case first"
-              % (what, os.path.join(case, "postProcessing", pattern)))
+              % (what, os.path.join(case, "postProcessing", name, "<startTime>", file)))
         sys.exit(2)
     try:
-        pts, t, v = read_table(files[0])
-        for f in files[1:]:                       # restarts: later ones win
-            pts2, t2, v2 = read_table(f)
-            if pts2.shape != pts.shape or np.abs(pts2 - pts).max() > 1e-9:
-                raise ValueError("points of %s differ from %s" % (f, files[0]))
-            keep = t < t2[0] - 1e-12
-            t, v = np.concatenate([t[keep], t2]), np.vstack([v[keep], v2])
+        pts, t, v = sphio.read_sample_series(files)
     except (ValueError, OSError) as e:
         print("cannot read the %s file: %s" % (what, e))
         sys.exit(2)
     return files, pts, t, v
 
 
-pfiles, ppts, tp, p = read_series(os.path.join("probes", "*", "p"), "probe")
-gfiles, gpts, tg, eta = read_series(os.path.join("waveGauges", "*", "elevation.dat"),
-                                    "wave-gauge")
+pfiles, ppts, tp, p = read_series("probes", "p", "probe")
+gfiles, gpts, tg, eta = read_series("waveGauges", "elevation.dat", "wave-gauge")
 
 sim = {}          # name -> (t, values)
 for name, z in PROBES:

@@ -36,16 +36,17 @@ usage: validation/pressure.py [case] [--H 0.3] [--tol-time 0.15] [--tol-mean 0.1
 exit status: 0 both criteria hold, 1 a criterion fails, 2 unusable input.
 """
 import argparse
-import glob
 import os
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.abspath(os.path.join(here, "..", "..", ".."))
+root = os.environ.get("SPH_PROJECT_DIR") or os.path.abspath(os.path.join(here, "..", "..", ".."))
+sys.path.insert(0, os.path.join(root, "tools", "python"))
 try:
     import numpy as np
 except ImportError:
     sys.exit("pressure.py needs numpy: run it with Debian's /usr/bin/python3 (python3-numpy)")
+import sphio  # noqa: E402
 
 ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 ap.add_argument("case", nargs="?", default=os.path.join(here, ".."))
@@ -120,59 +121,14 @@ dec_by_z = {z: sorted_series(np.array(csv_rows(f), float))
 # ---------------------------------------------------------------------------
 # Probe file(s)
 
-def read_probes(path):
-    """points (n, 3), t (m,), p (m, n) of an OpenFOAM probes text file."""
-    pts, t, vals = [], [], []
-    with open(path) as f:
-        for line in f:
-            s = line.strip()
-            if not s:
-                continue
-            if s.startswith("#"):
-                w = s[1:].split()
-                if len(w) >= 2 and w[0] == "Probe" and "(" in s:
-                    xyz = s[s.index("(") + 1:s.index(")")].split()
-                    pts.append([float(v) for v in xyz])
-                continue
-            w = s.split()
-            try:
-                row = [float(v) for v in w]
-            except ValueError:
-                continue
-            if len(row) != len(pts) + 1:
-                continue           # an incomplete last line of a running case
-            t.append(row[0])
-            vals.append(row[1:])
-    if not pts or not t:
-        raise ValueError("no probes or no samples in %s" % path)
-    return np.array(pts), np.array(t), np.array(vals)
-
-
-if args.probes:
-    files = [args.probes]
-else:
-    files = glob.glob(os.path.join(case, "postProcessing", "probes", "*", "p"))
-
-    def start(f):
-        try:
-            return float(os.path.basename(os.path.dirname(f)))
-        except ValueError:
-            return 0.0
-    files.sort(key=start)
+files = [args.probes] if args.probes else sphio.sample_files(case, "probes", "p")
 if not files:
     print("no probe file %s: run the case first (sphFoam writes it from the"
-          " 'probes' entry of constant/sphProperties)"
+          " 'probes' function object of system/controlDict)"
           % os.path.join(case, "postProcessing", "probes", "<startTime>", "p"))
     sys.exit(2)
-
 try:
-    pts, t, p = read_probes(files[0])
-    for f in files[1:]:                       # restarts: later ones win
-        pts2, t2, p2 = read_probes(f)
-        if pts2.shape != pts.shape or np.abs(pts2 - pts).max() > 1e-9:
-            raise ValueError("probe points of %s differ from %s" % (f, files[0]))
-        keep = t < t2[0] - 1e-12
-        t, p = np.concatenate([t[keep], t2]), np.vstack([p[keep], p2])
+    pts, t, p = sphio.read_sample_series(files)   # restarts: later ones win
 except (ValueError, OSError) as e:
     print("cannot read the probe file: %s" % e)
     sys.exit(2)
