@@ -24,9 +24,10 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
-from sphcase import Case, np  # noqa: E402
+from sphcase import np  # noqa: E402
+from hydrostaticTankCase import tank_case, W, H, g, rho0, tRamp  # noqa: E402
 
-W, H, g, rho0, c0, tRamp, hdx = 1.0, 0.5, 9.81, 1000.0, 35.0, 1.0, 2.0
+hdx = 2.0
 SHIFTING = {"none": {"type": "none"}, "fickian": {"type": "fickian"}, "deltaPlus": {"type": "deltaPlus"}}
 
 
@@ -37,24 +38,11 @@ def wendland(r, hk):
 
 def run(scheme, n, T, writes=50, alpha=0.02, diffusion="fourtakas", eos="tait", tag="", viscosity=None, slip="noSlip"):
     dx = H/n
-    L = max(3, int(np.ceil(2*hdx)))*dx
     tEnd = T/np.sqrt(g/H)
-    case = Case("hydrostaticLong_%s_%d%s%s" % (scheme, n, "" if alpha == 0.02 else "_alpha%g" % alpha, tag))
-    case.setup(
-        {"endTime": tEnd, "writeInterval": tEnd/writes, "maxCo": 0.25},
-        {"dimension": 2, "dx": dx, "logInterval": 20000, "gravityRampTime": tRamp,
-         "kernel": {"type": "wendlandC2", "hdx": hdx},
-         "fluid": {"rho0": rho0, "equationOfState": {"type": eos, "c0": c0},
-                   "viscosity": viscosity or {"type": "artificial", "alpha": alpha}},
-         "densityDiffusion": {"type": diffusion, "delta": 0.1},
-         "shifting": SHIFTING[scheme],
-         "walls": {"type": "adami", "slip": slip},
-         "timeScheme": {"type": "kickDriftKick"}},
-        {"hydrostatic": False,
-         "regions": {"tank": {"type": "wall", "min": (-L, -L, 0), "max": (W + L, H + 0.5, 0),
-                              "holes": [{"min": (0, 0, 0), "max": (W, 10, 0)}]},
-                     "water": {"type": "fluid", "min": (0, 0, 0), "max": (W, H, 0)}}},
-        g=(0, -g, 0))
+    case = tank_case("hydrostaticLong_%s_%d%s%s" % (scheme, n, "" if alpha == 0.02 else "_alpha%g" % alpha, tag),
+                     n, tEnd, tEnd/writes, hdx=hdx, diffusion=diffusion, logInterval=20000, eos=eos,
+                     viscosity=viscosity or {"type": "artificial", "alpha": alpha}, slip=slip,
+                     shifting=SHIFTING[scheme])
     case.run("sphSetParticles")
     case.run("sphFoam", check=False)
     hk = hdx*dx

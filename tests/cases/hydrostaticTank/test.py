@@ -8,33 +8,16 @@ free of the hydrostatic part); Molteni-Colagrossi, which is not, drifts
 more than Fourtakas."""
 import os, sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np
+from sphcase import Checks, np
+from hydrostaticTankCase import tank_case, W, H, g, rho0
 
-W, H, g, rho0 = 1.0, 0.5, 9.81, 1000.0
 n = int(os.environ.get("SPH_TANK_NH", "25"))
 dx = H/n
-c0 = 35.0
 tEnd = float(os.environ.get("SPH_TANK_TEND", "2.0"))
-tRamp = 1.0
 hdx = float(os.environ.get("SPH_TANK_HDX", "2.0"))
-L = max(3, int(np.ceil(2*hdx)))*dx
 
 def run(diffusion):
-    case = Case("hydrostaticTank_" + diffusion)
-    case.setup(
-        {"endTime": tEnd, "writeInterval": tEnd/4, "maxCo": 0.25},
-        {"dimension": 2, "dx": dx, "logInterval": 1000, "gravityRampTime": tRamp,
-         "kernel": {"type": "wendlandC2", "hdx": hdx},
-         "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                   "viscosity": {"type": "artificial", "alpha": 0.02}},
-         "densityDiffusion": {"type": diffusion, "delta": 0.1},
-         "walls": {"type": "adami", "slip": "noSlip"},
-         "timeScheme": {"type": "kickDriftKick"}},
-        {"hydrostatic": False,
-         "regions": {"tank": {"type": "wall", "min": (-L, -L, 0), "max": (W + L, H + 0.5, 0),
-                              "holes": [{"min": (0, 0, 0), "max": (W, 10, 0)}]},
-                     "water": {"type": "fluid", "min": (0, 0, 0), "max": (W, H, 0)}}},
-        g=(0, -g, 0))
+    case = tank_case("hydrostaticTank_" + diffusion, n, tEnd, tEnd/4, hdx=hdx, diffusion=diffusion)
     case.run("sphSetParticles")
     case.run("sphFoam")
 
