@@ -532,7 +532,7 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     }
     // Adami walls: the pre-pass skips wall particles with no fluid in
     // their cells (most of a 3D tank's walls)
-    if (walls_->kind() == wallKind::adami)
+    if (walls_->kind() == wallKind::adami && ps_.nFluid() < ps_.nOwned)
     {
         cells_.countMarked(ps_.type.data(), fluidParticle);
     }
@@ -613,17 +613,10 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
         {
             if (!adami) continue;
             double sumW = 0, sumPW = 0;
-            if (!cells_.anyMarkedAround(x[i]))
-            {
-                // No fluid in the cells around: as for an empty support
-                ps_.p[i] = pb;
-                ps_.rho[i] = rho0;
-                ps_.Uw[i] = U[i];
-                Vol[i] = m[i]/ps_.rho[i];
-                continue;
-            }
             vec sumRhoRW = vec::zero(), sumUW = vec::zero();
-            cells_.forNeighbours
+            // No fluid in the cells around (most of a 3D tank's walls):
+            // no neighbour scan, the empty-support values below
+            if (cells_.anyMarkedAround(x[i])) cells_.forNeighbours
             (
                 x[i], x,
                 [&](const label j, const vec& rij, const double r2)

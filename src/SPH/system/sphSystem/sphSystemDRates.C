@@ -122,7 +122,8 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
     const double rc = shifting_->closePairRadius()*dx_;
     vec* closeGrad = CL && shifting && rc > 0
         ? ps_.extraVector("shiftCloseGradient").data() : nullptr;
-    const double wc4 = rc > 0 ? std::pow(kern.W(rc)*invWdx, 4) : 1e300;
+    const bool closeOn = closeGrad != nullptr;
+    const double wc4 = closeOn ? std::pow(kern.W(rc)*invWdx, 4) : 0.0;
     const bool tic = tic_;
     double* Gamma = SH ? ps_.extraScalar("Gamma").data() : nullptr;
 
@@ -195,7 +196,10 @@ void Foam::SPH::sphSystemD<D>::rateLoop(const K& kern)
                         gC += (w2*w2*FV)*rij;
                         // Pairs closer than rc: the part above the
                         // value at rc (zero on a lattice)
-                        gCc += (std::max(w2*w2 - wc4, 0.0)*FV)*rij;
+                        if (closeOn)
+                        {
+                            gCc += (std::max(w2*w2 - wc4, 0.0)*FV)*rij;
+                        }
                     }
                 }
                 if (MX)
