@@ -41,6 +41,8 @@ Usage
 #include "Time.H"
 #include "sphSystem.H"
 #include "cloudIO.H"
+#include "caseLock.H"
+#include "dictionaryCheck.H"
 
 using namespace Foam;
 
@@ -56,11 +58,32 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
 
+    // One run per case, before anything is read or tidied
+    SPH::caseLock lock(args.path(), "sphFoam");
+
     // Tidy up after a run that was killed while writing, before Time picks
     // the latest time directory
     SPH::cloudIO::recover(args.path());
 
+    // The time controls, before Time reads (and traps or loops on) them
+    SPH::dictionaryCheck::checkControlDict(args.path());
+
     #include "createTime.H"
+
+    if (runTime.endTime().value() < runTime.value())
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'endTime' " << runTime.endTime().value()
+            << " is before the start time " << runTime.timeName()
+            << exit(FatalIOError);
+    }
+    if (runTime.endTime().value() == runTime.value())
+    {
+        Info<< "The case is at endTime " << runTime.endTime().value()
+            << " already (start time " << runTime.timeName() << "):"
+            << " nothing to run; raise endTime to continue it." << nl << endl;
+        return 0;
+    }
     #include "createFields.H"
 
     Info<< "\nStarting time loop\n" << endl;

@@ -37,3 +37,13 @@ Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
             << exit(FatalIOError);
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::wallBoundaries::adamiWall::entries() const
+{
+    wordList names(wallBoundary::entries());
+    names.append(wordList({"slip"}));
+    return names;
+}

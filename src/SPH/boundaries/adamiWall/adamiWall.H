@@ -50,6 +50,9 @@ public:
 
     virtual wallKind kind() const { return wallKind::adami; }
 
+    //- The base entries and 'slip'
+    virtual wordList entries() const;
+
 };
 
 } // End namespace wallBoundaries

@@ -19,3 +19,13 @@ Foam::SPH::wallBoundary::wallBoundary(const dictionary& dict)
     dict_(dict),
     noSlip_(true)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::wallBoundary::entries() const
+{
+    return wordList({"type"});
+}
+
+

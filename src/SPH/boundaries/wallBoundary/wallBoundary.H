@@ -27,6 +27,7 @@ SourceFiles
 #define SPH_wallBoundary_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -86,6 +87,10 @@ public:
 
         //- Identity for the compile-time dispatch
         virtual wallKind kind() const = 0;
+
+        //- The entries its dictionary may hold: any other is refused by
+        //  New() (a misspelled keyword must not leave a default in use)
+        virtual wordList entries() const;
 
         const dictionary& dict() const { return dict_; }
 

@@ -1,4 +1,5 @@
 #include "wallBoundary.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,5 +23,7 @@ Foam::autoPtr<Foam::SPH::wallBoundary> Foam::SPH::wallBoundary::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<wallBoundary>(cstrIter()(dict));
+    autoPtr<wallBoundary> model(cstrIter()(dict));
+    dictionaryCheck::allowOnly(dict, model->entries());
+    return model;
 }

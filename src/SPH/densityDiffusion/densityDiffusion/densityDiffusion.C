@@ -42,3 +42,13 @@ Foam::SPH::densityDiffusion::densityDiffusion(const dictionary& dict)
         fadeTo_ = fade[1];
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::densityDiffusion::entries() const
+{
+    return wordList({"type", "delta", "surfaceFade"});
+}
+
+

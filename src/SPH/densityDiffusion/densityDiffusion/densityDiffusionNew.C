@@ -1,4 +1,5 @@
 #include "densityDiffusion.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,5 +23,7 @@ Foam::autoPtr<Foam::SPH::densityDiffusion> Foam::SPH::densityDiffusion::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<densityDiffusion>(cstrIter()(dict));
+    autoPtr<densityDiffusion> model(cstrIter()(dict));
+    dictionaryCheck::allowOnly(dict, model->entries());
+    return model;
 }

@@ -98,3 +98,13 @@ void Foam::SPH::equationOfState::resolveSoundSpeed
         }
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::equationOfState::entries() const
+{
+    return wordList({"type", "c0", "Ma", "backgroundPressure", "Uref", "dpMax"});
+}
+
+

@@ -1,4 +1,5 @@
 #include "equationOfState.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,5 +23,7 @@ Foam::autoPtr<Foam::SPH::equationOfState> Foam::SPH::equationOfState::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<equationOfState>(cstrIter()(dict));
+    autoPtr<equationOfState> model(cstrIter()(dict));
+    dictionaryCheck::allowOnly(dict, model->entries());
+    return model;
 }

@@ -29,3 +29,13 @@ Foam::SPH::equationsOfState::taitEos::taitEos(const dictionary& dict)
             << exit(FatalIOError);
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::equationsOfState::taitEos::entries() const
+{
+    wordList names(equationOfState::entries());
+    names.append(wordList({"gamma"}));
+    return names;
+}

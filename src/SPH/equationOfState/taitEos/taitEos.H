@@ -48,6 +48,9 @@ public:
 
     virtual eosKind kind() const { return eosKind::tait; }
 
+    //- The base entries and 'gamma'
+    virtual wordList entries() const;
+
     virtual scalar pressure(const scalar rho) const
     {
         return rho0_*c0_*c0_/gamma_*(std::pow(rho/rho0_, gamma_) - 1) + pb_;

@@ -4,6 +4,9 @@
 #include "OSspecific.H"
 #include <cstdio>
 #include <unistd.h>
+#include <sys/statvfs.h>
+#include <cerrno>
+#include <cstring>
 
 // * * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
 
@@ -63,6 +66,7 @@ void Foam::SPH::cloudIO::writePositions
     const word& location
 )
 {
+    errno = 0;
     OFstream os(file);
     os.precision(17);
     os  << "FoamFile\n{\n"
@@ -79,10 +83,10 @@ void Foam::SPH::cloudIO::writePositions
             << token::SPACE << p.z() << token::END_LIST << " -1" << nl;
     }
     os  << token::END_LIST << nl;
+    os.flush();
     if (!os.good())
     {
-        FatalErrorInFunction
-            << "Failed writing " << file << exit(FatalError);
+        writeFailed(file, fileName::null);
     }
 }
 
@@ -145,6 +149,11 @@ void Foam::SPH::cloudIO::writeCloud
         << "geometry        positions;\n\n"
         << "processor0\n{\n    particleCount   " << positions.size()
         << ";\n}\n";
+    os.flush();
+    if (!os.good())
+    {
+        writeFailed(uDir/"cloudProperties", fileName::null);
+    }
 }
 
 
@@ -183,6 +192,11 @@ void Foam::SPH::cloudIO::writeTimeDict
         << "index           " << timeIndex << ";\n"
         << "deltaT          " << deltaT << ";\n"
         << "deltaT0         " << deltaT << ";\n";
+    os.flush();
+    if (!os.good())
+    {
+        writeFailed(runTime.path()/dir/"uniform"/"time", fileName::null);
+    }
 }
 
 
@@ -255,3 +269,68 @@ void Foam::SPH::cloudIO::recover(const fileName& casePath)
         }
     }
 }
+
+
+void Foam::SPH::cloudIO::writeFailed
+(
+    const fileName& file,
+    const fileName& unfinished
+)
+{
+    const int err = errno;
+    std::string cause(err ? std::strerror(err) : "unknown cause");
+    struct statvfs fs;
+    unsigned long long freeBytes = 0;
+    bool haveFree = false;
+    if (::statvfs(file.path().c_str(), &fs) == 0)
+    {
+        freeBytes = (unsigned long long)(fs.f_bavail)*fs.f_frsize;
+        haveFree = true;
+        if (err == 0 && freeBytes < (1ull << 20))
+        {
+            cause = "No space left on device";
+        }
+    }
+
+    // The unfinished directory goes (the given one, else the .writing
+    // directory the file lies in); a committed one is never touched
+    const auto isWriting = [](const fileName& d)
+    {
+        const std::string n(d.name());
+        return n.size() > 8 && n.compare(n.size() - 8, 8, ".writing") == 0;
+    };
+    fileName dir(unfinished);
+    if (dir.empty())
+    {
+        for (fileName d = file.path(); d.size() > 1; d = d.path())
+        {
+            if (isWriting(d)) { dir = d; break; }
+            if (d.path() == d) break;
+        }
+    }
+    fileName removed;
+    if (dir.size() && isWriting(dir) && isDir(dir))
+    {
+        rmDir(dir);
+        removed = dir;
+    }
+
+    FatalErrorInFunction
+        << "Failed writing " << file << ": " << cause.c_str();
+    if (haveFree)
+    {
+        FatalError
+            << " (" << Foam::name(double(freeBytes)) << " bytes free on its file system)";
+    }
+    if (removed.size())
+    {
+        FatalError<< nl << "    The unfinished write " << removed
+            << " was removed";
+    }
+    FatalError
+        << nl << "    The time directories written before are complete;"
+        << " the run can restart from the latest of them." << exit(FatalError);
+}
+
+
+// ************************************************************************* //

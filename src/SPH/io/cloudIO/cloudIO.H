@@ -134,6 +134,13 @@ void commit(const Time& runTime, const word& timeName);
 //  never arrived
 void recover(const fileName& casePath);
 
+//- A write of 'file' failed (errno as the failure left it): remove the
+//  unfinished directory 'unfinished' (a .writing directory; nothing if
+//  empty) and stop with the cause (e.g. "No space left on device") and the
+//  free space of the file system.  The committed time directories are
+//  untouched, so the last complete one stays usable.
+void writeFailed(const fileName& file, const fileName& unfinished);
+
 } // End namespace cloudIO
 } // End namespace SPH
 } // End namespace Foam

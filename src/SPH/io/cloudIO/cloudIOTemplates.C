@@ -1,5 +1,6 @@
 #include "cloudIO.H"
 #include "OFstream.H"
+#include <cerrno>
 
 // * * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
 
@@ -90,16 +91,14 @@ void Foam::SPH::cloudIO::writeField
             IOstream::currentVersion,
             IOstream::UNCOMPRESSED
         );
-        if (!f.writeHeader(os) || !f.writeData(os))
-        {
-            FatalErrorInFunction
-                << "Failed writing " << file << exit(FatalError);
-        }
+        errno = 0;
+        bool ok = f.writeHeader(os) && f.writeData(os);
         IOobject::writeEndDivider(os);
-        if (!os.good())
+        os.flush();
+        ok = ok && os.good();
+        if (!ok)
         {
-            FatalErrorInFunction
-                << "Failed writing " << file << exit(FatalError);
+            writeFailed(file, runTime.path()/instance);
         }
     }
 }

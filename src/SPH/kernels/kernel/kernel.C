@@ -32,3 +32,13 @@ Foam::SPH::kernel::kernel(const dictionary& dict, const label dim)
             << exit(FatalIOError);
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::kernel::entries() const
+{
+    return wordList({"type", "hdx"});
+}
+
+

@@ -45,6 +45,7 @@ SourceFiles
 #define SPH_kernel_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -111,6 +112,10 @@ public:
 
         //- Identity for the compile-time dispatch
         virtual kernelKind kind() const = 0;
+
+        //- The entries its dictionary may hold: any other is refused by
+        //  New() (a misspelled keyword must not leave a default in use)
+        virtual wordList entries() const;
 
         //- Support radius over h
         virtual scalar qMax() const = 0;

@@ -21,3 +21,13 @@ Foam::SPH::shiftingModels::deltaPlusShifting::deltaPlusShifting(const dictionary
 :
     particleShifting(dict, 4, true)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::shiftingModels::deltaPlusShifting::entries() const
+{
+    wordList names(particleShifting::entries());
+    names.append(wordList({"R", "closePairRadius"}));
+    return names;
+}

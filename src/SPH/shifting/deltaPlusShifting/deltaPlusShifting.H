@@ -81,6 +81,9 @@ public:
 
     virtual shiftingKind kind() const { return shiftingKind::deltaPlus; }
 
+    //- The base entries and 'R', 'closePairRadius'
+    virtual wordList entries() const;
+
 };
 
 } // End namespace shiftingModels

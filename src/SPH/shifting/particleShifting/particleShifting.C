@@ -59,3 +59,13 @@ Foam::SPH::particleShifting::particleShifting
             << " found " << closePairRadius_ << exit(FatalIOError);
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::particleShifting::entries() const
+{
+    return wordList({"type", "A", "maxShift", "gammaInterior", "gammaSurface", "velocity"});
+}
+
+

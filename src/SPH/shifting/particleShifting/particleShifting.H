@@ -43,6 +43,7 @@ SourceFiles
 #define SPH_particleShifting_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -127,6 +128,10 @@ public:
 
         //- Identity for the compile-time dispatch
         virtual shiftingKind kind() const = 0;
+
+        //- The entries its dictionary may hold: any other is refused by
+        //  New() (a misspelled keyword must not leave a default in use)
+        virtual wordList entries() const;
 
         const dictionary& dict() const { return dict_; }
 

@@ -1,4 +1,5 @@
 #include "particleShifting.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,5 +23,7 @@ Foam::autoPtr<Foam::SPH::particleShifting> Foam::SPH::particleShifting::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<particleShifting>(cstrIter()(dict));
+    autoPtr<particleShifting> model(cstrIter()(dict));
+    dictionaryCheck::allowOnly(dict, model->entries());
+    return model;
 }

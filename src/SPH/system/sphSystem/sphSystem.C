@@ -1,5 +1,6 @@
 #include "sphSystem.H"
 #include "sphSystemD.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -68,6 +69,16 @@ const Foam::SPH::sphSystem& Foam::SPH::sphSystem::lookup
 
 Foam::autoPtr<Foam::SPH::sphSystem> Foam::SPH::sphSystem::New(Time& runTime)
 {
+    // Numbers out of range (1e999) are reported before OpenFOAM's reader
+    // traps them as SIGFPE
+    {
+        dictionary pre;
+        dictionaryCheck::preRead
+        (
+            runTime.path()/runTime.constant()/"sphProperties", pre
+        );
+    }
+
     IOdictionary dict
     (
         IOobject

@@ -1,14 +1,18 @@
 #include "sphSystemD.H"
 #include "cloudIO.H"
+#include "dictionaryCheck.H"
 #include "vtkCloudWriter.H"
 #include "kernelDispatch.H"
 #include <Eigen/Dense>
 #include "IOdictionary.H"
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
+#include "StringStream.H"
+#include "FlatOutput.H"
 #include <cmath>
 #include <limits>
 #include <algorithm>
+#include <sys/resource.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -46,7 +50,13 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     lastReportParticleSteps_(0),
     startTime_(runTime.value()),
     startWall_(0),
-    machWarned_(0)
+    machWarned_(0),
+    startTimeName_(runTime.timeName()),
+    lastWriteIndex_(-1),
+    startFluidMass_(0),
+    lastReportCpu_(0),
+    nThreads_(1),
+    bestRate_(0)
 {
     readSettings();
     // Cells of side R/2 (5^D stencil): fewer candidates per particle
@@ -81,10 +91,112 @@ Foam::autoPtr<Model> selectModel
 } // End anonymous namespace
 
 
+namespace
+{
+
+//- CPU time of the process, all threads [s]
+double processCpuTime()
+{
+    struct rusage ru;
+    ::getrusage(RUSAGE_SELF, &ru);
+    return
+        ru.ru_utime.tv_sec + 1e-6*ru.ru_utime.tv_usec
+      + ru.ru_stime.tv_sec + 1e-6*ru.ru_stime.tv_usec;
+}
+
+//- The error for the old 'probes' entry of sphProperties
+void probesMoved(const Foam::dictionary& dict)
+{
+    using namespace Foam;
+    FatalIOErrorInFunction(dict)
+        << "Entry 'probes' of " << dict.name() << " is no longer read:"
+        << " probes are a function object now.  Move it to the"
+        << " 'functions' of system/controlDict, e.g." << nl << nl
+        << "    functions" << nl
+        << "    {" << nl
+        << "        probes" << nl
+        << "        {" << nl
+        << "            type            sphProbes;" << nl
+        << "            libs            (SPH);" << nl
+        << "            fields          (p);" << nl
+        << "            points          ((1.61 0.015 0));" << nl
+        << "            writeControl    runTime;" << nl
+        << "            writeInterval   0.0005;" << nl
+        << "        }" << nl
+        << "    }" << nl << nl
+        << "    (output: postProcessing/probes/<startTime>/<field>;"
+        << " see Foam::functionObjects::sphProbes)"
+        << exit(FatalIOError);
+}
+
+} // End anonymous namespace
+
+
 template<int D>
 void Foam::SPH::sphSystemD<D>::readSettings()
 {
     const dictionary& dict = dict_;
+
+    if (dict.found("probes"))
+    {
+        probesMoved(dict);
+    }
+
+    // Every entry known (a misspelled block would leave its defaults in
+    // use), every block a block
+    dictionaryCheck::allowOnly
+    (
+        dict,
+        {
+            "dimension", "dx", "cloudName", "logInterval",
+            "minParticlesPerThread", "maxDensityVariation", "kernel", "fluid",
+            "densityDiffusion", "walls", "timeScheme", "shifting",
+            "kernelCorrection", "tensileInstabilityControl",
+            "gravityRampTime", "domain"
+        }
+    );
+    for
+    (
+        const word& block
+      : {
+            "kernel", "fluid", "densityDiffusion", "walls", "timeScheme",
+            "shifting", "kernelCorrection", "domain"
+        }
+    )
+    {
+        dictionaryCheck::mustBeDict(dict, block);
+    }
+    {
+        const dictionary& fluid = dict.subDict("fluid");
+        dictionaryCheck::allowOnly
+        (
+            fluid, {"rho0", "equationOfState", "viscosity"}
+        );
+        dictionaryCheck::mustBeDict(fluid, "equationOfState");
+        dictionaryCheck::mustBeDict(fluid, "viscosity");
+    }
+
+    // The optional entries left out are listed with their defaults
+    // (OpenFOAM's writeOptionalEntries, for the reads below)
+    Info<< "Defaults of the optional entries left out of " << dict.name()
+        << ":" << endl;
+    const int writeOptional = dictionary::writeOptionalEntries;
+    dictionary::writeOptionalEntries = 1;
+    for (const word& block : {"kernel", "densityDiffusion", "walls", "timeScheme", "shifting"})
+    {
+        if (!dict.found(block))
+        {
+            InfoErr<< "Dictionary: " << dict.name().name() << " Entry: "
+                << block << " Default: { type "
+                << (
+                       block == "kernel" ? "wendlandC2"
+                     : block == "densityDiffusion" ? "none"
+                     : block == "walls" ? "adami"
+                     : block == "timeScheme" ? "kickDriftKick" : "none"
+                   )
+                << "; }" << nl;
+        }
+    }
 
     dx_ = dict.get<scalar>("dx");
     if (!(dx_ > 0))
@@ -92,29 +204,6 @@ void Foam::SPH::sphSystemD<D>::readSettings()
         FatalIOErrorInFunction(dict)
             << "Entry 'dx' (particle spacing) must be positive, found "
             << dx_ << exit(FatalIOError);
-    }
-
-    if (dict.found("probes"))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'probes' of " << dict.name() << " is no longer read:"
-            << " probes are a function object now.  Move it to the"
-            << " 'functions' of system/controlDict, e.g." << nl << nl
-            << "    functions" << nl
-            << "    {" << nl
-            << "        probes" << nl
-            << "        {" << nl
-            << "            type            sphProbes;" << nl
-            << "            libs            (SPH);" << nl
-            << "            fields          (p);" << nl
-            << "            points          ((1.61 0.015 0));" << nl
-            << "            writeControl    runTime;" << nl
-            << "            writeInterval   0.0005;" << nl
-            << "        }" << nl
-            << "    }" << nl << nl
-            << "    (output: postProcessing/probes/<startTime>/<field>;"
-            << " see Foam::functionObjects::sphProbes)"
-            << exit(FatalIOError);
     }
 
     cloudName_ = dict.getOrDefault<word>("cloudName", "particles");
@@ -135,6 +224,13 @@ void Foam::SPH::sphSystemD<D>::readSettings()
     }
     maxDensityVariation_ =
         dict.getOrDefault<scalar>("maxDensityVariation", 0.5);
+    if (!(maxDensityVariation_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxDensityVariation' (the largest |rho/rho0 - 1|"
+            << " before a step counts as a blow-up) must be positive, found "
+            << maxDensityVariation_ << exit(FatalIOError);
+    }
 
     const dictionary emptyDict;
 
@@ -162,35 +258,61 @@ void Foam::SPH::sphSystemD<D>::readSettings()
     if (dict.found("kernelCorrection"))
     {
         const dictionary& kc = dict.subDict("kernelCorrection");
+        dictionaryCheck::allowOnly(kc, {"continuity", "momentum"});
         kgcContinuity_ = kc.getOrDefault<bool>("continuity", false);
         kgcMomentum_ = kc.getOrDefault<bool>("momentum", false);
     }
     tic_ = dict.getOrDefault<bool>("tensileInstabilityControl", false);
 
-    // Gravity, OpenFOAM's constant/g
+    // Gravity, OpenFOAM's constant/g: required (a missing or unreadable
+    // file must not turn gravity off); g (0 0 0) for a scene without it
     g_ = vec::zero();
     {
+        const fileName gFile(runTime_.path()/runTime_.constant()/"g");
+        dictionary gDict;
+        if (!dictionaryCheck::preRead(gFile, gDict))
+        {
+            FatalErrorInFunction
+                << "Cannot read the gravity file " << gFile << nl
+                << "    Every case needs constant/g (OpenFOAM's"
+                << " uniformDimensionedVectorField), e.g." << nl
+                << "        dimensions [0 1 -2 0 0 0 0];" << nl
+                << "        value      (0 -9.81 0);" << nl
+                << "    with value (0 0 0) for a scene without gravity."
+                << exit(FatalError);
+        }
         IOobject gIO
         (
             "g",
             runTime_.constant(),
             runTime_,
-            IOobject::READ_IF_PRESENT,
+            IOobject::MUST_READ,
             IOobject::NO_WRITE,
             false
         );
-        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+        if (!gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
         {
-            gIO.readOpt() = IOobject::MUST_READ;
-            const uniformDimensionedVectorField gField(gIO);
-            const vector g(gField.value());
-            for (int d = 0; d < D; ++d) g_[d] = g[d];
-            if (D == 2 && std::abs(g.z()) > 0)
-            {
-                FatalErrorInFunction
-                    << "A 2D case needs g in the x-y plane, found " << g
-                    << " in " << gField.objectPath() << exit(FatalError);
-            }
+            FatalIOErrorInFunction(gDict)
+                << "File " << gFile << " is not a readable"
+                << " uniformDimensionedVectorField (its FoamFile header must"
+                << " say class uniformDimensionedVectorField; object g)"
+                << exit(FatalIOError);
+        }
+        if (!gDict.found("value"))
+        {
+            FatalIOErrorInFunction(gDict)
+                << "Entry 'value' not found in " << gFile
+                << exit(FatalIOError);
+        }
+        dictionaryCheck::allowOnly(gDict, {"dimensions", "value"});
+        const uniformDimensionedVectorField gField(gIO);
+        const vector g(gField.value());
+        for (int d = 0; d < D; ++d) g_[d] = g[d];
+        if (D == 2 && std::abs(g.z()) > 0)
+        {
+            FatalErrorInFunction
+                << "A 2D case needs g in the x-y plane, found " << g
+                << " in " << gField.objectPath() << exit(FatalError);
         }
     }
 
@@ -207,6 +329,7 @@ void Foam::SPH::sphSystemD<D>::readSettings()
     if (dict.found("domain"))
     {
         const dictionary& dd = dict.subDict("domain");
+        dictionaryCheck::allowOnly(dd, {"min", "max", "periodic"});
         const vector lo(dd.get<vector>("min"));
         const vector hi(dd.get<vector>("max"));
         for (int d = 0; d < D; ++d)
@@ -264,6 +387,9 @@ void Foam::SPH::sphSystemD<D>::readSettings()
             << " (valid: binary ascii)" << exit(FatalIOError);
     }
     vtkAscii_ = (vtkFormat == "ascii");
+
+    dictionary::writeOptionalEntries = writeOptional;
+    InfoErr<< endl;
 }
 
 
@@ -283,29 +409,45 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     {
         for (int d = 0; d < D; ++d) ps_.x[i][d] = pos[i][d];
     }
-    if (D == 2 && n)
+    if (n)
     {
-        zPlane_ = pos[0].z();
+        scalar zLo = pos[0].z(), zHi = pos[0].z();
         for (label i = 0; i < n; ++i)
         {
-            if (std::abs(pos[i].z() - zPlane_) > 1e-9*std::max(1.0, std::abs(zPlane_)))
-            {
-                FatalErrorInFunction
-                    << "A 2D case needs every particle in one z plane, but "
-                    << dir/"positions" << " has z = " << zPlane_
-                    << " and z = " << pos[i].z() << exit(FatalError);
-            }
+            zLo = std::min(zLo, pos[i].z());
+            zHi = std::max(zHi, pos[i].z());
         }
+        const bool planar =
+            zHi - zLo <= 1e-9*std::max(1.0, std::abs(zLo));
+        if (D == 2 && !planar)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'dimension' is 2, but the particles of "
+                << dir/"positions" << " span z = " << zLo << " to " << zHi
+                << ": a 2D case needs every particle in one z plane"
+                << " (set dimension 3 for a 3D set-up)" << exit(FatalIOError);
+        }
+        if (D == 3 && planar && n > 1)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'dimension' is 3, but every particle of "
+                << dir/"positions" << " lies in the plane z = " << zLo
+                << ": a 2D set-up (set dimension 2, or make the particles"
+                << " for 3D)" << exit(FatalIOError);
+        }
+        zPlane_ = pos[0].z();
     }
 
-    const scalar rho0 = eos_->rho0();
-
     // A time directory written by sphFoam (it has uniform/time) must be
-    // complete: a missing field there is an error, not a default
+    // complete: a missing field there is an error, not a default.  type and
+    // rho are required in any start time (without them every wall particle
+    // would become fluid and a hydrostatic set-up would be lost); U, mass
+    // and origId are optional, and the log says which defaults are used.
     const bool restart = isFile(runTime_.path()/instance/"uniform"/"time");
+    wordList defaulted;
 
     labelField type;
-    if (cloudIO::readField(runTime_, instance, cloudName_, "type", type, n, restart))
+    if (cloudIO::readField(runTime_, instance, cloudName_, "type", type, n, true))
     {
         for (label i = 0; i < n; ++i)
         {
@@ -321,14 +463,8 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     }
 
     scalarField rho;
-    if (cloudIO::readField(runTime_, instance, cloudName_, "rho", rho, n, restart))
-    {
-        for (label i = 0; i < n; ++i) ps_.rho[i] = rho[i];
-    }
-    else
-    {
-        for (label i = 0; i < n; ++i) ps_.rho[i] = rho0;
-    }
+    cloudIO::readField(runTime_, instance, cloudName_, "rho", rho, n, true);
+    for (label i = 0; i < n; ++i) ps_.rho[i] = rho[i];
 
     scalarField mass;
     if (cloudIO::readField(runTime_, instance, cloudName_, "mass", mass, n, restart))
@@ -339,6 +475,7 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     {
         const scalar V = std::pow(dx_, D);
         for (label i = 0; i < n; ++i) ps_.m[i] = ps_.rho[i]*V;
+        defaulted.append("mass = rho dx^" + Foam::name(D));
     }
 
     vectorField U;
@@ -349,6 +486,10 @@ void Foam::SPH::sphSystemD<D>::readParticles()
             for (int d = 0; d < D; ++d) ps_.U[i][d] = U[i][d];
         }
     }
+    else
+    {
+        defaulted.append("U = 0");
+    }
 
     labelField id;
     if (cloudIO::readField(runTime_, instance, cloudName_, "origId", id, n, restart))
@@ -358,6 +499,12 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     else
     {
         for (label i = 0; i < n; ++i) ps_.id[i] = i;
+        defaulted.append("origId = index");
+    }
+    if (defaulted.size())
+    {
+        Info<< "Optional particle fields not in " << dir << ": "
+            << flatOutput(defaulted) << endl;
     }
 
     // Rates of the last step, for an exact restart of kickDriftKick
@@ -404,6 +551,7 @@ void Foam::SPH::sphSystemD<D>::checkInput()
             << "No fluid particles in " << dir << exit(FatalError);
     }
 
+    const scalar rho0 = eos_->rho0();
     for (label i = 0; i < n; ++i)
     {
         if (!(ps_.m[i] > 0) || !(ps_.rho[i] > 0))
@@ -411,6 +559,38 @@ void Foam::SPH::sphSystemD<D>::checkInput()
             FatalErrorInFunction
                 << "Particle " << ps_.id[i] << " in " << dir
                 << " has a non-positive mass or density" << exit(FatalError);
+        }
+        bool finite = std::isfinite(ps_.m[i]) && std::isfinite(ps_.rho[i]);
+        for (int d = 0; d < D; ++d)
+        {
+            finite = finite
+                && std::isfinite(ps_.x[i][d]) && std::isfinite(ps_.U[i][d]);
+        }
+        if (!finite)
+        {
+            FatalErrorInFunction
+                << "Particle " << ps_.id[i] << " in " << dir
+                << " has a position, velocity, mass or density that is not"
+                << " finite" << exit(FatalError);
+        }
+        // The blow-up criterion applies to the start state too: a density
+        // that far from rho0 is a set-up for another fluid (or rho0 changed
+        // after the set-up)
+        if
+        (
+            ps_.type[i] == fluidParticle
+         && std::abs(ps_.rho[i]/rho0 - 1) > maxDensityVariation_
+        )
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Fluid particle " << ps_.id[i] << " of " << dir/"rho"
+                << " has rho = " << ps_.rho[i] << ", but entry 'rho0' of "
+                << dict_.objectPath() << " is " << rho0 << ": |rho/rho0 - 1| = "
+                << std::abs(ps_.rho[i]/rho0 - 1) << " exceeds"
+                << " maxDensityVariation " << maxDensityVariation_ << nl
+                << "    (was rho0 changed after the set-up? Set the particles"
+                << " up again, e.g. with sphSetParticles)"
+                << exit(FatalIOError);
         }
     }
 
@@ -430,15 +610,107 @@ void Foam::SPH::sphSystemD<D>::checkInput()
             box_.hi[d] = hi + 0.25*ext;
         }
     }
+    Info<< "Domain "
+        << (
+               userDomain_
+             ? "(entry 'domain' of constant/sphProperties)"
+             : "(default: the particles' box grown by 25 % of its extent;"
+               " set 'domain' in constant/sphProperties to change it)"
+           )
+        << ": (";
+    for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << box_.lo[d];
+    Info<< ") to (";
+    for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << box_.hi[d];
+    Info<< "); particles that leave it are removed and counted" << endl;
+
+    const auto boxString = [this]()
+    {
+        OStringStream os;
+        os  << "(";
+        for (int d = 0; d < D; ++d) os << (d ? " " : "") << box_.lo[d];
+        os  << ") to (";
+        for (int d = 0; d < D; ++d) os << (d ? " " : "") << box_.hi[d];
+        os  << ")";
+        return os.str();
+    };
     for (label i = 0; i < n; ++i)
     {
         for (int d = 0; d < D; ++d)
         {
             if (ps_.x[i][d] < box_.lo[d] || ps_.x[i][d] > box_.hi[d])
             {
+                OStringStream xs;
+                xs  << "(";
+                for (int e = 0; e < D; ++e) xs << (e ? " " : "") << ps_.x[i][e];
+                xs  << ")";
                 FatalIOErrorInFunction(dict_)
-                    << "Particle " << ps_.id[i] << " lies outside the domain"
-                    << " given in " << dict_.name() << exit(FatalIOError);
+                    << "Particle " << ps_.id[i] << " at " << xs.str().c_str()
+                    << " in " << dir/"positions"
+                    << " lies outside the domain " << boxString().c_str()
+                    << " given by entry 'domain' of " << dict_.objectPath()
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    // The particles' spacing must be dx: the median distance to the nearest
+    // neighbour (over the fluid) within 25 % of dx; two particles at one
+    // position are refused
+    {
+        cellList<D> cl;
+        const double R = 1.5*dx_;
+        cl.build(ps_.x, n, R);
+        std::vector<double> nearest;
+        nearest.reserve(nf);
+        for (label i = 0; i < n; ++i)
+        {
+            double best = R*R;
+            label jBest = -1;
+            cl.forNeighbours
+            (
+                ps_.x[i], ps_.x,
+                [&](const label j, const vec&, const double r2)
+                {
+                    if (j != i && r2 < best) { best = r2; jBest = j; }
+                }
+            );
+            if (jBest >= 0 && best <= sqr(1e-6*dx_))
+            {
+                OStringStream xs;
+                xs  << "(";
+                for (int e = 0; e < D; ++e) xs << (e ? " " : "") << ps_.x[i][e];
+                xs  << ")";
+                FatalErrorInFunction
+                    << "Particles " << ps_.id[i] << " and " << ps_.id[jBest]
+                    << " of " << dir/"positions" << " are at the same"
+                    << " position " << xs.str().c_str() << " (closer than 1e-6 dx)"
+                    << exit(FatalError);
+            }
+            if (ps_.type[i] == fluidParticle)
+            {
+                nearest.push_back(std::sqrt(best));
+            }
+        }
+        if (nearest.size())
+        {
+            std::nth_element
+            (
+                nearest.begin(), nearest.begin() + nearest.size()/2,
+                nearest.end()
+            );
+            const double spacing = nearest[nearest.size()/2];
+            if (spacing < 0.75*dx_ || spacing > 1.25*dx_)
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "Entry 'dx' " << dx_ << " of " << dict_.objectPath()
+                    << " does not match the particles of " << dir/"positions"
+                    << ": the median distance between neighbouring fluid"
+                    << " particles is "
+                    << (spacing >= R*(1 - 1e-12) ? "above " : "")
+                    << spacing << " (" << spacing/dx_ << " dx)" << nl
+                    << "    (was dx changed after the set-up? Set the"
+                    << " particles up again with the new dx)"
+                    << exit(FatalIOError);
             }
         }
     }
@@ -485,6 +757,7 @@ void Foam::SPH::sphSystemD<D>::setSoundSpeed()
     // Fluid height along g and the initial largest speed
     scalar H = 0;
     scalar U0 = 0;
+    label iFast = -1;
     {
         double lo = GREAT, hi = -GREAT;
         for (label i = 0; i < ps_.nOwned; ++i)
@@ -496,9 +769,34 @@ void Foam::SPH::sphSystemD<D>::setSoundSpeed()
                 lo = std::min(lo, s);
                 hi = std::max(hi, s);
             }
-            U0 = std::max(U0, mag(ps_.U[i]));
+            if (mag(ps_.U[i]) > U0)
+            {
+                U0 = mag(ps_.U[i]);
+                iFast = i;
+            }
         }
         if (gMag > 0) H = hi - lo + dx_;
+    }
+
+    // A given c0 too small for the fastest start velocity: name the
+    // particle (the equation of state only knows the speed)
+    const dictionary& eosDict = eos_->dict();
+    if
+    (
+        iFast >= 0
+     && eosDict.found("c0") && !eosDict.found("Ma") && !eosDict.found("Uref")
+     && U0 >= std::sqrt(2*gMag*H)
+     && eos_->c0() < 10*U0*(1 - 1e-12)
+    )
+    {
+        FatalIOErrorInFunction(eosDict)
+            << "Speed of sound c0 = " << eos_->c0() << " m/s is too small for"
+            << " the start velocity: fluid particle " << ps_.id[iFast]
+            << " of " << runTime_.path()/runTime_.timeName()
+              /cloudIO::cloudDir(cloudName_)/"U"
+            << " has |U| = " << U0 << " m/s (Mach " << U0/eos_->c0()
+            << "; the limit is 0.1): raise c0 to at least " << 10*U0
+            << ", or check that velocity" << exit(FatalIOError);
     }
 
     eos_->resolveSoundSpeed(gMag, H, U0);
@@ -1361,8 +1659,11 @@ void Foam::SPH::sphSystemD<D>::initialise()
         evaluate();
     }
 
+    nThreads_ = nThreads;
+    startFluidMass_ = fluidMass();
     startWall_ = clock_.elapsedTime();
     lastReportWall_ = startWall_;
+    lastReportCpu_ = processCpuTime();
 }
 
 
@@ -1423,12 +1724,29 @@ void Foam::SPH::sphSystemD<D>::evolve()
     const label bad = checkState();
     if (bad >= 0)
     {
+        // The state before this step is the last good one.  It is written
+        // to its own time directory, unless that is the start time (whose
+        // files are the run's input and stay untouched) or this run wrote
+        // it already at a write time
         const word tn(runTime_.timeName(backupTime_));
-        backup_.clearHalos();
-        writeState
-        (
-            backup_, backupTime_, tn, runTime_.timeIndex() - 1, dt
-        );
+        const label backupIndex = runTime_.timeIndex() - 1;
+        OStringStream where;
+        if (tn == startTimeName_ || backupIndex == runTime_.startTimeIndex())
+        {
+            where
+                << "is the start time " << startTimeName_
+                << ", whose files are unchanged";
+        }
+        else if (backupIndex == lastWriteIndex_)
+        {
+            where << "was written at the last write time, " << runTime_.path()/tn;
+        }
+        else
+        {
+            backup_.clearHalos();
+            writeState(backup_, backupTime_, tn, backupIndex, dt);
+            where << "was written to " << runTime_.path()/tn;
+        }
         FatalErrorInFunction
             << "Blow-up at step " << runTime_.timeIndex()
             << " (time " << runTime_.value() << "): particle "
@@ -1436,7 +1754,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
             << ps_.U[bad][0] << " " << ps_.U[bad][1] << "...), x = ("
             << ps_.x[bad][0] << " " << ps_.x[bad][1] << "...)" << nl
             << "    The last good state (time " << backupTime_
-            << ") was written to " << runTime_.path()/tn << nl
+            << ") " << where.str().c_str() << nl
             << "    Reduce maxCo or check the speed of sound." << nl
             << exit(FatalError);
     }
@@ -1461,6 +1779,16 @@ void Foam::SPH::sphSystemD<D>::evolve()
 template<int D>
 void Foam::SPH::sphSystemD<D>::writeParticles()
 {
+    if (runTime_.timeName() == startTimeName_)
+    {
+        // A time step too small for the time name's precision: the start
+        // time's files are input and are not written over
+        FatalIOErrorInFunction(runTime_.controlDict())
+            << "The write at time " << runTime_.value() << " (step "
+            << runTime_.timeIndex() << ") would go to the start time's"
+            << " directory " << startTimeName_ << ": raise 'writePrecision'"
+            << " or the time step" << exit(FatalIOError);
+    }
     writeState
     (
         ps_,
@@ -1469,6 +1797,7 @@ void Foam::SPH::sphSystemD<D>::writeParticles()
         runTime_.timeIndex(),
         runTime_.deltaTValue()
     );
+    lastWriteIndex_ = runTime_.timeIndex();
     Info<< "Wrote " << ps_.nOwned << " particles to "
         << runTime_.timeName() << endl;
 
@@ -1516,6 +1845,16 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
     const double done = (t - startTime_)/max(runTime_.endTime().value() - startTime_, SMALL);
     const double eta = done > 0 ? (now - startWall_)*(1 - done)/done : 0;
 
+    // The cores the run obtained over the interval: process CPU time over
+    // wall time.  Well below the thread count, another process holds the
+    // cores and every parallel loop waits for a descheduled thread
+    const double cpu = processCpuTime();
+    const double cores = (cpu - lastReportCpu_)/dtWall;
+    lastReportCpu_ = cpu;
+    const bool starved =
+        nThreads_ > 1 && dtWall > 0.5 && cores < 0.75*nThreads_;
+    bestRate_ = std::max(bestRate_, rate);
+
     Info<< "Time = " << runTime_.timeName()
         << "  deltaT = " << runTime_.deltaTValue()
         << "  step " << runTime_.timeIndex()
@@ -1524,12 +1863,38 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
         << "  Ma = " << umax/eos_->c0()
         << "  rho [" << rmin << ", " << rmax << "]"
         << "  " << rate << " particle-steps/s"
+        << "  threads " << nThreads_ << " (" << cores << " cores)"
         << "  ETA " << eta << " s";
     if (wallGuardCount_)
     {
         Info<< "  wall guard " << wallGuardCount_;
     }
     Info<< endl;
+    if (starved)
+    {
+        Info<< "    Starved: " << nThreads_ << " threads obtained " << cores
+            << " cores since the last report (" << rate
+            << " particle-steps/s, best so far " << bestRate_
+            << "): another process competes for the cores; fewer threads"
+            << " (OMP_NUM_THREADS) run faster on a busy machine" << endl;
+    }
+
+    if (force)
+    {
+        const scalar m = fluidMass();
+        Info<< nl << "Summary: " << step_ << " steps, "
+            << particleSteps_/std::max(now - startWall_, 1e-9)
+            << " particle-steps/s on " << nThreads_ << " threads" << nl
+            << "    fluid mass " << m << " (start " << startFluidMass_
+            << ", relative change " << (m - startFluidMass_)/startFluidMass_
+            << ")" << nl
+            << "    particles removed (left the domain) " << nRemoved_ << nl
+            << "    wall guard corrections " << wallGuardCount_
+            << " (fluid particles put back onto the wall surface)" << nl
+            << "    largest Mach number warned about "
+            << (machWarned_ > 0 ? Foam::name(machWarned_) : word("none"))
+            << endl;
+    }
 }
 
 

@@ -143,6 +143,18 @@ private:
         scalar startWall_;
         //- Mach number of the last warning (0: none yet)
         scalar machWarned_;
+        //- The start time's name: its files are input, never written over
+        word startTimeName_;
+        //- Time index of the last write of this run (-1: none yet)
+        label lastWriteIndex_;
+        //- Fluid mass at the start (the final summary's balance)
+        scalar startFluidMass_;
+        //- Process CPU time at the last report (the cores a run obtains)
+        scalar lastReportCpu_;
+        //- Threads the run uses
+        int nThreads_;
+        //- Best throughput seen (particle-steps/s), for the starvation note
+        scalar bestRate_;
 
 
     // Private Member Functions

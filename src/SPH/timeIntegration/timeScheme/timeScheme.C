@@ -18,3 +18,13 @@ Foam::SPH::timeScheme::timeScheme(const dictionary& dict)
 :
     dict_(dict)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::timeScheme::entries() const
+{
+    return wordList({"type"});
+}
+
+

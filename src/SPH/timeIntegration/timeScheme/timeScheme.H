@@ -25,6 +25,7 @@ SourceFiles
 #define SPH_timeScheme_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -83,6 +84,10 @@ public:
 
         //- Identity for the compile-time dispatch
         virtual timeSchemeKind kind() const = 0;
+
+        //- The entries its dictionary may hold: any other is refused by
+        //  New() (a misspelled keyword must not leave a default in use)
+        virtual wordList entries() const;
 
         const dictionary& dict() const { return dict_; }
 

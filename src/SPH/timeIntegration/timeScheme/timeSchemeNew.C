@@ -1,4 +1,5 @@
 #include "timeScheme.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,5 +23,7 @@ Foam::autoPtr<Foam::SPH::timeScheme> Foam::SPH::timeScheme::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<timeScheme>(cstrIter()(dict));
+    autoPtr<timeScheme> model(cstrIter()(dict));
+    dictionaryCheck::allowOnly(dict, model->entries());
+    return model;
 }

@@ -29,3 +29,13 @@ Foam::SPH::viscosityModels::artificialViscosity::artificialViscosity(const dicti
             << exit(FatalIOError);
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::viscosityModels::artificialViscosity::entries() const
+{
+    wordList names(viscosityModel::entries());
+    names.append(wordList({"alpha"}));
+    return names;
+}

@@ -53,6 +53,9 @@ public:
 
     virtual viscosityKind kind() const { return viscosityKind::artificial; }
 
+    //- The base entries and 'alpha'
+    virtual wordList entries() const;
+
 };
 
 } // End namespace viscosityModels

@@ -29,3 +29,13 @@ Foam::SPH::viscosityModels::laminarViscosity::laminarViscosity(const dictionary&
             << exit(FatalIOError);
     }
 }
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::viscosityModels::laminarViscosity::entries() const
+{
+    wordList names(viscosityModel::entries());
+    names.append(wordList({"nu"}));
+    return names;
+}

@@ -57,6 +57,9 @@ public:
 
     virtual viscosityKind kind() const { return viscosityKind::laminar; }
 
+    //- The base entries and 'nu'
+    virtual wordList entries() const;
+
 };
 
 } // End namespace viscosityModels

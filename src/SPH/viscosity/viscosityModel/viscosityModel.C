@@ -20,3 +20,13 @@ Foam::SPH::viscosityModel::viscosityModel(const dictionary& dict)
     alpha_(0),
     nu_(0)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::viscosityModel::entries() const
+{
+    return wordList({"type"});
+}
+
+

@@ -1,4 +1,5 @@
 #include "viscosityModel.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,5 +23,7 @@ Foam::autoPtr<Foam::SPH::viscosityModel> Foam::SPH::viscosityModel::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<viscosityModel>(cstrIter()(dict));
+    autoPtr<viscosityModel> model(cstrIter()(dict));
+    dictionaryCheck::allowOnly(dict, model->entries());
+    return model;
 }
