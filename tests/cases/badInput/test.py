@@ -3,7 +3,7 @@ or mistyped entry (FatalIOError naming entry and file), non-positive dx or
 h, an unknown model, no fluid particles, fluid inside the wall, a speed of
 sound too small for the Mach limit; a blow-up writes the last good state,
 names the step and the particle, and exits non-zero."""
-import os, sys, re
+import os, sys, re, shutil
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, sphio
 from smallDamBreak import small_dam_break
@@ -76,7 +76,11 @@ cl = case.cloud("0")
 iw, jf = np.where(cl["type"] == 1)[0][0], np.where(cl["type"] == 0)[0][0]
 lines = open(pos_file).read().split("\n")
 start = lines.index("(") + 1
-lines[start + jf] = lines[start + iw]
+# the fluid particle 0.3 dx beside a wall particle (on it would be two
+# particles at one position, refused as such)
+m = re.match(r"\(([^ ]+) ([^ ]+) ([^ )]+)\)(.*)", lines[start + iw])
+dx = 0.05715/16
+lines[start + jf] = "(%.17g %s %s)%s" % (float(m.group(1)) + 0.3*dx, m.group(2), m.group(3), m.group(4))
 open(pos_file, "w").write("\n".join(lines))
 expect("fluid particle inside the wall", case, "sphFoam", [r"lies inside the wall"])
 
@@ -99,19 +103,48 @@ log = case2.log("sphFoam")
 c.check("restart from a time directory with a missing field is refused",
         rc != 0 and "Missing particle field" in log and "/U" in log, "(exit %d)" % rc)
 
-# a blow-up: far too large a time step
-case = small_dam_break("badInput_blowup", control_changes={"maxCo": 4.0, "writeInterval": 0.02})
-case.run("sphSetParticles")
-log = expect("blow-up stops with an error", case, "sphFoam", [r"Blow-up at step \d+", r"particle \d+",
-                                                              r"last good state"], files_written_ok=True)
-m = re.search(r"last good state \(time ([0-9.e-]+)\) was written to (\S+)", log)
-ok = False
-if m:
-    tn = os.path.basename(m.group(2).strip('"'))
-    try:
-        good = case.cloud(tn)
-        ok = np.isfinite(good["positions"]).all() and np.isfinite(good["rho"]).all()
-    except Exception as e:
-        print("  cannot read the last good state:", e)
-c.check("the last good state is written and finite", ok)
+# a blow-up: far too large a time step.  The last good state is the state
+# before the failed step: written to its own time directory, never over the
+# start time, whose files must stay byte-identical (a blow-up at step 1 once
+# wrote its rates of 3e22 over 0/, so that the corrected run blew up too)
+import hashlib
+
+
+def tree_hashes(path):
+    out = {}
+    for root, _, files in os.walk(path):
+        for f in files:
+            q = os.path.join(root, f)
+            out[os.path.relpath(q, path)] = hashlib.sha1(open(q, "rb").read()).hexdigest()
+    return out
+
+
+for label, ctl in (("at step 1", {"maxCo": 4.0, "writeInterval": 0.02}),
+                   ("later in the run", {"maxCo": 1.2, "writeInterval": 0.002, "endTime": 0.04})):
+    case = small_dam_break("badInput_blowup", control_changes=ctl)
+    case.run("sphSetParticles")
+    before = tree_hashes(os.path.join(case.path, "0"))
+    log = expect("blow-up %s stops with an error" % label, case, "sphFoam",
+                 [r"Blow-up at step \d+", r"particle \d+", r"last good state"], files_written_ok=True)
+    c.check("blow-up %s: the start time's files unchanged" % label,
+            tree_hashes(os.path.join(case.path, "0")) == before)
+    m = re.search(r"last good state \(time ([0-9.e-]+)\) (was written to|is the start time|was written at the last write time,) (\S+)", log)
+    ok = False
+    if m:
+        tn = os.path.basename(m.group(3).strip('"').rstrip(","))
+        try:
+            good = case.cloud(tn)
+            ok = np.isfinite(good["positions"]).all() and np.isfinite(good["rho"]).all() \
+                and np.isfinite(good["U"]).all()
+        except Exception as e:
+            print("  cannot read the last good state:", e)
+    c.check("blow-up %s: the last good state (%s) is readable and finite" % (label, m.group(2) if m else "?"), ok)
+    # the corrected run from the start works
+    for t, n in case.times():
+        if t > 0:
+            shutil.rmtree(os.path.join(case.path, n))
+    fixed = small_dam_break("badInput_blowup", control_changes={"startFrom": "startTime"}, clean=False)
+    rc = fixed.run("sphFoam", check=False)
+    c.check("blow-up %s: the corrected run from the start time works" % label,
+            rc == 0 and "End" in fixed.log("sphFoam"), "(exit %d)" % rc)
 c.finish()

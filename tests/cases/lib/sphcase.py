@@ -66,7 +66,10 @@ class Case:
             f.write(header(cls, loc, obj))
             f.write(raw if raw is not None else foam_dict(d))
 
-    def setup(self, control, sph, particles, g=None):
+    def setup(self, control, sph, particles, g=(0, 0, 0)):
+        """Writes system/controlDict, constant/sphProperties, constant/g
+        (required by sphFoam: g=(0, 0, 0) for no gravity; g=None leaves it
+        out) and system/sphSetParticlesDict."""
         ctl = {"application": "sphFoam", "startFrom": "latestTime", "startTime": 0,
                "stopAt": "endTime", "deltaT": 1e-5, "writeControl": "adjustableRunTime",
                "writeFormat": "binary", "writePrecision": 17, "timeFormat": "general",

@@ -69,7 +69,7 @@ Foam::SPH::caseLock::caseLock(const fileName& casePath, const word& who)
             fd_ = -1;
             FatalErrorInFunction
                 << "The case " << casePath << " is being run by another"
-                << " process (" << (holder.empty() ? std::string("unknown") : holder)
+                << " process (" << (holder.empty() ? std::string("unknown") : holder).c_str()
                 << "; lock file " << file_ << ")." << nl
                 << "    One run per case: wait for it to end or stop it, or"
                 << " copy the case to run it twice." << exit(FatalError);
@@ -100,7 +100,7 @@ Foam::SPH::caseLock::caseLock(const fileName& casePath, const word& who)
     const std::string old(readHolder(fd_));
     if (!old.empty())
     {
-        Info<< "Taking over the stale lock " << file_ << " (" << old
+        Info<< "Taking over the stale lock " << file_ << " (" << old.c_str()
             << ", no longer running)" << endl;
     }
 

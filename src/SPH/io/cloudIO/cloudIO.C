@@ -274,7 +274,8 @@ void Foam::SPH::cloudIO::recover(const fileName& casePath)
 void Foam::SPH::cloudIO::writeFailed
 (
     const fileName& file,
-    const fileName& unfinished
+    const fileName& unfinished,
+    const string& writerMessage
 )
 {
     const int err = errno;
@@ -286,9 +287,11 @@ void Foam::SPH::cloudIO::writeFailed
     {
         freeBytes = (unsigned long long)(fs.f_bavail)*fs.f_frsize;
         haveFree = true;
-        if (err == 0 && freeBytes < (1ull << 20))
+        // errno may have been overwritten since the failed write; a file
+        // system with less than 1 MiB left is the cause either way
+        if (freeBytes < (1ull << 20))
         {
-            cause = "No space left on device";
+            cause = std::strerror(ENOSPC);
         }
     }
 
@@ -321,6 +324,10 @@ void Foam::SPH::cloudIO::writeFailed
     {
         FatalError
             << " (" << Foam::name(double(freeBytes)) << " bytes free on its file system)";
+    }
+    if (writerMessage.size())
+    {
+        FatalError<< nl << "    (the writer said: " << writerMessage.c_str() << ")";
     }
     if (removed.size())
     {

@@ -139,7 +139,12 @@ void recover(const fileName& casePath);
 //  empty) and stop with the cause (e.g. "No space left on device") and the
 //  free space of the file system.  The committed time directories are
 //  untouched, so the last complete one stays usable.
-void writeFailed(const fileName& file, const fileName& unfinished);
+void writeFailed
+(
+    const fileName& file,
+    const fileName& unfinished,
+    const string& writerMessage = string::null
+);
 
 } // End namespace cloudIO
 } // End namespace SPH

@@ -1537,58 +1537,78 @@ void Foam::SPH::sphSystemD<D>::writeState
 ) const
 {
     const fileName tmp(cloudIO::writingDir(runTime_, timeName));
-    if (isDir(runTime_.path()/tmp)) rmDir(runTime_.path()/tmp);
-    mkDir(runTime_.path()/tmp/cloudIO::cloudDir(cloudName_));
 
-    const label n = ps.nOwned;
-    vectorField pos(n), U(n);
-    scalarField rho(n), p(n), m(n);
-    labelField type(n), id(n);
-    // Packing into OpenFOAM fields: every particle on its own
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    // OpenFOAM's streams stop the run with an IOerror from inside a write
+    // that fails (a full disk): caught, so that the unfinished directory is
+    // removed and the cause named; the committed time directories are
+    // untouched
+    const bool throwing = FatalError.throwExceptions(true);
+    const bool ioThrowing = FatalIOError.throwExceptions(true);
+    try
     {
-        vector xi(Zero), ui(Zero);
-        for (int d = 0; d < D; ++d)
-        {
-            xi[d] = ps.x[i][d];
-            ui[d] = ps.U[i][d];
-        }
-        if (D == 2) xi.z() = zPlane_;
-        pos[i] = xi;
-        U[i] = ui;
-        rho[i] = ps.rho[i];
-        p[i] = ps.p[i];
-        m[i] = ps.m[i];
-        type[i] = ps.type[i];
-        id[i] = ps.id[i];
-    }
+        if (isDir(runTime_.path()/tmp)) rmDir(runTime_.path()/tmp);
+        mkDir(runTime_.path()/tmp/cloudIO::cloudDir(cloudName_));
 
-    cloudIO::writeCloud
-    (
-        runTime_, tmp, timeName, cloudName_, pos, U, rho, p, m, type, id
-    );
-
-    if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
-    {
-        const auto ia = ps.vectors.find("dUdt");
-        const auto ir = ps.scalars.find("dRhodt");
-        if (ia != ps.vectors.end() && ir != ps.scalars.end())
+        const label n = ps.nOwned;
+        vectorField pos(n), U(n);
+        scalarField rho(n), p(n), m(n);
+        labelField type(n), id(n);
+        // Packing into OpenFOAM fields: every particle on its own
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
         {
-            vectorField a(n, Zero);
-            scalarField dr(n);
-            #pragma omp parallel for schedule(static)
-            for (label i = 0; i < n; ++i)
+            vector xi(Zero), ui(Zero);
+            for (int d = 0; d < D; ++d)
             {
-                for (int d = 0; d < D; ++d) a[i][d] = ia->second[i][d];
-                dr[i] = ir->second[i];
+                xi[d] = ps.x[i][d];
+                ui[d] = ps.U[i][d];
             }
-            cloudIO::writeField(runTime_, tmp, timeName, cloudName_, "dUdt", a);
-            cloudIO::writeField(runTime_, tmp, timeName, cloudName_, "dRhodt", dr);
+            if (D == 2) xi.z() = zPlane_;
+            pos[i] = xi;
+            U[i] = ui;
+            rho[i] = ps.rho[i];
+            p[i] = ps.p[i];
+            m[i] = ps.m[i];
+            type[i] = ps.type[i];
+            id[i] = ps.id[i];
         }
-    }
+
+        cloudIO::writeCloud
+        (
+            runTime_, tmp, timeName, cloudName_, pos, U, rho, p, m, type, id
+        );
+
+        if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
+        {
+            const auto ia = ps.vectors.find("dUdt");
+            const auto ir = ps.scalars.find("dRhodt");
+            if (ia != ps.vectors.end() && ir != ps.scalars.end())
+            {
+                vectorField a(n, Zero);
+                scalarField dr(n);
+                #pragma omp parallel for schedule(static)
+                for (label i = 0; i < n; ++i)
+                {
+                    for (int d = 0; d < D; ++d) a[i][d] = ia->second[i][d];
+                    dr[i] = ir->second[i];
+                }
+                cloudIO::writeField(runTime_, tmp, timeName, cloudName_, "dUdt", a);
+                cloudIO::writeField(runTime_, tmp, timeName, cloudName_, "dRhodt", dr);
+            }
+        }
 
     cloudIO::writeTimeDict(runTime_, tmp, t, timeName, timeIndex, dt);
+    }
+    catch (const Foam::error& err)
+    {
+        const int errNo = errno;
+        FatalError.throwExceptions(throwing);
+        FatalIOError.throwExceptions(ioThrowing);
+        errno = errNo;
+        cloudIO::writeFailed(runTime_.path()/tmp, runTime_.path()/tmp, err.message());
+    }
+    FatalError.throwExceptions(throwing);
+    FatalIOError.throwExceptions(ioThrowing);
     cloudIO::commit(runTime_, timeName);
 }
 
