@@ -8,11 +8,22 @@ Description
     octree of the triangles): d(x) = +-|x - x_s|, x_s the nearest surface
     point, negative where the octree's volume type is inside.
 
+    An unreadable file (unknown extension, bytes that are not a surface)
+    is a FatalIOError naming the shape, the entry 'file' and the file;
+    the extensions read are those of triSurface::readTypes() (stl, stlb,
+    obj, vtk, ... and the same with .gz).
+
     The surface is checked on reading: every edge must belong to exactly
     two triangles (closed and manifold) and the two must run through it in
     opposite directions (consistently oriented); otherwise FatalIOError
     with the number of open / non-manifold / misoriented edges.  A surface
     whose normals point inwards (negative enclosed volume) is flipped.
+
+    Thread safety: the demand-driven data of OpenFOAM's triSurface and
+    octree that inside() and distance() use (pointEdges, edgeFaces,
+    faceNormals, the octree and its volume types, ...) are built in the
+    constructor, so the queries are read-only and may be called from
+    OpenMP loops.
 
     In 2D the query point keeps its z, so the surface is cut by that plane;
     the normal loses its z component.
@@ -27,6 +38,7 @@ Usage
         file     | surface file; relative names are looked up in constant/triSurface of the case | yes |
         scale    | factor on the points (e.g. mm to m)         | no  | 1
     \endtable
+    Any other entry is refused (FatalIOError listing these).
 
 SourceFiles
     triSurfaceShape.C
@@ -58,6 +70,25 @@ class triSurfaceShape
     autoPtr<triSurfaceSearch> search_;
     boundBox bb_;
     scalar span2_;
+
+
+    // Private Member Functions
+
+        //- Read the surface; FatalIOError naming the shape, the entry
+        //  'file' and the file when OpenFOAM's reader fails
+        static triSurface* read
+        (
+            const fileName& file,
+            const scalar scale,
+            const word& name,
+            const dictionary& dict
+        );
+
+        //- Build every demand-driven piece of the surface and of its
+        //  octree that the queries use, so that they are read-only (and
+        //  safe from several threads) afterwards
+        void buildDemandDrivenData() const;
+
 
 public:
 
