@@ -1,6 +1,9 @@
 // Case dictionaries of sphPacking: constant/sphProperties (dimension, dx,
 // kernel, fluid equation of state, cloudName), constant/g (optional) and
-// the packing dictionary (system/sphPackingDict or -dict)
+// the packing dictionary (system/sphPackingDict or -dict), read with the
+// floating-point trap paused (fpePause, made before createTime.H: a literal
+// such as 1e999 is then a bad token, a FatalIOError naming the entry,
+// instead of a SIGFPE inside OpenFOAM's number reader)
 
 IOdictionary sphProperties
 (
@@ -32,6 +35,17 @@ IOdictionary packingDict
     )
 );
 
+// Nothing silently ignored: the entries of the packing dictionary (those
+// of the regions and the packing controls are checked by particlePacking)
+SPH::setupChecks::checkEntries
+(
+    packingDict,
+    {
+        "origin", "regions", "packing", "hydrostatic", "freeSurface",
+        "maxParticles"
+    }
+);
+
 const label dim = sphProperties.get<label>("dimension");
 if (dim != 2 && dim != 3)
 {
@@ -39,26 +53,34 @@ if (dim != 2 && dim != 3)
         << "Entry 'dimension' must be 2 or 3, found " << dim
         << exit(FatalIOError);
 }
-const scalar dx = sphProperties.get<scalar>("dx");
-if (!(dx > 0))
-{
-    FatalIOErrorInFunction(sphProperties)
-        << "Entry 'dx' (particle spacing) must be positive, found " << dx
-        << exit(FatalIOError);
-}
+const scalar dx = SPH::setupChecks::spacing(sphProperties, dim);
 const word cloudName
 (
     sphProperties.getOrDefault<word>("cloudName", "particles")
 );
+// A 'kernel' that is not a dictionary (kernel wendlandC2;) is refused,
+// not replaced by the default kernel
+const dictionary* kernelDict =
+    SPH::setupChecks::optionalSubDict(sphProperties, "kernel");
 autoPtr<SPH::kernel> kernelPtr
 (
-    SPH::kernel::New(sphProperties.subOrEmptyDict("kernel"), dim)
+    SPH::kernel::New
+    (
+        kernelDict
+      ? *kernelDict
+      : dictionary(sphProperties, dictionary(sphProperties.name() + ".kernel")),
+        dim
+    )
 );
 autoPtr<SPH::equationOfState> eos
 (
     SPH::equationOfState::New
     (
-        sphProperties.subDict("fluid").subDict("equationOfState")
+        SPH::setupChecks::subDict
+        (
+            SPH::setupChecks::subDict(sphProperties, "fluid"),
+            "equationOfState"
+        )
     )
 );
 
@@ -75,3 +97,4 @@ vector g(Zero);
         g = uniformDimensionedVectorField(gIO).value();
     }
 }
+fpePause.clear();

@@ -39,12 +39,22 @@ Usage
         Property    | Description                               | Required | Default
         hydrostatic | hydrostatic initial density               | no  | no
         freeSurface | free-surface height along -g [m]          | no  | fluid top + dx/2
+        maxParticles | refuse a lattice of more points than this | no  | 5e7
     \endtable
+    Any other entry is refused (FatalIOError listing the valid ones).
     constant/sphProperties: dimension, dx, kernel, cloudName and
     fluid/equationOfState (as for sphFoam).
 
-    Errors (FatalIOError naming the entry and the file): an STL that is not
-    closed, a region with no particle, fluid and wall regions that overlap.
+    Errors (FatalIOError naming the entry and the file), before anything is
+    written: an STL that is not closed or cannot be read (bytes that are
+    not a surface, an unknown extension: the supported ones are listed), a
+    region with no particle, fluid and wall regions that overlap, two
+    particles at the same position, an unknown entry (a misspelled keyword
+    in any of the dictionaries), a word where a dictionary is expected
+    (kernel, fluid, a region, a shape), dx not finite and positive (read
+    with the floating-point trap paused: 1e999 is an error, not a SIGFPE),
+    and a lattice of more than maxParticles points (estimated from the
+    regions' bounding box over dx^D before anything is allocated).
 
 \*---------------------------------------------------------------------------*/
 
@@ -60,6 +70,7 @@ Usage
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "DynamicField.H"
+#include "setupChecks.H"
 
 using namespace Foam;
 
@@ -130,6 +141,7 @@ template<int D>
 void run
 (
     Time& runTime,
+    const dictionary& sphProperties,
     const dictionary& packingDict,
     const SPH::kernel& kernel,
     SPH::equationOfState& eos,
@@ -140,6 +152,17 @@ void run
 )
 {
     SPH::particlePacking<D> packer(packingDict, kernel, dx, runTime.path());
+
+    // Before anything is allocated: the lattice generate() allocates in
+    // full (the regions' bounding box widened by the kernel support)
+    Info<< "Estimated: " << packer.regionPoints() << " particles (the"
+        << " regions' bounding boxes over dx^" << D << "), "
+        << packer.latticePoints() << " lattice points" << endl;
+    SPH::setupChecks::checkParticleCount
+    (
+        sphProperties, dx, packer.latticePoints(), packingDict,
+        "lattice points over the regions' bounding box"
+    );
     packer.generate();
     packer.snapWalls();
 
@@ -176,6 +199,17 @@ void run
             writeMetrics(os, "packed", after, packer.iterations());
         }
         Info<< "Wrote " << os.name() << endl;
+    }
+
+    // No two particles at the same position (overlapping wall layers of
+    // two regions snapped onto one another, ...)
+    if (after.minPairAll < 1e-6)
+    {
+        FatalIOErrorInFunction(packingDict)
+            << "Two particles at the same position (closest pair "
+            << after.minPairAll << " dx apart): overlapping regions in "
+            << packingDict.name() << "? Nothing was written"
+            << exit(FatalIOError);
     }
 
     // Start time for sphFoam: fluid and wall particles (the frozen layer
@@ -292,6 +326,12 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    autoPtr<SPH::setupChecks::fpeTrapPause> fpePause
+    (
+        new SPH::setupChecks::fpeTrapPause
+    );
+
     #include "createTime.H"
     #include "createFields.H"
 
@@ -301,7 +341,7 @@ int main(int argc, char *argv[])
     {
         run<2>
         (
-            runTime, packingDict, kernelPtr(), eos(), dx, g, cloudName,
+            runTime, sphProperties, packingDict, kernelPtr(), eos(), dx, g, cloudName,
             latticeOnly
         );
     }
@@ -309,7 +349,7 @@ int main(int argc, char *argv[])
     {
         run<3>
         (
-            runTime, packingDict, kernelPtr(), eos(), dx, g, cloudName,
+            runTime, sphProperties, packingDict, kernelPtr(), eos(), dx, g, cloudName,
             latticeOnly
         );
     }

@@ -69,10 +69,26 @@ Usage
         min, max   | box corners [m]                              | yes |
         holes      | list of { min; max; } boxes left out         | no  | ()
         velocity   | initial velocity of a fluid region           | no  | zero
+        pressure   | initial pressure of a fluid region           | no  | hydrostatic/none
+        maxParticles | refuse more particles than this            | no  | 5e7
     \endtable
 
-    Errors: an empty region, a fluid particle inside a wall region, or a
-    non-positive dx stop the utility before anything is written.
+    velocity: uniform (U), rotation (omega, centre; U, default zero) or
+    taylorGreen (U, L); pressure: rotatingSquarePatch (L, omega; centre,
+    default (0 0 0); terms, default 100).
+
+    Errors (FatalIOError naming the entry and the file), before anything is
+    written: an entry not listed here (a misspelled keyword, at the top or
+    in a region, a hole, a velocity or a pressure; the valid ones are
+    listed), a region or a velocity given as a word instead of a
+    dictionary, an empty region, a fluid particle inside a wall region,
+    dx not finite and positive (constant/sphProperties; read with the
+    floating-point trap paused, so that 1e999 is an error, not a SIGFPE),
+    more than maxParticles particles (estimated from the region volumes
+    over dx^D before anything is allocated) or a lattice of more than 100
+    maxParticles points.  A lattice point inside two regions of the same
+    type goes to the first of them in the dictionary (reported), so no two
+    particles share a position.
 
 \*---------------------------------------------------------------------------*/
 
@@ -87,6 +103,7 @@ Usage
 #include "DynamicField.H"
 #include "labelVector.H"
 #include "mathematicalConstants.H"
+#include "setupChecks.H"
 
 using namespace Foam;
 
@@ -121,6 +138,71 @@ struct region
         return true;
     }
 };
+
+//- Check a region's velocity dictionary (type and entries)
+void checkVelocity(const dictionary& vd, const word& regionName)
+{
+    const word vt(vd.get<word>("type"));
+    const string what("the velocity of region " + regionName);
+    if (vt == "uniform")
+    {
+        SPH::setupChecks::checkEntries(vd, {"type", "U"}, what);
+        (void)vd.get<vector>("U");
+    }
+    else if (vt == "rotation")
+    {
+        SPH::setupChecks::checkEntries
+        (
+            vd, {"type", "omega", "centre", "U"}, what
+        );
+        (void)vd.get<scalar>("omega");
+        (void)vd.get<point>("centre");
+    }
+    else if (vt == "taylorGreen")
+    {
+        SPH::setupChecks::checkEntries(vd, {"type", "U", "L"}, what);
+        (void)vd.get<scalar>("U");
+        if (!(vd.get<scalar>("L") > 0))
+        {
+            FatalIOErrorInFunction(vd)
+                << "Entry 'L' of " << what.c_str() << " must be positive"
+                << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        FatalIOErrorInFunction(vd)
+            << "Unknown velocity type " << vt
+            << " (valid: uniform rotation taylorGreen)"
+            << exit(FatalIOError);
+    }
+}
+
+
+//- Check a region's pressure dictionary (type and entries)
+void checkPressure(const dictionary& pd, const word& regionName)
+{
+    const word pt(pd.get<word>("type"));
+    if (pt != "rotatingSquarePatch")
+    {
+        FatalIOErrorInFunction(pd)
+            << "Unknown pressure type " << pt
+            << " (valid: rotatingSquarePatch)" << exit(FatalIOError);
+    }
+    SPH::setupChecks::checkEntries
+    (
+        pd, {"type", "L", "omega", "centre", "terms"},
+        "the pressure of region " + regionName
+    );
+    if (!(pd.get<scalar>("L") > 0))
+    {
+        FatalIOErrorInFunction(pd)
+            << "Entry 'L' of the pressure of region " << regionName
+            << " must be positive" << exit(FatalIOError);
+    }
+    (void)pd.get<scalar>("omega");
+}
+
 
 //- Initial pressure of a region's 'pressure' dictionary
 scalar initialPressure(const dictionary& pd, const point& x, const scalar rho0)
@@ -176,6 +258,15 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // The dictionaries are read with the floating-point trap paused: a
+    // literal such as 1e999 then becomes a bad token (a FatalIOError naming
+    // the entry) instead of a SIGFPE inside OpenFOAM's number reader
+    autoPtr<SPH::setupChecks::fpeTrapPause> fpePause
+    (
+        new SPH::setupChecks::fpeTrapPause
+    );
+
     #include "createTime.H"
 
     IOdictionary sphProperties
@@ -212,6 +303,13 @@ int main(int argc, char *argv[])
         )
     );
 
+    // Nothing silently ignored: the entries of the set-up dictionary
+    SPH::setupChecks::checkEntries
+    (
+        setDict,
+        {"origin", "hydrostatic", "freeSurface", "regions", "maxParticles"}
+    );
+
     const label dim = sphProperties.get<label>("dimension");
     if (dim != 2 && dim != 3)
     {
@@ -219,21 +317,19 @@ int main(int argc, char *argv[])
             << "Entry 'dimension' must be 2 or 3, found " << dim
             << exit(FatalIOError);
     }
-    const scalar dx = sphProperties.get<scalar>("dx");
-    if (!(dx > 0))
-    {
-        FatalIOErrorInFunction(sphProperties)
-            << "Entry 'dx' (particle spacing) must be positive, found " << dx
-            << exit(FatalIOError);
-    }
+    const scalar dx = SPH::setupChecks::spacing(sphProperties, dim);
     const word cloudName
     (
         sphProperties.getOrDefault<word>("cloudName", "particles")
     );
-    const dictionary& fluidDict = sphProperties.subDict("fluid");
+    const dictionary& fluidDict =
+        SPH::setupChecks::subDict(sphProperties, "fluid");
     autoPtr<SPH::equationOfState> eos
     (
-        SPH::equationOfState::New(fluidDict.subDict("equationOfState"))
+        SPH::equationOfState::New
+        (
+            SPH::setupChecks::subDict(fluidDict, "equationOfState")
+        )
     );
     const scalar rho0 = eos->rho0();
 
@@ -250,6 +346,7 @@ int main(int argc, char *argv[])
             g = uniformDimensionedVectorField(gIO).value();
         }
     }
+    fpePause.clear();
     const scalar gMag = mag(g);
     const vector up = gMag > 0 ? -g/gMag : vector(Zero);
 
@@ -257,15 +354,22 @@ int main(int argc, char *argv[])
     const bool hydrostatic = setDict.getOrDefault<bool>("hydrostatic", false);
 
     // Regions
-    const dictionary& regionsDict = setDict.subDict("regions");
+    const dictionary& regionsDict =
+        SPH::setupChecks::subDict(setDict, "regions");
+    // A region given as a word or a value is refused, not skipped
+    SPH::setupChecks::allSubDicts(regionsDict, "region");
     DynamicList<region> regions;
     for (const entry& e : regionsDict)
     {
-        if (!e.isDict()) continue;
         const dictionary& rd = e.dict();
         region r;
         r.name = e.keyword();
         r.dict = &rd;
+        SPH::setupChecks::checkEntries
+        (
+            rd, {"type", "min", "max", "holes", "velocity", "pressure"},
+            "region " + r.name
+        );
         const word type(rd.get<word>("type"));
         if (type != "fluid" && type != "wall")
         {
@@ -291,9 +395,22 @@ int main(int argc, char *argv[])
             r.holes.setSize(hl.size());
             forAll(hl, k)
             {
+                SPH::setupChecks::checkEntries
+                (
+                    hl[k], {"min", "max"},
+                    "hole " + Foam::name(k) + " of region " + r.name
+                );
                 r.holes[k] =
                     boundBox(hl[k].get<point>("min"), hl[k].get<point>("max"));
             }
+        }
+        if (const dictionary* vd = SPH::setupChecks::optionalSubDict(rd, "velocity"))
+        {
+            checkVelocity(*vd, r.name);
+        }
+        if (const dictionary* pd = SPH::setupChecks::optionalSubDict(rd, "pressure"))
+        {
+            checkPressure(*pd, r.name);
         }
         regions.append(r);
     }
@@ -307,6 +424,60 @@ int main(int argc, char *argv[])
     boundBox all(boundBox::invertedBox);
     for (const region& r : regions) all.add(r.box);
 
+    // Before anything is allocated: the particle count from the region
+    // volumes (box less its holes) over dx^D, and the lattice points
+    // visited (the bounding box of the regions over dx^D)
+    {
+        auto points = [&](const boundBox& b)
+        {
+            double n = 1;
+            for (label d = 0; d < dim; ++d)
+            {
+                n *= Foam::max(b.max()[d] - b.min()[d], 0.0)/dx;
+            }
+            return n;
+        };
+        double nEstimate = 0;
+        for (const region& r : regions)
+        {
+            double nr = points(r.box);
+            for (const boundBox& h : r.holes)
+            {
+                boundBox hb(h);
+                hb.min() = Foam::max(hb.min(), r.box.min());
+                hb.max() = Foam::min(hb.max(), r.box.max());
+                nr -= points(hb);
+            }
+            nEstimate += Foam::max(nr, 0.0);
+        }
+        SPH::setupChecks::checkParticleCount
+        (
+            sphProperties, dx, nEstimate, setDict, "particles"
+        );
+        double nLattice = 1;
+        bool labelOverflow = false;
+        for (label d = 0; d < dim; ++d)
+        {
+            const double nd =
+                (all.max()[d] - all.min()[d])/dx + 3
+              + std::abs(all.min()[d] - origin[d])/dx;
+            labelOverflow = labelOverflow || !(nd < 0.5*double(labelMax));
+            nLattice *= nd;
+        }
+        const double maxLattice =
+            100*SPH::setupChecks::maxParticles(setDict);
+        if (labelOverflow || !(nLattice <= maxLattice))
+        {
+            FatalIOErrorInFunction(sphProperties)
+                << "Entry 'dx' = " << dx << " of " << sphProperties.name()
+                << ": the lattice over the regions' bounding box " << all
+                << " has about " << nLattice << " points, more than 100"
+                << " maxParticles = " << maxLattice << " (" << setDict.name()
+                << ") or than a label can count: give a larger dx"
+                << exit(FatalIOError);
+        }
+    }
+
     labelVector lo(Zero), hi(Zero);
     for (label d = 0; d < dim; ++d)
     {
@@ -319,6 +490,8 @@ int main(int argc, char *argv[])
     DynamicList<label> type;
     DynamicList<label> owner;
     labelList count(regions.size(), Zero);
+    label nSameType = 0;
+    labelPair sameTypePair(-1, -1);
 
     for (label k = (dim == 3 ? lo[2] : 0); k <= (dim == 3 ? hi[2] : 0); ++k)
     {
@@ -337,13 +510,16 @@ int main(int argc, char *argv[])
                 forAll(regions, ri)
                 {
                     if (!regions[ri].contains(p, dim)) continue;
-                    if (regions[ri].fluid)
+                    label& o = regions[ri].fluid ? fluidOwner : wallOwner;
+                    if (o < 0)
                     {
-                        if (fluidOwner < 0) fluidOwner = ri;
+                        o = ri;
                     }
-                    else if (wallOwner < 0)
+                    else
                     {
-                        wallOwner = ri;
+                        // Same type: the first region keeps the point
+                        if (!nSameType) sameTypePair = labelPair(o, ri);
+                        ++nSameType;
                     }
                 }
                 if (fluidOwner >= 0 && wallOwner >= 0)
@@ -404,6 +580,16 @@ int main(int argc, char *argv[])
                 U.append(u);
             }
         }
+    }
+
+    if (nSameType)
+    {
+        Info<< "Regions of the same type overlap (e.g. "
+            << regions[sameTypePair.first()].name << " and "
+            << regions[sameTypePair.second()].name << "): " << nSameType
+            << " lattice points lie inside more than one; each goes to the"
+            << " first of its regions in the dictionary (one particle per"
+            << " point)" << endl;
     }
 
     forAll(regions, ri)

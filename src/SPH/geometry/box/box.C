@@ -1,5 +1,6 @@
 #include "box.H"
 #include "addToRunTimeSelectionTable.H"
+#include "setupChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -27,7 +28,13 @@ Foam::SPH::shapes::box::box
 )
 :
     shape(name, dict, dim),
-    min_(dict.get<point>("min")),
+    min_
+    (
+        (setupChecks::checkEntries
+        (
+            dict, {"type", "min", "max", "corners"}, "box shape " + name
+        ), dict.get<point>("min"))
+    ),
     max_(dict.get<point>("max")),
     round_(false)
 {

@@ -1,5 +1,6 @@
 #include "cylinder.H"
 #include "addToRunTimeSelectionTable.H"
+#include "setupChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -33,6 +34,15 @@ Foam::SPH::shapes::cylinder::cylinder
     length_(0),
     radius_(dict.get<scalar>("radius"))
 {
+    // 2D: a circle (centre); 3D: the axis from point1 to point2
+    setupChecks::checkEntries
+    (
+        dict,
+        dim_ == 2
+      ? wordList({"type", "centre", "radius"})
+      : wordList({"type", "point1", "point2", "radius"}),
+        "cylinder shape " + name + " (dimension " + Foam::name(dim_) + ")"
+    );
     if (!(radius_ > 0))
     {
         FatalIOErrorInFunction(dict)

@@ -1,5 +1,6 @@
 #include "differenceShape.H"
 #include "addToRunTimeSelectionTable.H"
+#include "setupChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -27,8 +28,20 @@ Foam::SPH::shapes::differenceShape::differenceShape
 )
 :
     shape(name, dict, dim),
-    from_(shape::New(name + ".from", dict.subDict("from"), dim, caseDir)),
-    subtract_(shape::NewList(dict.subDict("subtract"), dim, caseDir))
+    from_
+    (
+        (setupChecks::checkEntries
+        (
+            dict, {"type", "from", "subtract"}, "difference shape " + name
+        ), shape::New
+        (
+            name + ".from", setupChecks::subDict(dict, "from"), dim, caseDir
+        ))
+    ),
+    subtract_
+    (
+        shape::NewList(setupChecks::subDict(dict, "subtract"), dim, caseDir)
+    )
 {}
 
 

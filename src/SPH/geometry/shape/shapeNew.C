@@ -1,4 +1,5 @@
 #include "shape.H"
+#include "setupChecks.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -36,13 +37,12 @@ Foam::PtrList<Foam::SPH::shape> Foam::SPH::shape::NewList
     const fileName& caseDir
 )
 {
+    // A word or a value among the shapes is refused, not skipped
+    setupChecks::allSubDicts(dict, "shape");
     PtrList<shape> shapes;
     for (const entry& e : dict)
     {
-        if (e.isDict())
-        {
-            shapes.append(New(e.keyword(), e.dict(), dim, caseDir).ptr());
-        }
+        shapes.append(New(e.keyword(), e.dict(), dim, caseDir).ptr());
     }
     if (shapes.empty())
     {

@@ -1,5 +1,6 @@
 #include "sphere.H"
 #include "addToRunTimeSelectionTable.H"
+#include "setupChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -27,7 +28,13 @@ Foam::SPH::shapes::sphere::sphere
 )
 :
     shape(name, dict, dim),
-    centre_(inPlane(dict.get<point>("centre"))),
+    centre_
+    (
+        (setupChecks::checkEntries
+        (
+            dict, {"type", "centre", "radius"}, "sphere shape " + name
+        ), inPlane(dict.get<point>("centre")))
+    ),
     radius_(dict.get<scalar>("radius"))
 {
     if (!(radius_ > 0))

@@ -1,5 +1,6 @@
 #include "unionShape.H"
 #include "addToRunTimeSelectionTable.H"
+#include "setupChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -27,7 +28,13 @@ Foam::SPH::shapes::unionShape::unionShape
 )
 :
     shape(name, dict, dim),
-    shapes_(shape::NewList(dict.subDict("shapes"), dim, caseDir))
+    shapes_
+    (
+        (setupChecks::checkEntries
+        (
+            dict, {"type", "shapes"}, "union shape " + name
+        ), shape::NewList(setupChecks::subDict(dict, "shapes"), dim, caseDir))
+    )
 {}
 
 

@@ -1,6 +1,8 @@
 #include "particlePacking.H"
 #include "kernelDispatch.H"
 #include "clockTime.H"
+#include "setupChecks.H"
+#include "labelPair.H"
 #include <cmath>
 #include <limits>
 
@@ -190,13 +192,18 @@ Foam::SPH::particlePacking<D>::particlePacking
     origin_(dict.getOrDefault<point>("origin", Zero)),
     iterations_(0)
 {
-    const dictionary& regionsDict = dict.subDict("regions");
+    const dictionary& regionsDict = setupChecks::subDict(dict, "regions");
+    // A region given as a word or a value is refused, not skipped
+    setupChecks::allSubDicts(regionsDict, "region");
     const label defaultLayers = label(std::ceil(R_/dx_ - 1e-9));
     bool anyFluid = false;
     for (const entry& e : regionsDict)
     {
-        if (!e.isDict()) continue;
         const dictionary& rd = e.dict();
+        setupChecks::checkEntries
+        (
+            rd, {"type", "shape", "layers"}, "region " + e.keyword()
+        );
         const word type(rd.get<word>("type"));
         if (type != "fluid" && type != "wall")
         {
@@ -212,12 +219,7 @@ Foam::SPH::particlePacking<D>::particlePacking
                 << "Entry 'layers' of region " << e.keyword()
                 << " must be at least 1, found " << nl << exit(FatalIOError);
         }
-        if (!rd.isDict("shape"))
-        {
-            FatalIOErrorInFunction(rd)
-                << "Region " << e.keyword() << " has no 'shape' dictionary"
-                << exit(FatalIOError);
-        }
+        const dictionary& shapeDict = setupChecks::subDict(rd, "shape");
         regionNames_.append(e.keyword());
         isFluid_.append(type == "fluid");
         anyFluid = anyFluid || type == "fluid";
@@ -225,7 +227,7 @@ Foam::SPH::particlePacking<D>::particlePacking
         regionDicts_.append(&rd);
         shapes_.append
         (
-            shape::New(e.keyword(), rd.subDict("shape"), D, caseDir).ptr()
+            shape::New(e.keyword(), shapeDict, D, caseDir).ptr()
         );
     }
     if (regionNames_.empty())
@@ -240,7 +242,18 @@ Foam::SPH::particlePacking<D>::particlePacking
             << exit(FatalIOError);
     }
 
-    const dictionary& pd = dict.subOrEmptyDict("packing");
+    const dictionary* pdPtr = setupChecks::optionalSubDict(dict, "packing");
+    const dictionary& pd = pdPtr ? *pdPtr : dictionary::null;
+    setupChecks::checkEntries
+    (
+        pd,
+        {
+            "maxIter", "tolGamma", "tolGradGamma", "CFL", "damping",
+            "maxStep", "moveWalls", "freeSurface", "logInterval",
+            "sortInterval"
+        },
+        "the packing controls"
+    );
     maxIter_ = pd.getOrDefault<label>("maxIter", 3000);
     tolGamma_ = pd.getOrDefault<scalar>("tolGamma", 0.005);
     tolGradGamma_ = pd.getOrDefault<scalar>("tolGradGamma", 0.001);
@@ -270,8 +283,56 @@ Foam::SPH::particlePacking<D>::particlePacking
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<int D>
+double Foam::SPH::particlePacking<D>::latticePoints() const
+{
+    boundBox bb(boundBox::invertedBox);
+    forAll(shapes_, ri)
+    {
+        bb.add(shapes_[ri].bounds());
+    }
+    double n = 1;
+    for (int d = 0; d < D; ++d)
+    {
+        n *= (bb.max()[d] - bb.min()[d] + 2*R_)/dx_ + 3;
+    }
+    return n;
+}
+
+
+template<int D>
+double Foam::SPH::particlePacking<D>::regionPoints() const
+{
+    double n = 0;
+    forAll(shapes_, ri)
+    {
+        const boundBox sb(shapes_[ri].bounds());
+        double nr = 1;
+        for (int d = 0; d < D; ++d)
+        {
+            nr *= (sb.max()[d] - sb.min()[d])/dx_ + 1;
+        }
+        n += nr;
+    }
+    return n;
+}
+
+
+template<int D>
 void Foam::SPH::particlePacking<D>::generate()
 {
+    // The lattice below is allocated in full: refuse a count that would
+    // exhaust the memory (or overflow a label) before allocating
+    const double nLattice = latticePoints();
+    const double limit = setupChecks::maxParticles(dict_);
+    if (!(nLattice <= limit) || !(nLattice < double(labelMax)))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The lattice over the regions (dx = " << dx_ << ") has about "
+            << nLattice << " points, more than maxParticles = " << limit
+            << " of " << dict_.name() << ": give a larger dx"
+            << exit(FatalIOError);
+    }
+
     // Lattice over the regions, widened by the support for the frozen layer
     boundBox bb(boundBox::invertedBox);
     forAll(shapes_, ri)
@@ -298,7 +359,13 @@ void Foam::SPH::particlePacking<D>::generate()
 
     const scalar bigR = R_;
 
-    #pragma omp parallel for schedule(dynamic, 512)
+    // Points inside two regions of the same type: they go to the first
+    // (one particle, never two at the same position); counted and reported
+    label nSameType = 0;
+    labelPair sameTypePair(-1, -1);
+    label sameTypeFirst = -1;
+
+    #pragma omp parallel for schedule(dynamic, 512) reduction(+:nSameType)
     for (label idx = 0; idx < total; ++idx)
     {
         label rem = idx;
@@ -313,7 +380,6 @@ void Foam::SPH::particlePacking<D>::generate()
         label fluidOwner = -1, wallOwner = -1;
         forAll(shapes_, ri)
         {
-            if (isFluid_[ri] ? fluidOwner >= 0 : wallOwner >= 0) continue;
             const boundBox& sb = shapes_[ri].bounds();
             bool inBox = true;
             for (int d = 0; d < D; ++d)
@@ -321,7 +387,20 @@ void Foam::SPH::particlePacking<D>::generate()
                 inBox = inBox && p[d] >= sb.min()[d] && p[d] <= sb.max()[d];
             }
             if (!inBox || !shapes_[ri].inside(p)) continue;
-            (isFluid_[ri] ? fluidOwner : wallOwner) = ri;
+            label& o = isFluid_[ri] ? fluidOwner : wallOwner;
+            if (o >= 0)
+            {
+                ++nSameType;
+                // The first such point in lattice order (deterministic)
+                #pragma omp critical(sphPackingSameType)
+                if (sameTypeFirst < 0 || idx < sameTypeFirst)
+                {
+                    sameTypeFirst = idx;
+                    sameTypePair = labelPair(o, ri);
+                }
+                continue;
+            }
+            o = ri;
         }
 
         if (fluidOwner >= 0 && wallOwner >= 0)
@@ -371,6 +450,16 @@ void Foam::SPH::particlePacking<D>::generate()
                 }
             }
         }
+    }
+
+    if (nSameType)
+    {
+        Info<< "Regions of the same type overlap (e.g. "
+            << regionNames_[sameTypePair.first()] << " and "
+            << regionNames_[sameTypePair.second()] << "): " << nSameType
+            << " lattice points lie inside more than one; each goes to the"
+            << " first of its regions in the dictionary (one particle per"
+            << " point)" << endl;
     }
 
     // Overlapping fluid and wall regions

@@ -116,7 +116,13 @@ Usage
         freeSurface  | frozen (frozen outer layer) or none            | no  | frozen
         logInterval  | iterations between log lines                   | no  | 100
         sortInterval | iterations between cell-order sorts            | no  | 20
+        maxParticles | refuse a lattice of more points than this      | no  | 5e7
     \endtable
+    An entry that is not in this table (in the regions or the packing
+    controls) is refused with a FatalIOError listing the valid ones, as is
+    a region given as a word; a point inside two regions of the same type
+    goes to the first in the dictionary (reported), so no two particles
+    share a position.
 
 SourceFiles
     particlePacking.C
@@ -254,8 +260,18 @@ public:
 
     // Member Functions
 
+        //- Estimated number of points of the lattice generate() allocates
+        //  (the regions' bounding box widened by the support, over dx^D)
+        double latticePoints() const;
+
+        //- Estimated number of particles: the regions' bounding-box
+        //  volumes over dx^D (an upper bound)
+        double regionPoints() const;
+
         //- Fill the regions on the lattice (wall layers snapped, frozen
-        //  layer added); FatalIOError for overlapping or empty regions
+        //  layer added); FatalIOError for overlapping or empty regions,
+        //  and, before anything is allocated, for more than maxParticles
+        //  lattice points
         void generate();
 
         //- Move the wall particles onto their body-fitted layers (after
