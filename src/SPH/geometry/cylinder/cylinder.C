@@ -32,17 +32,19 @@ Foam::SPH::shapes::cylinder::cylinder
     p2_(Zero),
     axis_(0, 0, 1),
     length_(0),
-    radius_(dict.get<scalar>("radius"))
-{
-    // 2D: a circle (centre); 3D: the axis from point1 to point2
-    setupChecks::checkEntries
+    radius_
     (
-        dict,
-        dim_ == 2
-      ? wordList({"type", "centre", "radius"})
-      : wordList({"type", "point1", "point2", "radius"}),
-        "cylinder shape " + name + " (dimension " + Foam::name(dim_) + ")"
-    );
+        // 2D: a circle (centre); 3D: the axis from point1 to point2
+        (setupChecks::checkEntries
+        (
+            dict,
+            dim == 2
+          ? wordList({"type", "centre", "radius"})
+          : wordList({"type", "point1", "point2", "radius"}),
+            "cylinder shape " + name + " (dimension " + Foam::name(dim) + ")"
+        ), dict.get<scalar>("radius"))
+    )
+{
     if (!(radius_ > 0))
     {
         FatalIOErrorInFunction(dict)

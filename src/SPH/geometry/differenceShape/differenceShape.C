@@ -40,7 +40,10 @@ Foam::SPH::shapes::differenceShape::differenceShape
     ),
     subtract_
     (
-        shape::NewList(setupChecks::subDict(dict, "subtract"), dim, caseDir)
+        shape::NewList
+        (
+            name, setupChecks::subDict(dict, "subtract"), dim, caseDir
+        )
     )
 {}
 

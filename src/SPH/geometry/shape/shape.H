@@ -45,7 +45,10 @@ Usage
         Property | Description                        | Required | Default
         type     | shape name (run-time selected)     | yes |
     \endtable
-    The entries of each shape are listed in its header.
+    The entries of each shape are listed in its header; any other entry
+    (a misspelled keyword) is a FatalIOError listing the valid ones, as is
+    a word or a value where a shape dictionary is expected.  The members of
+    a union or difference are named region.member in the messages.
 
 SourceFiles
     shape.C
@@ -123,10 +126,12 @@ public:
             const fileName& caseDir
         );
 
-        //- Every sub-dictionary of dict as a shape (union members, ...);
-        //  FatalIOError naming dict when there is none
+        //- Every entry of dict as a shape (union members, ...), named
+        //  parentName.keyword; FatalIOError naming dict when there is none
+        //  or when an entry is not a sub-dictionary
         static PtrList<shape> NewList
         (
+            const word& parentName,
             const dictionary& dict,
             const label dim,
             const fileName& caseDir

@@ -32,6 +32,7 @@ Foam::autoPtr<Foam::SPH::shape> Foam::SPH::shape::New
 
 Foam::PtrList<Foam::SPH::shape> Foam::SPH::shape::NewList
 (
+    const word& parentName,
     const dictionary& dict,
     const label dim,
     const fileName& caseDir
@@ -42,7 +43,10 @@ Foam::PtrList<Foam::SPH::shape> Foam::SPH::shape::NewList
     PtrList<shape> shapes;
     for (const entry& e : dict)
     {
-        shapes.append(New(e.keyword(), e.dict(), dim, caseDir).ptr());
+        shapes.append
+        (
+            New(parentName + "." + e.keyword(), e.dict(), dim, caseDir).ptr()
+        );
     }
     if (shapes.empty())
     {

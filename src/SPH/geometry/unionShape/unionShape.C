@@ -33,7 +33,10 @@ Foam::SPH::shapes::unionShape::unionShape
         (setupChecks::checkEntries
         (
             dict, {"type", "shapes"}, "union shape " + name
-        ), shape::NewList(setupChecks::subDict(dict, "shapes"), dim, caseDir))
+        ), shape::NewList
+        (
+            name, setupChecks::subDict(dict, "shapes"), dim, caseDir
+        ))
     )
 {}
 
