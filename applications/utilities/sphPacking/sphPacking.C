@@ -155,9 +155,11 @@ void run
 
     // Before anything is allocated: the lattice generate() allocates in
     // full (the regions' bounding box widened by the kernel support)
-    Info<< "Estimated: " << packer.regionPoints() << " particles (the"
-        << " regions' bounding boxes over dx^" << D << "), "
-        << packer.latticePoints() << " lattice points" << endl;
+    Info<< "Estimated before allocating: " << packer.latticePoints()
+        << " lattice points over the regions' bounding box (limit"
+        << " maxParticles " << SPH::setupChecks::maxParticles(packingDict)
+        << "); the regions' bounding boxes hold at most "
+        << packer.regionPoints() << " particles" << endl;
     SPH::setupChecks::checkParticleCount
     (
         sphProperties, dx, packer.latticePoints(), packingDict,

@@ -239,6 +239,39 @@ bad("packing: STL file missing", "sphPacking3D",
 bad("packing: unknown command-line option", "sphPacking", [r"Invalid option: -fast", r"sphPacking -help"],
     args=("-fast",))
 
+# --- overlapping regions of the same type: one particle per lattice point,
+# reported (not two particles at the same position) --------------------------
+def overlap(name, app, rel, text, pattern, n_fluid):
+    case = make(re.sub(r"\W+", "_", name), app)
+    case.write(rel, "dictionary", None, raw=text)
+    rc = case.run(app, check=False)
+    log = open(os.path.join(case.path, "log." + app), errors="replace").read()
+    ok = rc == 0
+    detail = "(exit %d" % rc
+    if ok:
+        cl = case.cloud("0", fields=("type",))
+        x = [tuple(round(v / DX, 6) for v in p) for p in cl["positions"]]
+        nf = int((cl["type"] == 0).sum())
+        ok = len(set(x)) == len(x) and nf == n_fluid and re.search(pattern, log) is not None
+        detail += ", %d particles, %d distinct positions, %d fluid (expected %d)%s" % (
+            len(x), len(set(x)), nf, n_fluid, "" if re.search(pattern, log) else ", no message")
+    c.check(name, ok, detail + ")")
+    if not ok:
+        print(log[-1500:])
+
+
+overlap("setParticles: overlapping fluid regions give one particle per point, reported", "sphSetParticles",
+        SD, "regions\n{\n"
+        "    a { type fluid; min (0 0 0); max (0.1 0.1 0); }\n"
+        "    b { type fluid; min (0.05 0 0); max (0.15 0.1 0); }\n}\n",
+        r"Regions of the same type overlap \(e\.g\. a and b\): 50 lattice points", 150)
+overlap("packing: overlapping fluid regions give one particle per point, reported", "sphPacking",
+        PD, "regions\n{\n"
+        "    a { type fluid; shape { type box; min (0 0 0); max (0.1 0.1 0); } }\n"
+        "    b { type fluid; shape { type box; min (0.05 0 0); max (0.15 0.1 0); } }\n}\n"
+        "packing { maxIter 2; freeSurface none; }\n",
+        r"Regions of the same type overlap \(e\.g\. a and b\): 50 lattice points", 150)
+
 print("setup sweep: %d refused clearly, %d accepted silently, %d crashed"
       % (counts["refused"], counts["accepted"], counts["crashed"]))
 if counts["unclear"]:
