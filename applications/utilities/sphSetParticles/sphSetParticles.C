@@ -389,9 +389,18 @@ int main(int argc, char *argv[])
                     << " every direction" << exit(FatalIOError);
             }
         }
-        if (rd.found("holes"))
+        if (const entry* he = rd.findEntry("holes", keyType::LITERAL))
         {
-            const List<dictionary> hl(rd.lookup("holes"));
+            if (he->isDict())
+            {
+                // (OpenFOAM would abort: a dictionary read as a list)
+                FatalIOErrorInFunction(rd)
+                    << "Entry 'holes' of region " << r.name << " of "
+                    << rd.name() << " must be a list of boxes,"
+                    << " ( { min (...); max (...); } ... ), found a dictionary"
+                    << exit(FatalIOError);
+            }
+            const List<dictionary> hl(he->stream());
             r.holes.setSize(hl.size());
             forAll(hl, k)
             {

@@ -192,6 +192,12 @@ bad("setParticles: misspelled entry in a velocity", "sphSetParticles",
 bad("setParticles: misspelled entry in a hole", "sphSetParticles",
     [r"Unknown entry 'maxx' in hole 0 of region tank", FILE_SD],
     {SD: lambda t: sub(t, "max (0.2 1 0)", "maxx (0.2 1 0)")})
+bad("setParticles: holes given as a dictionary, not a list", "sphSetParticles",
+    [r"Entry 'holes' of region tank", r"must be a list of boxes", FILE_SD],
+    {SD: lambda t: sub(t, "holes ( { min (0 0 0); max (0.2 1 0); } );", "holes { min (0 0 0); max (0.2 1 0); }")})
+bad("setParticles: regions given as a word", "sphSetParticles",
+    [r"Entry 'regions'", r"must be a sub-dictionary", FILE_SD],
+    {SD: lambda t: top(re.sub(r"regions\n\{\n(.*\n)*\}\n", "", t), "regions none;")})
 bad("setParticles: fluid given as a word", "sphSetParticles",
     [r"Entry 'fluid'", r"must be a sub-dictionary", FILE_SP],
     {SP: lambda t: sub(t, "fluid {", "fluid water; fluidProperties {")})
