@@ -1,5 +1,6 @@
 #include "cylinder.H"
 #include "addToRunTimeSelectionTable.H"
+#include "setupChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -31,7 +32,18 @@ Foam::SPH::shapes::cylinder::cylinder
     p2_(Zero),
     axis_(0, 0, 1),
     length_(0),
-    radius_(dict.get<scalar>("radius"))
+    radius_
+    (
+        // 2D: a circle (centre); 3D: the axis from point1 to point2
+        (setupChecks::checkEntries
+        (
+            dict,
+            dim == 2
+          ? wordList({"type", "centre", "radius"})
+          : wordList({"type", "point1", "point2", "radius"}),
+            "cylinder shape " + name + " (dimension " + Foam::name(dim) + ")"
+        ), dict.get<scalar>("radius"))
+    )
 {
     if (!(radius_ > 0))
     {
