@@ -1,4 +1,5 @@
 #include "dictionaryCheck.H"
+#include "setupChecks.H"
 #include "IFstream.H"
 #include "error.H"
 #include "FlatOutput.H"
@@ -90,20 +91,13 @@ void Foam::SPH::dictionaryCheck::allowOnly
     const wordList& valid
 )
 {
-    for (const entry& e : dict)
-    {
-        const word& key = e.keyword();
-        if (!valid.found(key))
-        {
-            const bool top = (&dict.parent() == &dictionary::null);
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << key << "' in "
-                << (top ? word::null : word("sub-dictionary '" + dict.dictName() + "' of "))
-                << dict.topDict().name() << nl
-                << "    Valid entries: " << flatOutput(valid) << nl
-                << exit(FatalIOError);
-        }
-    }
+    const bool top = (&dict.parent() == &dictionary::null);
+    setupChecks::checkEntries
+    (
+        dict,
+        valid,
+        top ? string::null : string("sub-dictionary '" + dict.dictName() + "'")
+    );
 }
 
 
@@ -138,15 +132,7 @@ void Foam::SPH::dictionaryCheck::mustBeDict
     const word& name
 )
 {
-    const entry* ePtr = dict.findEntry(name, keyType::LITERAL);
-    if (ePtr && !ePtr->isDict())
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << name << "' of " << dict.name()
-            << " must be a sub-dictionary { ... }, found '"
-            << ePtr->stream() << "'" << nl
-            << "    e.g. " << name << " { type ...; }" << exit(FatalIOError);
-    }
+    setupChecks::optionalSubDict(dict, name);
 }
 
 
@@ -164,13 +150,12 @@ bool Foam::SPH::dictionaryCheck::preRead
 
     // Floating-point traps off while reading: strtod's overflow of 1e999
     // would raise SIGFPE
-    fenv_t env;
-    std::feholdexcept(&env);
-    outOfRangeNumbers(file);
-    dictionary read(is);
-    std::feclearexcept(FE_ALL_EXCEPT);
-    std::fesetenv(&env);
-    dict.transfer(read);
+    {
+        setupChecks::fpeTrapPause pause;
+        outOfRangeNumbers(file);
+        dictionary read(is);
+        dict.transfer(read);
+    }
 
     dict.remove("FoamFile");
     finiteScalars(dict);
