@@ -103,7 +103,34 @@ Usage
     use the x and y components of points, and return z = 0.
 
     Gravity is read from constant/g (OpenFOAM's uniformDimensionedVectorField
-    format); without that file g = 0.
+    format), which every case needs: value (0 0 0) for a scene without
+    gravity (a missing, empty or misnamed file is an error, not g = 0).
+
+    Input checks (before anything is written): an entry of sphProperties, of
+    its blocks or of a model's dictionary that is not in the Usage tables is
+    an error listing the valid ones; a word where a block is expected, a
+    number beyond double precision (1e999), hdx below the kernel's stable
+    range (a support of 2.4 dx), dx that does not match the particles'
+    spacing (median nearest-neighbour distance within 25 % of dx), two
+    particles at one position, a fluid density farther from rho0 than
+    maxDensityVariation, a particle outside the domain are errors naming the
+    entry and the file.  The log lists the optional entries that were left
+    out with the default used.
+
+    Particle fields of the start time, <time>/lagrangian/<cloudName>/:
+    \table
+        Field     | Description                            | Required | Default
+        positions | OpenFOAM legacy Cloud positions         | yes |
+        type      | 0 fluid, 1 wall                         | yes |
+        rho       | density [kg/m^3] (p is derived: p(rho)) | yes |
+        U         | velocity [m/s]                          | no  | 0
+        mass      | [kg]                                    | no  | rho dx^D
+        origId    | particle id                             | no  | index
+        dUdt, dRhodt | rates of the last step (exact restart of
+                    kickDriftKick)                           | no  | evaluated
+    \endtable
+    A time directory written by sphFoam (it has uniform/time) must hold
+    every field it wrote; p is written for post-processing and not read.
 
     system/controlDict entries used besides the usual ones: adjustTimeStep,
     maxCo (acoustic Courant number, default 0.2), maxDeltaT, and the VTK
