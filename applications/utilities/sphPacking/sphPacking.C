@@ -59,6 +59,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "caseLock.H"
 #include "Time.H"
 #include "IOdictionary.H"
 #include "uniformDimensionedFields.H"
@@ -328,6 +329,10 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // It writes the start time: not while a run (or another set-up) works
+    // in the case
+    SPH::caseLock lock(args.path(), "sphPacking");
 
     autoPtr<SPH::setupChecks::fpeTrapPause> fpePause
     (

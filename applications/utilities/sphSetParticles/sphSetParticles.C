@@ -93,6 +93,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "caseLock.H"
 #include "Time.H"
 #include "IOdictionary.H"
 #include "boundBox.H"
@@ -258,6 +259,10 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // It writes the start time: not while a run (or another set-up) works
+    // in the case
+    SPH::caseLock lock(args.path(), "sphSetParticles");
 
     // The dictionaries are read with the floating-point trap paused: a
     // literal such as 1e999 then becomes a bad token (a FatalIOError naming

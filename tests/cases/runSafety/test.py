@@ -55,6 +55,10 @@ c.check("a second run in a running case stops at once", rc2 != 0 and dt2 < 10 an
         "(exit %d after %.1f s; first still running: %s)" % (rc2, dt2, still))
 c.check("... naming the process that holds the case",
         re.search(r"being run by another process \(sphFoam pid %d" % first.pid, second) is not None)
+rc3 = case.run("sphSetParticles", check=False, log="log.sphSetParticles.during")
+during = open(os.path.join(case.path, "log.sphSetParticles.during")).read()
+c.check("sphSetParticles in a running case is refused too (it would write the start time)",
+        rc3 != 0 and "being run by another process (sphFoam pid %d" % first.pid in during, "(exit %d)" % rc3)
 rc1 = first.wait(timeout=300)
 log1.close()
 times = [n for t, n in case.times() if t > 0]
