@@ -696,7 +696,8 @@ Foam::SPH::sphCaseCheck::sphCaseCheck(const Time& runTime)
     // Mach number
     {
         const scalar Ma = Umax_/c0_;
-        const scalar c0r = std::ceil(10*Umax_ - 1e-9);
+        // 10 Umax plus a margin of 10 %: the estimates are not bounds
+        const scalar c0r = std::ceil(11*Umax_ - 1e-9);
         if (Ma > 0.1*(1 + 1e-9))
         {
             add
@@ -706,11 +707,11 @@ Foam::SPH::sphCaseCheck::sphCaseCheck(const Time& runTime)
                 (
                     "Mach number ", Ma, " = ", Umax_, "/", c0_,
                     " exceeds 0.1 (", UmaxFrom_, " estimate): raise c0 to"
-                    " at least 10 Umax = ", c0r, " m/s",
+                    " 10 Umax + 10 % = ", c0r, " m/s",
                     eos->Ma() > 0
                   ? cat
                     (
-                        " (e.g. 'Uref ", std::ceil(100*Umax_)/100,
+                        " (e.g. 'Uref ", std::ceil(110*Umax_)/100,
                         ";' in fluid/equationOfState)"
                     )
                   : string(" (fluid/equationOfState/c0)")
@@ -725,7 +726,7 @@ Foam::SPH::sphCaseCheck::sphCaseCheck(const Time& runTime)
                 cat
                 (
                     "c0 = ", c0_, " m/s is ", c0_/Umax_, " x Umax: c0 = ",
-                    c0r, " m/s keeps Ma <= 0.1 with about ",
+                    c0r, " m/s (10 Umax + 10 %) keeps Ma <= 0.1 with about ",
                     std::lround(100*(1 - (c0r + Umax_)/(c0_ + Umax_))),
                     " % fewer steps"
                 )
@@ -967,11 +968,12 @@ void Foam::SPH::sphCaseCheck::speeds
         if (scene_.spreads)
         {
             Ufront_ = 2*std::sqrt(g*scene_.H);
-            // Run-up of the front on the opposite wall, up to the rim
-            const scalar ceiling =
-                scene_.enclosed ? GREAT : scene_.sRim - scene_.sLow;
-            const scalar hr = std::min(Ufront_*Ufront_/(2*g), ceiling);
-            Ujet_ = std::sqrt(Ufront_*Ufront_ + 2*g*std::max(hr, scalar(0)));
+            // The jet thrown up where the front hits a wall: the front's
+            // head Uf^2/(2 g) = 2H and the impulse of the impact give a
+            // run-up head of 3H, Uj = sqrt(Uf^2 + 2 g 3H) = sqrt(10 g H)
+            // (damBreak2D: 3.35 m/s against 3.31 m/s reached by the jet
+            // at the wall's foot; damBreakLobovsky 5.42 against 4.9)
+            Ujet_ = std::sqrt(Ufront_*Ufront_ + 2*g*3*scene_.H);
             if (Ufront_ > Umax_)
             {
                 Umax_ = Ufront_;
@@ -980,7 +982,7 @@ void Foam::SPH::sphCaseCheck::speeds
             if (Ujet_ > Umax_)
             {
                 Umax_ = Ujet_;
-                UmaxFrom_ = "plunging-jet";
+                UmaxFrom_ = "impact-jet";
             }
         }
         // Ballistic reach: the largest speed thrown up from the floor of a
@@ -1342,9 +1344,8 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
         {
             os  << "    dam-break front 2 sqrt(g H) (Ritter 1892): "
                 << Ufront_ << " m/s" << nl
-                << "    plunging jet sqrt(Uf^2 + 2 g hr), run-up hr = "
-                << (Ujet_*Ujet_ - Ufront_*Ufront_)/(2*g) << " m: " << Ujet_
-                << " m/s" << nl;
+                << "    impact jet sqrt(Uf^2 + 2 g 3H) = sqrt(10 g H): "
+                << Ujet_ << " m/s" << nl;
         }
     }
     os  << "    initial largest particle speed: " << U0_ << " m/s" << nl
@@ -1354,8 +1355,9 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
         << "    estimate Umax = " << Umax_ << " m/s (" << UmaxFrom_ << ")"
         << nl
         << "    c0 = " << c0_ << " m/s (" << c0Source_.c_str() << ")" << nl
-        << "    Mach number Umax/c0 = " << Umax_/c0_ << " (limit 0.1;"
-        << " recommended c0 = 10 Umax = " << 10*Umax_ << " m/s)" << nl;
+        << "    Mach number Umax/c0 = " << Umax_/c0_ << " (limit 0.1: c0 >="
+        << " 10 Umax = " << 10*Umax_ << " m/s; recommended c0 = 10 Umax +"
+        << " 10 % = " << recommendedC0() << " m/s)" << nl;
 
     os  << nl << "Wall layers" << nl;
     if (!nWall_)

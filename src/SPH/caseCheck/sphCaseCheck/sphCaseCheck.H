@@ -19,13 +19,15 @@ Description
                              1957, "Water waves", ch. 10), where the fluid
                              can spread (empty space it can reach below its
                              top); H = fluid depth along g
-           plunging jet      U_j = sqrt(U_f^2 + 2 |g| h_r): the front runs
-                             up the opposite wall to h_r = U_f^2/(2|g|) = 2H
-                             (capped at the rim of the container) and falls
-                             back onto the surge that still moves at U_f;
-                             U_j = 2 sqrt(2 |g| H).  On the Martin & Moyce
-                             dam break (tutorial damBreak2D) 3.00 m/s
-                             against 2.93 m/s reached in the run.
+           impact jet        U_j = sqrt(U_f^2 + 2 |g| 3H) = sqrt(10 |g| H),
+                             where the front hits a wall: its head
+                             U_f^2/(2|g|) = 2H and the impulse of the impact
+                             throw a jet up the wall (the jets overtop walls
+                             of 2H).  Martin & Moyce dam break (tutorial
+                             damBreak2D): 3.35 m/s against 3.31 m/s reached
+                             by the jet at the foot of the downstream wall;
+                             Lobovsky's (damBreakLobovsky): 5.42 against
+                             4.9 m/s.
            initial speeds    the largest particle speed of the start time
                              and the largest wall particle speed (the
                              no-slip velocity of a moving wall); libSPH has
@@ -34,7 +36,8 @@ Description
        U_max is the largest of them, Ma = U_max/c0 with c0 of the equation
        of state (given, or derived from Ma: the model's own rule, see
        Foam::SPH::equationOfState).  Flagged when Ma > 0.1; recommended
-       c0 = 10 U_max.
+       c0 = 10 U_max + 10 % (the estimates are not bounds: damBreak2D
+       reaches 3.31 m/s against the 3.35 m/s of the impact jet).
 
     2. The wall layers: the number of wall particle layers behind each wall
        particle the fluid can touch, counted along the wall normal (towards
@@ -49,8 +52,9 @@ Description
        non-wall cells leads from the fluid to an open face of the domain
        (the domain of sphProperties, or the particles' box + 25 %, as
        sphFoam uses).  The splash height is the ballistic reach of the
-       largest speed, s_low + U_max^2/(2|g|) (4H above the floor for a dam
-       break; the fluid's top where it is at rest).  Flagged when the
+       largest speed, s_low + U_max^2/(2|g|) (5H above the floor for a dam
+       break: the jet of damBreak2D still rises at 2.8 m/s through 2.9H at
+       the end of its run; the fluid's top where it is at rest).  Flagged when the
        fluid's top lies above the rim (walls lower than the fluid column)
        or the splash height does (walls not high enough: add height or a
        lid); particles that leave the domain are removed and the fluid
@@ -103,6 +107,7 @@ SourceFiles
 #include "vectorField.H"
 #include "labelField.H"
 #include "boundBox.H"
+#include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -242,8 +247,8 @@ public:
         //- Estimated Mach number U_max/c0
         scalar Mach() const { return Umax_/c0_; }
 
-        //- Recommended speed of sound 10 U_max [m/s]
-        scalar recommendedC0() const { return 10*Umax_; }
+        //- Recommended speed of sound 10 U_max + 10 %, rounded up [m/s]
+        scalar recommendedC0() const { return std::ceil(11*Umax_ - 1e-9); }
 
         const sceneData& scene() const { return scene_; }
 
