@@ -473,7 +473,9 @@ SPH::sphCaseCheck::sceneData analyseScene
     {
         SPH::cellList<D> cl;
         cl.build(w, label(w.size()), R);
-        const double tol2 = 0.5*dx*dx;   // (0.71 dx)^2
+        // A wall particle within 0.85 dx of a point: 0 or >= dx on a lattice,
+        // and no gaps along curved body-fitted layers (sphPacking)
+        const double tol2 = 0.7225*dx*dx;
 
         auto wallNear = [&](const vec& p, const label self)
         {
@@ -1410,6 +1412,16 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
     os  << ")" << nl
         << "    = " << nFluid_*nSteps_*ns1_*1e-9 << " s on 1 thread, "
         << nFluid_*nSteps_*ns2_*1e-9 << " s on 2 threads" << nl;
+    if (nFluid_ < 20000)
+    {
+        // Measured 2026-12-17 on the project's 2-core machine (shared):
+        // tutorials/damBreak2D before its c0 and walls were changed,
+        // ExecutionTime 59.8 s for 9,012 steps of 3,200 fluid particles
+        os  << "    (a scene this small runs slower per particle-step than"
+            << " the benchmark's 80k: fixed costs per step, walls, function"
+            << " objects; damBreak2D, 3,200 fluid + 1,952 wall particles,"
+            << " measured 2,070 ns on 1 thread, 5 x the estimate)" << nl;
+    }
 
     const label nw = nWarnings();
     os  << nl << "Verdict: " << nw << " WARNING" << (nw == 1 ? "" : "s")
