@@ -5,7 +5,8 @@
   the jet up the downstream wall reaches 3.31 m/s: the check's estimate of
   the largest speed must lie within 10 % of that), and with the tutorial's
   c0 as committed it is not; its old walls of 4a (over which the old run
-  lost 10 particles) are flagged, the committed walls are not;
+  lost 10 particles) are flagged, the committed tank (closed by a lid) is
+  not;
 - a dam break whose walls are lower than its fluid column is flagged for
   particles leaving the domain, the same scene under a lid is not;
 - walls of one particle layer are flagged when the kernel support needs
