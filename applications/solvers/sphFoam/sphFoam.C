@@ -41,6 +41,7 @@ Usage
 #include "Time.H"
 #include "sphSystem.H"
 #include "cloudIO.H"
+#include "sphCaseCheck.H"
 #include "caseLock.H"
 #include "dictionaryCheck.H"
 
@@ -85,6 +86,11 @@ int main(int argc, char *argv[])
         return 0;
     }
     #include "createFields.H"
+
+    // The pre-run check of the scene (as sphCheckCase prints it): the
+    // largest speed it can reach against c0, wall layers, particles that can
+    // leave the domain, the expected run time, the switches it needs
+    SPH::sphCaseCheck::report(runTime);
 
     Info<< "\nStarting time loop\n" << endl;
 

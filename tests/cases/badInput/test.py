@@ -5,7 +5,7 @@ sound too small for the Mach limit; a blow-up writes the last good state,
 names the step and the particle, and exits non-zero."""
 import os, sys, re, shutil
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, sphio
+from sphcase import Case, Checks, np, sphio, tree_hashes, set_entry, drop_entry
 from smallDamBreak import small_dam_break
 
 c = Checks()
@@ -25,19 +25,7 @@ def expect(name, case, app, patterns, files_written_ok=False):
     return log
 
 
-def drop(key):
-    def f(s):
-        del s[key]
-    return f
-
-
-def setv(path, value):
-    def f(s):
-        d = s
-        for k in path[:-1]:
-            d = d[k]
-        d[path[-1]] = value
-    return f
+drop, setv = drop_entry, set_entry
 
 
 # errors in constant/sphProperties, seen by sphFoam after a good set-up
@@ -107,18 +95,6 @@ c.check("restart from a time directory with a missing field is refused",
 # before the failed step: written to its own time directory, never over the
 # start time, whose files must stay byte-identical (a blow-up at step 1 once
 # wrote its rates of 3e22 over 0/, so that the corrected run blew up too)
-import hashlib
-
-
-def tree_hashes(path):
-    out = {}
-    for root, _, files in os.walk(path):
-        for f in files:
-            q = os.path.join(root, f)
-            out[os.path.relpath(q, path)] = hashlib.sha1(open(q, "rb").read()).hexdigest()
-    return out
-
-
 for label, ctl in (("at step 1", {"maxCo": 4.0, "writeInterval": 0.02}),
                    ("later in the run", {"maxCo": 1.2, "writeInterval": 0.002, "endTime": 0.04})):
     case = small_dam_break("badInput_blowup", control_changes=ctl)

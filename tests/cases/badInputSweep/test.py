@@ -13,7 +13,6 @@ Prints "sphFoam sweep: N refused clearly, M accepted silently, K crashed"
 printed a stack trace; a refusal whose message misses the cause, or that
 damaged the case, counts as 'unclear') and fails unless M = K = unclear = 0.
 """
-import hashlib
 import os
 import re
 import shutil
@@ -22,7 +21,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, foam_dict, header, np  # noqa: E402
+from sphcase import Checks, header, np, tree_hashes, set_entry, drop_entry  # noqa: E402
 from smallDamBreak import small_dam_break  # noqa: E402
 
 NAME = "badInputSweep"
@@ -33,14 +32,7 @@ TIMEOUT = 60
 c = Checks()
 
 
-def case_files(path):
-    """Hashes of every file under path (the start time's files)."""
-    out = {}
-    for root, _, files in os.walk(path):
-        for f in files:
-            p = os.path.join(root, f)
-            out[os.path.relpath(p, path)] = hashlib.sha1(open(p, "rb").read()).hexdigest()
-    return out
+case_files = tree_hashes
 
 
 def make_case(sph_changes=None, control_changes=None, clean=False):
@@ -91,22 +83,7 @@ def ctl(**changes):
     return lambda: make_case(control_changes=changes)
 
 
-def setv(path, value):
-    def f(s):
-        d = s
-        for k in path[:-1]:
-            d = d[k]
-        d[path[-1]] = value
-    return f
-
-
-def drop(path):
-    def f(s):
-        d = s
-        for k in path[:-1]:
-            d = d[k]
-        del d[path[-1]]
-    return f
+setv, drop = set_entry, drop_entry
 
 
 def raw(rel, old, new):

@@ -124,3 +124,39 @@ def need_refdata(path):
     if not os.path.exists(path):
         print("FAIL: reference data missing: %s (set SPH_REFDATA)" % path)
         sys.exit(1)
+
+
+def tree_hashes(path):
+    """SHA-1 of every file under path, by relative name (a start time's files
+    before and after a run: byte-identical or not)."""
+    import hashlib
+    out = {}
+    for root, _, files in os.walk(path):
+        for f in files:
+            q = os.path.join(root, f)
+            with open(q, "rb") as fh:
+                out[os.path.relpath(q, path)] = hashlib.sha1(fh.read()).hexdigest()
+    return out
+
+
+def set_entry(path, value):
+    """A change of a case dictionary given as nested Python dicts: the entry
+    at the key path (a list, or one key) set to value."""
+    path = [path] if isinstance(path, str) else path
+
+    def f(d):
+        for k in path[:-1]:
+            d = d[k]
+        d[path[-1]] = value
+    return f
+
+
+def drop_entry(path):
+    """A change that removes the entry at the key path (a list, or one key)."""
+    path = [path] if isinstance(path, str) else path
+
+    def f(d):
+        for k in path[:-1]:
+            d = d[k]
+        del d[path[-1]]
+    return f

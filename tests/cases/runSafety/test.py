@@ -140,8 +140,8 @@ else:
         subprocess.run(["umount", ro.path])
 
 # 4. under load ------------------------------------------------------------------
-load = small_dam_break("runSafety_load", a=0.2, n=48, endTime=0.012, writeInterval=0.012,
-                       sph_changes=lambda s: (s.update(logInterval=10),
+load = small_dam_break("runSafety_load", a=0.2, n=48, endTime=0.02, writeInterval=0.02,
+                       sph_changes=lambda s: (s.update(logInterval=40),
                                               s["fluid"]["equationOfState"].update(c0=40)))
 load.run("sphSetParticles")
 busy = [subprocess.Popen([sys.executable, "-c", "import time\nt=time.time()\nwhile time.time()-t<120: pass"])

@@ -36,6 +36,7 @@ Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
             << "Entry 'slip' must be noSlip or freeSlip, found " << slip
             << exit(FatalIOError);
     }
+    noTension_ = dict.getOrDefault<bool>("noTension", false);
 }
 
 
@@ -44,6 +45,6 @@ Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
 Foam::wordList Foam::SPH::wallBoundaries::adamiWall::entries() const
 {
     wordList names(wallBoundary::entries());
-    names.append(wordList({"slip"}));
+    names.append(wordList({"slip", "noTension"}));
     return names;
 }

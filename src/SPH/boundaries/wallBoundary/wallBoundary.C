@@ -17,7 +17,8 @@ namespace SPH
 Foam::SPH::wallBoundary::wallBoundary(const dictionary& dict)
 :
     dict_(dict),
-    noSlip_(true)
+    noSlip_(true),
+    noTension_(false)
 {}
 
 

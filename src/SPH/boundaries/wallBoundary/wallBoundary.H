@@ -15,6 +15,7 @@ Usage
         Property | Description                           | Required | Default
         type     | adami or dynamic                      | no       | adami
         slip     | noSlip or freeSlip (adami)            | no       | noSlip
+        noTension | wall pressure >= background (adami)  | no       | no
     \endtable
 
 SourceFiles
@@ -55,6 +56,10 @@ protected:
 
     //- No-slip (true) or free-slip (false) viscous condition
     bool noSlip_;
+
+    //- The wall pressure is not below the background pressure (a wall
+    //  pushes the fluid but does not pull it: adami 'noTension')
+    bool noTension_;
 
 public:
 
@@ -97,6 +102,9 @@ public:
 
         //- No-slip viscous condition?
         bool noSlip() const { return noSlip_; }
+
+        //- Wall pressure clipped at the background pressure
+        bool noTension() const { return noTension_; }
 };
 
 

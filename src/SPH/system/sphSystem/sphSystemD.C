@@ -152,7 +152,7 @@ void Foam::SPH::sphSystemD<D>::readSettings()
             "minParticlesPerThread", "maxDensityVariation", "kernel", "fluid",
             "densityDiffusion", "walls", "timeScheme", "shifting",
             "kernelCorrection", "tensileInstabilityControl",
-            "gravityRampTime", "domain"
+            "gravityRampTime", "domain", "caseCheck"
         }
     );
     for
@@ -899,6 +899,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
     std::vector<double>& Vol = ps_.extraScalar("V");
     const equationOfState& eos = eos_();
     const bool noSlip = walls_->noSlip();
+    const bool noTension = walls_->noTension();
     const vec g = gravityNow();
     const double pb = eos.backgroundPressure();
     const double rho0 = eos.rho0();
@@ -937,6 +938,7 @@ void Foam::SPH::sphSystemD<D>::prePassLoop
             {
                 // Fixed walls: a_w = 0
                 ps_.p[i] = (sumPW + dot(g, sumRhoRW))/sumW;
+                if (noTension && ps_.p[i] < pb) ps_.p[i] = pb;
                 ps_.rho[i] = eos.density(ps_.p[i]);
                 const vec ut = (1.0/sumW)*sumUW;
                 ps_.Uw[i] = noSlip ? 2.0*U[i] - ut : ut;
@@ -1872,7 +1874,7 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
     const double cores = (cpu - lastReportCpu_)/dtWall;
     lastReportCpu_ = cpu;
     const bool starved =
-        nThreads_ > 1 && dtWall > 0.5 && cores < 0.75*nThreads_;
+        nThreads_ > 1 && dtWall > 0.1 && cores < 0.75*nThreads_;
     bestRate_ = std::max(bestRate_, rate);
 
     Info<< "Time = " << runTime_.timeName()
