@@ -1,5 +1,6 @@
 #include "sphCaseCheck.H"
 #include "cloudIO.H"
+#include "sphSystem.H"
 #include "kernel.H"
 #include "equationOfState.H"
 #include "cellList.H"
@@ -588,18 +589,7 @@ Foam::SPH::sphCaseCheck::sphCaseCheck(const Time& runTime)
     ns2_(0),
     switchFactor_(1)
 {
-    const IOdictionary dict
-    (
-        IOobject
-        (
-            "sphProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    const IOdictionary dict(sphSystem::propertiesIO(runTime));
     readSettings(dict);
 
     // The model's kernel and equation of state, as sphFoam selects them
@@ -1460,18 +1450,7 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
 Foam::label Foam::SPH::sphCaseCheck::report(const Time& runTime)
 {
     {
-        const IOdictionary dict
-        (
-            IOobject
-            (
-                "sphProperties",
-                runTime.constant(),
-                runTime,
-                IOobject::MUST_READ,
-                IOobject::NO_WRITE,
-                false
-            )
-        );
+        const IOdictionary dict(sphSystem::propertiesIO(runTime));
         if (!dict.getOrDefault<bool>("caseCheck", true)) return 0;
     }
     const sphCaseCheck check(runTime);

@@ -196,19 +196,32 @@ void Foam::SPH::dictionaryCheck::checkControlDict(const fileName& casePath)
     positive("maxDeltaT", false);
     positive("maxCo", false);
 
-    const wordList writeControls
-    ({
-        "timeStep", "runTime", "adjustableRunTime", "adjustable",
-        "clockTime", "cpuTime"
-    });
-    const word writeControl(cd.getOrDefault<word>("writeControl", "timeStep"));
-    if (!writeControls.found(writeControl))
+    // A word entry that must be one of 'valid'
+    const auto knownWord =
+        [&cd](const word& key, const word& deflt, const wordList& valid)
     {
-        FatalIOErrorInFunction(cd)
-            << "Entry 'writeControl': unknown " << writeControl
-            << " (valid: " << flatOutput(writeControls) << ")"
-            << exit(FatalIOError);
-    }
+        const word w(cd.getOrDefault<word>(key, deflt));
+        if (!valid.found(w))
+        {
+            FatalIOErrorInFunction(cd)
+                << "Entry '" << key << "': unknown " << w
+                << " (valid: " << flatOutput(valid) << ")"
+                << exit(FatalIOError);
+        }
+        return w;
+    };
+
+    const word writeControl
+    (
+        knownWord
+        (
+            "writeControl", "timeStep",
+            {
+                "timeStep", "runTime", "adjustableRunTime", "adjustable",
+                "clockTime", "cpuTime"
+            }
+        )
+    );
     if (writeControl == "timeStep")
     {
         const scalar wi = cd.get<scalar>("writeInterval");
@@ -221,15 +234,13 @@ void Foam::SPH::dictionaryCheck::checkControlDict(const fileName& casePath)
         }
     }
 
-    const wordList startFroms({"firstTime", "startTime", "latestTime"});
-    const word startFrom(cd.getOrDefault<word>("startFrom", "latestTime"));
-    if (!startFroms.found(startFrom))
-    {
-        FatalIOErrorInFunction(cd)
-            << "Entry 'startFrom': unknown " << startFrom
-            << " (valid: " << flatOutput(startFroms) << ")"
-            << exit(FatalIOError);
-    }
+    const word startFrom
+    (
+        knownWord
+        (
+            "startFrom", "latestTime", {"firstTime", "startTime", "latestTime"}
+        )
+    );
     const scalar endTime = cd.get<scalar>("endTime");
     if (startFrom == "startTime")
     {

@@ -29,18 +29,26 @@ Foam::SPH::sphSystem::sphSystem(Time& runTime)
         )
     ),
     runTime_(runTime),
-    dict_
-    (
-        IOobject
-        (
-            "sphProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    )
+    dict_(propertiesIO(runTime, true))
 {}
+
+
+Foam::IOobject Foam::SPH::sphSystem::propertiesIO
+(
+    const Time& runTime,
+    const bool registerObject
+)
+{
+    return IOobject
+    (
+        "sphProperties",
+        runTime.constant(),
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        registerObject
+    );
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -79,18 +87,7 @@ Foam::autoPtr<Foam::SPH::sphSystem> Foam::SPH::sphSystem::New(Time& runTime)
         );
     }
 
-    IOdictionary dict
-    (
-        IOobject
-        (
-            "sphProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    IOdictionary dict(propertiesIO(runTime));
 
     const label dim = dict.get<label>("dimension");
 

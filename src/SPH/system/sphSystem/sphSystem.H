@@ -189,6 +189,14 @@ public:
     //- Read constant/sphProperties and build the 2D or 3D system
     static autoPtr<sphSystem> New(Time& runTime);
 
+    //- The IOobject of constant/sphProperties (MUST_READ, NO_WRITE), for
+    //  every reader of the case's model dictionary
+    static IOobject propertiesIO
+    (
+        const Time& runTime,
+        const bool registerObject = false
+    );
+
     virtual ~sphSystem() = default;
 
 

@@ -84,6 +84,13 @@ Foam::autoPtr<Model> selectModel
         Foam::dictionary d;
         d.add("type", defaultType);
         dict.add(name, d);
+        if (Foam::dictionary::writeOptionalEntries)
+        {
+            // In the list of defaults, like OpenFOAM's own lines
+            Foam::InfoErr
+                << "Dictionary: " << dict.name().name() << " Entry: " << name
+                << " Default: { type " << defaultType << "; }" << Foam::nl;
+        }
     }
     return Model::New(dict.subDict(name));
 }
@@ -182,21 +189,6 @@ void Foam::SPH::sphSystemD<D>::readSettings()
         << ":" << endl;
     const int writeOptional = dictionary::writeOptionalEntries;
     dictionary::writeOptionalEntries = 1;
-    for (const word& block : {"kernel", "densityDiffusion", "walls", "timeScheme", "shifting"})
-    {
-        if (!dict.found(block))
-        {
-            InfoErr<< "Dictionary: " << dict.name().name() << " Entry: "
-                << block << " Default: { type "
-                << (
-                       block == "kernel" ? "wendlandC2"
-                     : block == "densityDiffusion" ? "none"
-                     : block == "walls" ? "adami"
-                     : block == "timeScheme" ? "kickDriftKick" : "none"
-                   )
-                << "; }" << nl;
-        }
-    }
 
     dx_ = dict.get<scalar>("dx");
     if (!(dx_ > 0))
@@ -232,7 +224,9 @@ void Foam::SPH::sphSystemD<D>::readSettings()
             << maxDensityVariation_ << exit(FatalIOError);
     }
 
-    const dictionary emptyDict;
+    // An absent kernel block: its defaults, named as the block would be
+    dictionary emptyDict;
+    emptyDict.name() = dict.name() + ".kernel";
 
     kernel_ = kernel::New
     (
