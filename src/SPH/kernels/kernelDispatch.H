@@ -1,9 +1,9 @@
 /*---------------------------------------------------------------------------*\
 Description
     visitKernel<D>(kernel, h, visitor): calls visitor(kernelEval<F, D>(h))
-    with the compile-time shape F of the run-time selected kernel, so that the
-    loop inside the visitor is instantiated with the kernel inlined.  This is
-    the only place where run-time selection meets the pair loops.
+    with the compile-time shape F of the run-time selected kernel (its class
+    in kernelTypes), so that the loop inside the visitor is instantiated
+    with the kernel inlined.
 
 \*---------------------------------------------------------------------------*/
 
@@ -15,28 +15,36 @@ Description
 #include "cubicSpline.H"
 #include "quinticSpline.H"
 #include "gaussian.H"
+#include "typeList.H"
 
 namespace Foam
 {
 namespace SPH
 {
 
+//- The kernels the pair loops are instantiated for
+typedef typeList
+<
+    kernels::wendlandC2,
+    kernels::wendlandC4,
+    kernels::cubicSpline,
+    kernels::quinticSpline,
+    kernels::gaussian
+> kernelTypes;
+
+
 template<int D, class Visitor>
 inline void visitKernel(const kernel& k, const double h, Visitor&& visitor)
 {
-    switch (k.kind())
-    {
-        case kernelKind::wendlandC2:
-            visitor(kernelEval<wendlandC2Function, D>(h)); break;
-        case kernelKind::wendlandC4:
-            visitor(kernelEval<wendlandC4Function, D>(h)); break;
-        case kernelKind::cubicSpline:
-            visitor(kernelEval<cubicSplineFunction, D>(h)); break;
-        case kernelKind::quinticSpline:
-            visitor(kernelEval<quinticSplineFunction, D>(h)); break;
-        case kernelKind::gaussian:
-            visitor(kernelEval<gaussianFunction, D>(h)); break;
-    }
+    visitType<kernelTypes>
+    (
+        k,
+        [&](const auto& model)
+        {
+            typedef typename std::decay_t<decltype(model)>::function shape;
+            visitor(kernelEval<shape, D>(h));
+        }
+    );
 }
 
 } // End namespace SPH

@@ -19,7 +19,10 @@ namespace wallBoundaries
 
 Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
 :
-    wallBoundary(dict)
+    wallBoundary(dict),
+    noSlip_(true),
+    noTension_(dict.getOrDefault<bool>("noTension", false)),
+    guardCount_(0)
 {
     const word slip(dict.getOrDefault<word>("slip", "noSlip"));
     if (slip == "noSlip")
@@ -36,7 +39,6 @@ Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
             << "Entry 'slip' must be noSlip or freeSlip, found " << slip
             << exit(FatalIOError);
     }
-    noTension_ = dict.getOrDefault<bool>("noTension", false);
 }
 
 

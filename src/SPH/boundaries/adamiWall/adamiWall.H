@@ -48,6 +48,8 @@ SourceFiles
 #define SPH_wallBoundaries_adamiWall_H
 
 #include "wallBoundary.H"
+#include "particleSet.H"
+#include "cellList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,6 +64,21 @@ class adamiWall
 :
     public wallBoundary
 {
+    // Private Data
+
+        //- No-slip (true) or free-slip (false) wall velocity
+        bool noSlip_;
+
+        //- Wall pressure clipped at the background pressure
+        bool noTension_;
+
+        //- Fluid particles within the support of a wall particle, set by
+        //  the pre-pass, read by the guard after the step
+        mutable std::vector<std::uint8_t> nearWall_;
+
+        //- Guard corrections so far
+        mutable label guardCount_;
+
 
 
 public:
@@ -71,7 +88,38 @@ public:
 
     explicit adamiWall(const dictionary& dict);
 
-    virtual wallKind kind() const { return wallKind::adami; }
+    bool noSlip() const { return noSlip_; }
+    bool noTension() const { return noTension_; }
+
+    //- The extrapolation of the wall values, a neighbour pass before the
+    //  rate loop (adamiWallTerm.H)
+    static constexpr bool hasPrePass = true;
+    template<int D>
+    class prePassTerm;
+
+    static constexpr bool hasGuard = true;
+
+    //- The flags of the fluid particles near a wall (the pre-pass sets
+    //  them; sized nOwned), for the guard
+    std::vector<std::uint8_t>& nearWall() const { return nearWall_; }
+
+    //- Wall guard after the step (adamiWallTerm.H): a fluid particle that
+    //  has passed the wall surface (half a spacing beyond the centre of
+    //  the nearest wall particle, along the normal -sum_w grad W V_w) is
+    //  put back on it and its velocity into the wall removed.  The
+    //  extrapolated wall pressure cannot hold a lone particle or a thin
+    //  film against gravity or a fast impact; in a resolved flow it never
+    //  acts.
+    template<int D, class Kernel>
+    void guard
+    (
+        const Kernel& kern,
+        particleSet<D>& ps,
+        const cellList<D>& cells,
+        const double dx
+    ) const;
+
+    virtual label guardCorrections() const { return guardCount_; }
 
     //- The base entries and 'slip'
     virtual wordList entries() const;

@@ -44,7 +44,8 @@ public:
 
     explicit dynamicWall(const dictionary& dict);
 
-    virtual wallKind kind() const { return wallKind::dynamic; }
+    //- Wall particles take the continuity equation like fluid ones
+    virtual bool evolvesDensity() const { return true; }
 
 };
 

@@ -16,9 +16,7 @@ namespace SPH
 
 Foam::SPH::wallBoundary::wallBoundary(const dictionary& dict)
 :
-    dict_(dict),
-    noSlip_(true),
-    noTension_(false)
+    dict_(dict)
 {}
 
 

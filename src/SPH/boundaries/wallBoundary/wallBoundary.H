@@ -39,27 +39,12 @@ namespace Foam
 namespace SPH
 {
 
-//- Identities used for the compile-time dispatch of the pair loops
-enum class wallKind
-{
-    adami,
-    dynamic
-};
-
-
 class wallBoundary
 {
 protected:
 
     //- The model's dictionary (kept for error messages)
     const dictionary& dict_;
-
-    //- No-slip (true) or free-slip (false) viscous condition
-    bool noSlip_;
-
-    //- The wall pressure is not below the background pressure (a wall
-    //  pushes the fluid but does not pull it: adami 'noTension')
-    bool noTension_;
 
 public:
 
@@ -91,7 +76,20 @@ public:
     // Member Functions
 
         //- Identity for the compile-time dispatch
-        virtual wallKind kind() const = 0;
+        //- Wall particles evolve their density by the continuity equation
+        //  (the rate loop computes them too)
+        virtual bool evolvesDensity() const { return false; }
+
+        //- A model with a pre-pass before the rate loop sets this and has
+        //  member template prePassTerm<D>
+        static constexpr bool hasPrePass = false;
+
+        //- A model with a guard after the step sets this and has a member
+        //  template guard<D, Kernel>
+        static constexpr bool hasGuard = false;
+
+        //- Fluid particles put back onto the wall surface so far
+        virtual label guardCorrections() const { return 0; }
 
         //- The entries its dictionary may hold: any other is refused by
         //  New() (a misspelled keyword must not leave a default in use)
@@ -101,10 +99,8 @@ public:
 
 
         //- No-slip viscous condition?
-        bool noSlip() const { return noSlip_; }
 
         //- Wall pressure clipped at the background pressure
-        bool noTension() const { return noTension_; }
 };
 
 

@@ -22,7 +22,7 @@ SourceFiles
 #ifndef SPH_densityDiffusions_antuono_H
 #define SPH_densityDiffusions_antuono_H
 
-#include "densityDiffusion.H"
+#include "densityDiffusionTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,7 +46,17 @@ public:
 
     explicit antuono(const dictionary& dict);
 
-    virtual diffusionKind kind() const { return diffusionKind::antuono; }
+    //- The pair term (antuonoTerm.H)
+    template<int D>
+    class correction;
+    template<int D>
+    using term = densityDiffusionTerm<D, correction<D>>;
+
+    //- The renormalised density gradient, a neighbour pass before the
+    //  rate loop (antuonoTerm.H)
+    static constexpr bool hasPrePass = true;
+    template<int D>
+    class prePassTerm;
 
 };
 

@@ -7,7 +7,9 @@ Description
 
         drho_i/dt += delta h c0 sum_j psi_ij.grad_i W_ij V_j     (fluid j only)
 
-    'none' adds no work to the fused loop.
+    'none' adds no work to the fused loop.  Each model's pair term is in its
+    folder (<model>Term.H, on densityDiffusionTerm.H); the models the loops
+    are instantiated for are listed in densityDiffusionTypes.H.
 
     Where the kernel support is cut by a free surface the term does not
     vanish at rest: the momentum balance of a particle with a truncated
@@ -60,16 +62,6 @@ namespace Foam
 namespace SPH
 {
 
-//- Identities used for the compile-time dispatch of the pair loops
-enum class diffusionKind
-{
-    none,
-    molteniColagrossi,
-    antuono,
-    fourtakas
-};
-
-
 class densityDiffusion
 {
 protected:
@@ -113,8 +105,9 @@ public:
 
     // Member Functions
 
-        //- Identity for the compile-time dispatch
-        virtual diffusionKind kind() const = 0;
+        //- A model with a pre-pass (a neighbour pass before the rate
+        //  loop) sets this and has a member template prePassTerm<D>
+        static constexpr bool hasPrePass = false;
 
         //- The entries its dictionary may hold: any other is refused by
         //  New() (a misspelled keyword must not leave a default in use)

@@ -35,7 +35,7 @@ SourceFiles
 #ifndef SPH_densityDiffusions_fourtakas_H
 #define SPH_densityDiffusions_fourtakas_H
 
-#include "densityDiffusion.H"
+#include "densityDiffusionTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,7 +58,11 @@ public:
 
     explicit fourtakas(const dictionary& dict);
 
-    virtual diffusionKind kind() const { return diffusionKind::fourtakas; }
+    //- The pair term (fourtakasTerm.H)
+    template<int D>
+    class correction;
+    template<int D>
+    using term = densityDiffusionTerm<D, correction<D>>;
 
 };
 

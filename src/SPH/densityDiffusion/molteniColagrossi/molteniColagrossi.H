@@ -22,7 +22,7 @@ SourceFiles
 #ifndef SPH_densityDiffusions_molteniColagrossi_H
 #define SPH_densityDiffusions_molteniColagrossi_H
 
-#include "densityDiffusion.H"
+#include "densityDiffusionTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,7 +46,9 @@ public:
 
     explicit molteniColagrossi(const dictionary& dict);
 
-    virtual diffusionKind kind() const { return diffusionKind::molteniColagrossi; }
+    //- The pair term: no correction of psi (molteniColagrossiTerm.H)
+    template<int D>
+    using term = densityDiffusionTerm<D, noDiffusionCorrection<D>>;
 
 };
 

@@ -17,6 +17,7 @@ SourceFiles
 #define SPH_densityDiffusions_noDiffusion_H
 
 #include "densityDiffusion.H"
+#include "pairTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,7 +41,9 @@ public:
 
     explicit noDiffusion(const dictionary& dict);
 
-    virtual diffusionKind kind() const { return diffusionKind::none; }
+    //- Adds nothing to the rate loop
+    template<int D>
+    using term = emptyTerm<D>;
 
 };
 

@@ -50,14 +50,6 @@ namespace Foam
 namespace SPH
 {
 
-//- Identities used for the compile-time dispatch of the pair loops
-enum class eosKind
-{
-    linear,
-    tait
-};
-
-
 class equationOfState
 {
 protected:
@@ -107,7 +99,9 @@ public:
     // Member Functions
 
         //- Identity for the compile-time dispatch
-        virtual eosKind kind() const = 0;
+        //- Specific internal energy e(rho) = int_rho0^rho p(r)/r^2 dr
+        //  [J/kg] (the energy budget of sphEnergy)
+        virtual scalar internalEnergy(const scalar rho) const = 0;
 
         //- The entries its dictionary may hold: any other is refused by
         //  New() (a misspelled keyword must not leave a default in use)

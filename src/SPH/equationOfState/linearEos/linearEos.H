@@ -17,6 +17,7 @@ SourceFiles
 #define SPH_equationsOfState_linearEos_H
 
 #include "equationOfState.H"
+#include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,7 +41,14 @@ public:
 
     explicit linearEos(const dictionary& dict);
 
-    virtual eosKind kind() const { return eosKind::linear; }
+    //- e = c0^2 (ln(1 + d) - d/(1 + d)) + pb d/(rho0 (1 + d)),
+    //  d = rho/rho0 - 1 (log1p: no cancellation near rho0)
+    virtual scalar internalEnergy(const scalar rho) const
+    {
+        const double d = rho/rho0_ - 1;
+        return
+            c0_*c0_*(std::log1p(d) - d/(1 + d)) + pb_*(d/(rho0_*(1 + d)));
+    }
 
     virtual scalar pressure(const scalar rho) const
     {

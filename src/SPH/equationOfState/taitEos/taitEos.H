@@ -46,7 +46,22 @@ public:
 
     explicit taitEos(const dictionary& dict);
 
-    virtual eosKind kind() const { return eosKind::tait; }
+    //- e = B/(rho0 (gamma - 1)) ((1 + d)^(gamma - 1) - 1)
+    //      - (B - pb) d/(rho0 (1 + d)),  B = rho0 c0^2/gamma
+    //  (gamma = 1: B ln(1 + d)/rho0 - ...), d = rho/rho0 - 1
+    virtual scalar internalEnergy(const scalar rho) const
+    {
+        const double d = rho/rho0_ - 1;
+        const double B = rho0_*(c0_*c0_)/gamma_;
+        const double inv = d/(rho0_*(1 + d));
+        if (std::abs(gamma_ - 1) < 1e-12)
+        {
+            return B*std::log1p(d)/rho0_ - (B - pb_)*inv;
+        }
+        return
+            B/(rho0_*(gamma_ - 1))*std::expm1((gamma_ - 1)*std::log1p(d))
+          - (B - pb_)*inv;
+    }
 
     //- The base entries and 'gamma'
     virtual wordList entries() const;

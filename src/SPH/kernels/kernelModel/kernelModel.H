@@ -76,6 +76,9 @@ class kernelModel
 {
 public:
 
+    //- The shape function (kernelEval<function, D> in the pair loops)
+    typedef Function function;
+
     kernelModel(const dictionary& dict, const label dim)
     :
         kernel(dict, dim)

@@ -32,6 +32,9 @@ SourceFiles
 #include "sphVector.H"
 #include "label.H"
 #include "word.H"
+#include "wordList.H"
+#include "error.H"
+#include <cstdlib>
 #include <vector>
 #include <map>
 #include <cstdint>
@@ -81,19 +84,55 @@ public:
 
         label size() const { return label(x.size()); }
 
-        std::vector<double>& extraScalar(const word& name)
+        //- Register the extra scalar field 'name' (sized and zero on first
+        //  registration; the same field after) and return it
+        std::vector<double>& addScalar(const word& name)
         {
             std::vector<double>& f = scalars[name];
             f.resize(x.size(), 0.0);
             return f;
         }
 
-        std::vector<vec>& extraVector(const word& name)
+        //- Register the extra vector field 'name' (see addScalar)
+        std::vector<vec>& addVector(const word& name)
         {
             std::vector<vec>& f = vectors[name];
             f.resize(x.size(), vec::zero());
             return f;
         }
+
+        //- The registered extra scalar field 'name': FatalError if it is
+        //  not registered (a misspelled name must not be an array of zeros)
+        std::vector<double>& scalarField(const word& name)
+        {
+            auto it = scalars.find(name);
+            if (it == scalars.end()) unknownField(name, "scalar");
+            return it->second;
+        }
+        const std::vector<double>& scalarField(const word& name) const
+        {
+            return const_cast<particleSet&>(*this).scalarField(name);
+        }
+
+        //- The registered extra vector field 'name' (see scalarField)
+        std::vector<vec>& vectorField(const word& name)
+        {
+            auto it = vectors.find(name);
+            if (it == vectors.end()) unknownField(name, "vector");
+            return it->second;
+        }
+        const std::vector<vec>& vectorField(const word& name) const
+        {
+            return const_cast<particleSet&>(*this).vectorField(name);
+        }
+
+        //- TEMPORARY (packing): registration under the old name
+        std::vector<double>& extraScalar(const word& n) { return addScalar(n); }
+        std::vector<vec>& extraVector(const word& n) { return addVector(n); }
+
+        //- Whether the extra field 'name' is registered
+        bool hasScalar(const word& name) const { return scalars.count(name); }
+        bool hasVector(const word& name) const { return vectors.count(name); }
 
         //- Resize every field (new entries zero)
         void resize(const label n)
@@ -233,6 +272,18 @@ public:
 
 
 private:
+
+        [[noreturn]] void unknownField(const word& name, const char* kind) const
+        {
+            wordList known;
+            for (const auto& f : scalars) known.append(f.first);
+            for (const auto& f : vectors) known.append(f.first);
+            FatalErrorInFunction
+                << "No particle " << kind << " field '" << name
+                << "' is registered (registered extra fields: " << known
+                << ")" << abort(FatalError);
+            std::abort();
+        }
 
         template<class T>
         static void permuteField

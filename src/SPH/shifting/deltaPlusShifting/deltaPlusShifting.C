@@ -1,4 +1,5 @@
 #include "deltaPlusShifting.H"
+#include "particleShiftingI.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -19,8 +20,24 @@ namespace shiftingModels
 
 Foam::SPH::shiftingModels::deltaPlusShifting::deltaPlusShifting(const dictionary& dict)
 :
-    particleShifting(dict, 4, true)
-{}
+    // Surface particles are shifted too (tangentially): the close-pair
+    // repulsion is what keeps them from pairing up
+    particleShifting(dict, 4, 0),
+    R_(dict.getOrDefault<scalar>("R", 0.2)),
+    closePairRadius_(dict.getOrDefault<scalar>("closePairRadius", 0.8))
+{
+    if (R_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'R' must be >= 0, found " << R_ << exit(FatalIOError);
+    }
+    if (closePairRadius_ < 0 || closePairRadius_ >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'closePairRadius' must be in [0, 1) (a fraction of dx),"
+            << " found " << closePairRadius_ << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -30,4 +47,32 @@ Foam::wordList Foam::SPH::shiftingModels::deltaPlusShifting::entries() const
     wordList names(particleShifting::entries());
     names.append(wordList({"R", "closePairRadius"}));
     return names;
+}
+
+
+void Foam::SPH::shiftingModels::deltaPlusShifting::shift
+(
+    particleSet<2>& ps,
+    const shiftingStep& step
+) const
+{
+    displace<2>
+    (
+        ps, step, ps.vectorField("shiftGradient"),
+        closePairRadius_ > 0 ? &ps.vectorField("shiftCloseGradient") : nullptr
+    );
+}
+
+
+void Foam::SPH::shiftingModels::deltaPlusShifting::shift
+(
+    particleSet<3>& ps,
+    const shiftingStep& step
+) const
+{
+    displace<3>
+    (
+        ps, step, ps.vectorField("shiftGradient"),
+        closePairRadius_ > 0 ? &ps.vectorField("shiftCloseGradient") : nullptr
+    );
 }

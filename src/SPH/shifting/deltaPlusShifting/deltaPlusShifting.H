@@ -71,6 +71,14 @@ class deltaPlusShifting
 :
     public particleShifting
 {
+    // Private Data
+
+        //- Weight R of the anti-clustering term (W_ij/W(dx))^4
+        scalar R_;
+
+        //- Pairs closer than this fraction of dx keep the normal part of
+        //  their repulsion near the surface (0: none)
+        scalar closePairRadius_;
 
 public:
 
@@ -79,7 +87,21 @@ public:
 
     explicit deltaPlusShifting(const dictionary& dict);
 
-    virtual shiftingKind kind() const { return shiftingKind::deltaPlus; }
+    //- The anti-clustering sums of the rate loop (deltaPlusShiftingTerm.H)
+    template<int D>
+    class term;
+
+    virtual bool needsKernelSums() const { return true; }
+
+    //- Anti-clustering weight R
+    scalar R() const { return R_; }
+
+    //- rc/dx of the close-pair repulsion
+    scalar closePairRadius() const { return closePairRadius_; }
+
+    //- dr_i = -A h U dt (grad Gamma_i + R G_i) + close pairs
+    virtual void shift(particleSet<2>& ps, const shiftingStep& step) const;
+    virtual void shift(particleSet<3>& ps, const shiftingStep& step) const;
 
     //- The base entries and 'R', 'closePairRadius'
     virtual wordList entries() const;

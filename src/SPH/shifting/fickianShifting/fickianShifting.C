@@ -1,4 +1,5 @@
 #include "fickianShifting.H"
+#include "particleShiftingI.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -21,3 +22,25 @@ Foam::SPH::shiftingModels::fickianShifting::fickianShifting(const dictionary& di
 :
     particleShifting(dict)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::SPH::shiftingModels::fickianShifting::shift
+(
+    particleSet<2>& ps,
+    const shiftingStep& step
+) const
+{
+    displace<2>(ps, step, ps.vectorField("gradGamma"), nullptr);
+}
+
+
+void Foam::SPH::shiftingModels::fickianShifting::shift
+(
+    particleSet<3>& ps,
+    const shiftingStep& step
+) const
+{
+    displace<3>(ps, step, ps.vectorField("gradGamma"), nullptr);
+}

@@ -29,6 +29,7 @@ SourceFiles
 #define SPH_shiftingModels_fickianShifting_H
 
 #include "particleShifting.H"
+#include "pairTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,7 +53,15 @@ public:
 
     explicit fickianShifting(const dictionary& dict);
 
-    virtual shiftingKind kind() const { return shiftingKind::fickian; }
+    //- The rate loop's kernel sums only (kernelSumsTerm)
+    template<int D>
+    using term = emptyTerm<D>;
+
+    virtual bool needsKernelSums() const { return true; }
+
+    //- dr_i = -A h U dt grad Gamma_i (particleShiftingI.H)
+    virtual void shift(particleSet<2>& ps, const shiftingStep& step) const;
+    virtual void shift(particleSet<3>& ps, const shiftingStep& step) const;
 
 };
 

@@ -17,6 +17,7 @@ SourceFiles
 #define SPH_shiftingModels_noShifting_H
 
 #include "particleShifting.H"
+#include "pairTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,7 +41,9 @@ public:
 
     explicit noShifting(const dictionary& dict);
 
-    virtual shiftingKind kind() const { return shiftingKind::none; }
+    //- Adds nothing to the rate loop
+    template<int D>
+    using term = emptyTerm<D>;
 
 };
 

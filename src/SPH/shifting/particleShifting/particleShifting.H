@@ -46,6 +46,8 @@ SourceFiles
 #include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
+#include "particleSet.H"
+#include "freeSurfaceThresholds.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -54,12 +56,15 @@ namespace Foam
 namespace SPH
 {
 
-//- Identities used for the compile-time dispatch of the pair loops
-enum class shiftingKind
+//- What one shift needs besides the particles
+struct shiftingStep
 {
-    none,
-    fickian,
-    deltaPlus
+    //- Time step [s], smoothing length and spacing [m]
+    scalar dt;
+    scalar h;
+    scalar dx;
+    //- Largest fluid speed [m/s] (the 'max' velocity)
+    scalar Umax;
 };
 
 
@@ -83,12 +88,17 @@ protected:
     //- Use the largest speed (true) or the particle's own speed (false)
     bool globalVelocity_;
 
-    //- Weight R of the anti-clustering term (W_ij/W(dx))^4 (0: none)
-    scalar R_;
-
-    //- Pairs closer than this fraction of dx keep the normal part of
-    //  their repulsion near the surface (0: none; deltaPlus only)
-    scalar closePairRadius_;
+    //- The displacement law for the shift gradient gS (grad Gamma, or
+    //  delta-plus's grad Gamma + R G) and the close-pair gradient close
+    //  (nullptr: none), particleShiftingI.H
+    template<int D>
+    void displace
+    (
+        particleSet<D>& ps,
+        const shiftingStep& step,
+        const std::vector<Vec<D>>& gS,
+        const std::vector<Vec<D>>* close
+    ) const;
 
 
 public:
@@ -109,11 +119,13 @@ public:
     // Constructors
 
         //- Read A (default defaultA) and, with antiClustering, R
+        //- The common entries, with the model's defaults of A and
+        //  gammaSurface
         particleShifting
         (
             const dictionary& dict,
             const scalar defaultA = 2,
-            const bool antiClustering = false
+            const scalar defaultGammaSurface = freeSurface::kernelSumSurface
         );
 
         //- Select from the 'type' entry of dict; an unknown name is a
@@ -127,7 +139,14 @@ public:
     // Member Functions
 
         //- Identity for the compile-time dispatch
-        virtual shiftingKind kind() const = 0;
+        //- The kernel sums (Gamma, grad Gamma, kernelSumsTerm) are needed
+        //  in the rate loop
+        virtual bool needsKernelSums() const { return false; }
+
+        //- Move the fluid particles by the shifting displacement (after the
+        //  step; the rates' kernel sums of its last evaluation)
+        virtual void shift(particleSet<2>& ps, const shiftingStep& step) const;
+        virtual void shift(particleSet<3>& ps, const shiftingStep& step) const;
 
         //- The entries its dictionary may hold: any other is refused by
         //  New() (a misspelled keyword must not leave a default in use)
@@ -141,9 +160,7 @@ public:
         bool globalVelocity() const { return globalVelocity_; }
 
         //- Weight of the anti-clustering term (0 unless deltaPlus)
-        scalar R() const { return R_; }
         scalar maxShift() const { return maxShift_; }
-        scalar closePairRadius() const { return closePairRadius_; }
         scalar gammaInterior() const { return gammaInterior_; }
         scalar gammaSurface() const { return gammaSurface_; }
 };

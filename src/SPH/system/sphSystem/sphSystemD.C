@@ -3,7 +3,9 @@
 #include "dictionaryCheck.H"
 #include "vtkCloudWriter.H"
 #include "kernelDispatch.H"
-#include <Eigen/Dense>
+#include "ratePasses.H"
+#include "viscosityTypes.H"
+#include "pressureGradientTerm.H"
 #include "IOdictionary.H"
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
@@ -44,7 +46,6 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     ratesFromRestart_(false),
     step_(0),
     nRemoved_(0),
-    wallGuardCount_(0),
     particleSteps_(0),
     lastReportWall_(0),
     lastReportParticleSteps_(0),
@@ -502,9 +503,10 @@ void Foam::SPH::sphSystemD<D>::readParticles()
     }
 
     // Rates of the last step, for an exact restart of kickDriftKick
-    ps_.extraVector("dUdt");
-    ps_.extraScalar("dRhodt");
-    if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
+    ps_.addVector("dUdt");
+    ps_.addScalar("dRhodt");
+    ps_.addScalar("V");
+    if (timeScheme_->ratesInState())
     {
         vectorField a;
         scalarField dr;
@@ -514,8 +516,8 @@ void Foam::SPH::sphSystemD<D>::readParticles()
          && cloudIO::readField(runTime_, instance, cloudName_, "dRhodt", dr, n, false)
         )
         {
-            auto& av = ps_.extraVector("dUdt");
-            auto& rv = ps_.extraScalar("dRhodt");
+            auto& av = ps_.vectorField("dUdt");
+            auto& rv = ps_.scalarField("dRhodt");
             for (label i = 0; i < n; ++i)
             {
                 for (int d = 0; d < D; ++d) av[i][d] = a[i][d];
@@ -822,12 +824,6 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     {
         cells_.markSorted();
     }
-    // Adami walls: the pre-pass skips wall particles with no fluid in
-    // their cells (most of a 3D tank's walls)
-    if (walls_->kind() == wallKind::adami && ps_.nFluid() < ps_.nOwned)
-    {
-        cells_.countMarked(ps_.type.data(), fluidParticle);
-    }
 }
 
 
@@ -837,7 +833,7 @@ void Foam::SPH::sphSystemD<D>::updateState()
     eos_->correct(ps_.rho, ps_.p, ps_.nOwned);
 
     const label n = ps_.nOwned;
-    std::vector<double>& V = ps_.extraScalar("V");
+    std::vector<double>& V = ps_.scalarField("V");
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
@@ -850,138 +846,37 @@ void Foam::SPH::sphSystemD<D>::updateState()
 
 
 template<int D>
-void Foam::SPH::sphSystemD<D>::prePass()
+Foam::SPH::evaluationState<D> Foam::SPH::sphSystemD<D>::state()
 {
-    const bool adami =
-        walls_->kind() == wallKind::adami && ps_.nFluid() < ps_.nOwned;
-    const bool grad = diffusion_->kind() == diffusionKind::antuono;
-    if (!adami && !grad) return;
-
-    if (adami)
+    return evaluationState<D>
     {
-        nearWall_.assign(ps_.nOwned, 0);
-    }
-
-    visitKernel<D>
-    (
-        kernel_(), h_,
-        [&](const auto& K) { this->prePassLoop(K, adami, grad); }
-    );
-    if (ps_.size() > ps_.nOwned) ps_.updateHalos();
+        ps_, h_, dx_, eos_->c0(), eos_->rho0(), gravityNow(),
+        walls_->evolvesDensity()
+    };
 }
 
 
 template<int D>
-template<class K>
-void Foam::SPH::sphSystemD<D>::prePassLoop
-(
-    const K& kern,
-    const bool adami,
-    const bool grad
-)
+Foam::SPH::schemeModels Foam::SPH::sphSystemD<D>::models() const
 {
-    typedef Eigen::Matrix<double, D, D> matrix;
-
-    const label n = ps_.nOwned;
-    const auto& x = ps_.x;
-    const auto& U = ps_.U;
-    const auto& rho = ps_.rho;
-    const auto& p = ps_.p;
-    const auto& m = ps_.m;
-    const auto& type = ps_.type;
-    std::vector<vec>& gradRho = ps_.extraVector("gradRho");
-    std::vector<double>& Vol = ps_.extraScalar("V");
-    const equationOfState& eos = eos_();
-    const bool noSlip = walls_->noSlip();
-    const bool noTension = walls_->noTension();
-    const vec g = gravityNow();
-    const double pb = eos.backgroundPressure();
-    const double rho0 = eos.rho0();
-    std::uint8_t* near = adami ? nearWall_.data() : nullptr;
-
-    #pragma omp parallel for schedule(guided, 64)
-    for (label i = 0; i < n; ++i)
+    return schemeModels
     {
-        if (type[i] == wallParticle)
-        {
-            if (!adami) continue;
-            double sumW = 0, sumPW = 0;
-            vec sumRhoRW = vec::zero(), sumUW = vec::zero();
-            // No fluid in the cells around (most of a 3D tank's walls):
-            // no neighbour scan, the empty-support values below
-            if (cells_.anyMarkedAround(x[i])) cells_.forNeighbours
-            (
-                x[i], x,
-                [&](const label j, const vec& rij, const double r2)
-                {
-                    if (type[j] != fluidParticle) return;
-                    // Fluid within the support of a wall: checked by
-                    // the wall guard after the step (the same value from
-                    // every writer)
-                    const label src = j < n ? j : ps_.haloSource[j - n];
-                    #pragma omp atomic write
-                    near[src] = 1;
-                    const double W = kern.W(std::sqrt(r2));
-                    sumW += W;
-                    sumPW += p[j]*W;
-                    sumRhoRW += (rho[j]*W)*rij;
-                    sumUW += W*U[j];
-                }
-            );
-            if (sumW > 0)
-            {
-                // Fixed walls: a_w = 0
-                ps_.p[i] = (sumPW + dot(g, sumRhoRW))/sumW;
-                if (noTension && ps_.p[i] < pb) ps_.p[i] = pb;
-                ps_.rho[i] = eos.density(ps_.p[i]);
-                const vec ut = (1.0/sumW)*sumUW;
-                ps_.Uw[i] = noSlip ? 2.0*U[i] - ut : ut;
-            }
-            else
-            {
-                ps_.p[i] = pb;
-                ps_.rho[i] = rho0;
-                ps_.Uw[i] = U[i];
-            }
-            Vol[i] = m[i]/ps_.rho[i];
-        }
-        else if (grad)
-        {
-            matrix M;
-            M.setZero();
-            vec gr = vec::zero();
-            const double rhoi = rho[i];
-            cells_.forNeighbours
-            (
-                x[i], x,
-                [&](const label j, const vec& rij, const double r2)
-                {
-                    if (j == i || type[j] != fluidParticle) return;
-                    const double FV = kern.F(std::sqrt(r2))*Vol[j];
-                    gr += ((rho[j] - rhoi)*FV)*rij;
-                    for (int a = 0; a < D; ++a)
-                        for (int b = 0; b < D; ++b)
-                            M(a, b) -= FV*rij[a]*rij[b];
-                }
-            );
-            // Renormalise where the matrix is well conditioned (interior);
-            // near a free surface fall back to the plain gradient
-            const double det = M.determinant();
-            if (std::abs(det) > 1e-3)
-            {
-                const matrix L = M.inverse();
-                vec out = vec::zero();
-                for (int a = 0; a < D; ++a)
-                    for (int b = 0; b < D; ++b)
-                        out[a] += L(a, b)*gr[b];
-                gradRho[i] = out;
-            }
-            else
-            {
-                gradRho[i] = gr;
-            }
-        }
-    }
+        eos_(), viscosity_(), diffusion_(), walls_(), shifting_(),
+        kgcContinuity_, kgcMomentum_, tic_
+    };
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::passes(const bool rates)
+{
+    const evaluationState<D> s(state());
+    const schemeModels mod(models());
+    visitKernel<D>
+    (
+        kernel_(), h_,
+        [&](const auto& K) { evaluatePasses<D>(K, mod, s, cells_, rates); }
+    );
 }
 
 
@@ -990,8 +885,7 @@ void Foam::SPH::sphSystemD<D>::evaluate()
 {
     updateNeighbours();
     updateState();
-    prePass();
-    computeRates();
+    passes(true);
 }
 
 
@@ -1021,62 +915,12 @@ Foam::label Foam::SPH::sphSystemD<D>::checkState() const
 template<int D>
 void Foam::SPH::sphSystemD<D>::wallGuard()
 {
-    if (walls_->kind() != wallKind::adami || nearWall_.size() != size_t(ps_.nOwned))
-    {
-        return;
-    }
+    const schemeModels mod(models());
     visitKernel<D>
     (
         kernel_(), h_,
-        [&](const auto& K) { this->wallGuardLoop(K); }
+        [&](const auto& K) { wallGuardPass<D>(K, mod, ps_, cells_, dx_); }
     );
-}
-
-
-template<int D>
-template<class K>
-void Foam::SPH::sphSystemD<D>::wallGuardLoop(const K& kern)
-{
-    const label n = ps_.nOwned;
-    const auto& type = ps_.type;
-    const std::vector<double>& V = ps_.extraScalar("V");
-    const double halfDx = 0.5*dx_;
-    label nFixed = 0;
-
-    #pragma omp parallel for schedule(dynamic, 64) reduction(+: nFixed)
-    for (label i = 0; i < n; ++i)
-    {
-        if (!nearWall_[i] || type[i] != fluidParticle) continue;
-        const vec xi = ps_.x[i];
-        vec gW = vec::zero();
-        double best = GREAT;
-        label jw = -1;
-        cells_.forNeighbours
-        (
-            xi, ps_.x,
-            [&](const label j, const vec& rij, const double r2)
-            {
-                if (type[j] != wallParticle) return;
-                gW += (kern.F(std::sqrt(r2))*V[j])*rij;
-                if (r2 < best) { best = r2; jw = j; }
-            }
-        );
-        const double g = mag(gW);
-        if (jw < 0 || !(g > 0)) continue;
-        // Unit normal out of the wall (grad_i W points toward the walls)
-        const vec nw = (-1.0/g)*gW;
-        // Distance to the wall surface, half a spacing beyond the nearest
-        // wall particle's centre
-        const double d = dot(xi - ps_.x[jw], nw) - halfDx;
-        if (d < 0)
-        {
-            ps_.x[i] = xi - d*nw;
-            const double un = dot(ps_.U[i], nw);
-            if (un < 0) ps_.U[i] -= un*nw;
-            ++nFixed;
-        }
-    }
-    wallGuardCount_ += nFixed;
 }
 
 
@@ -1132,73 +976,72 @@ void Foam::SPH::sphSystemD<D>::wallForceLoop
     cellList<D> cl;
     buildSearch(cl);
 
-    const viscosityKind vk = viscosity_->kind();
-    const double h = h_;
-    const double c0 = eos_->c0();
-    const double eta2 = viscosity_->eta2OverH2()*h*h;
-    const double alphaHc0 = viscosity_->alpha()*h*c0;
-    const double nu = viscosity_->nu();
-
-    for (label w = 0; w < ps_.nOwned; ++w)
+    // The force of fluid f on wall w is minus m_f times the pair terms of
+    // the momentum equation of f (the pressure term's symmetric sum, the
+    // viscosity's pair acceleration with the wall velocity Uw_w)
+    const evaluationState<D> s
     {
-        if (ps_.type[w] != wallParticle) continue;
-        point xw(Zero);
-        for (int d = 0; d < D; ++d) xw[d] = ps_.x[w][d];
-        if (!box.contains(xw)) continue;     // 2D: the box spans z = 0
-        ++nWall;
-
-        const double rhow = ps_.rho[w];
-        const double pw = ps_.p[w];
-        const double Vw = ps_.m[w]/rhow;
-        vec fp = vec::zero(), fv = vec::zero();
-
-        // Pair terms of the momentum equation of the fluid neighbours f
-        // (sphSystemDRates.C: a_f gets -(p_f + p_w) F V_w x_fw / rho_f
-        // and the viscous term with the wall velocity Uw_w); the force of
-        // f on w is minus m_f times them
-        cl.forNeighbours
-        (
-            ps_.x[w], ps_.x,
-            [&](const label f, const vec& rwf, const double r2)
-            {
-                if (ps_.type[f] != fluidParticle) return;
-                const double F = kern.F(std::sqrt(r2));
-                const vec xfw = -1.0*rwf;        // x_f - x_w
-                const double mf = ps_.m[f];
-                const double rhof = ps_.rho[f];
-                fp += (mf/rhof*(ps_.p[f] + pw)*F*Vw)*xfw;
-
-                const vec vfw = ps_.U[f] - ps_.Uw[w];
-                if (vk == viscosityKind::artificial)
-                {
-                    const double vr = dot(vfw, xfw);
-                    if (vr < 0)
-                    {
-                        const double Pi =
-                            -alphaHc0*vr/((r2 + eta2)*0.5*(rhof + rhow));
-                        fv += (mf*ps_.m[w]*Pi*F)*xfw;
-                    }
-                }
-                else if (vk == viscosityKind::laminar)
-                {
-                    const double c =
-                        ps_.m[w]*nu*(rhof + rhow)/(rhof*rhow)*F*r2/(r2 + eta2);
-                    fv -= (mf*c)*vfw;
-                }
-            }
-        );
-
-        vector Fpw(Zero), Fvw(Zero);
-        for (int d = 0; d < D; ++d)
+        const_cast<particleSet<D>&>(ps_), h_, dx_, eos_->c0(), eos_->rho0(),
+        g_, walls_->evolvesDensity()
+    };
+    visitType<viscosityTypes>
+    (
+        viscosity_(),
+        [&](const auto& vm)
         {
-            Fpw[d] = fp[d];
-            Fvw[d] = fv[d];
+            typedef typename std::decay_t<decltype(vm)>::template term<D> vTerm;
+            const vTerm viscous(vm, s);
+            for (label w = 0; w < ps_.nOwned; ++w)
+            {
+                if (ps_.type[w] != wallParticle) continue;
+                point xw(Zero);
+                for (int d = 0; d < D; ++d) xw[d] = ps_.x[w][d];
+                if (!box.contains(xw)) continue;     // 2D: the box spans z = 0
+                ++nWall;
+
+                const double pw = ps_.p[w];
+                const double Vw = ps_.m[w]/ps_.rho[w];
+                vec fp = vec::zero(), fv = vec::zero();
+                cl.forNeighbours
+                (
+                    ps_.x[w], ps_.x,
+                    [&](const label f, const vec& rwf, const double r2)
+                    {
+                        if (ps_.type[f] != fluidParticle) return;
+                        pairGeometry<D> g;
+                        g.j = w;
+                        g.rij = -1.0*rwf;                 // x_f - x_w
+                        g.r2 = r2;
+                        g.r = std::sqrt(r2);
+                        g.F = kern.F(g.r);
+                        g.Vj = Vw;
+                        g.FV = g.F*Vw;
+                        const double mf = ps_.m[f];
+                        const double rhof = ps_.rho[f];
+                        fp += (mf/rhof)*pressureGradientTerm<D>::pairSum
+                        (
+                            ps_.p[f], pw, g.FV, g.rij
+                        );
+                        if constexpr (!std::is_same<vTerm, emptyTerm<D>>::value)
+                        {
+                            fv -= mf*viscous.pairAcceleration(ps_.U[f], rhof, g);
+                        }
+                    }
+                );
+
+                vector Fpw(Zero), Fvw(Zero);
+                for (int d = 0; d < D; ++d)
+                {
+                    Fpw[d] = fp[d];
+                    Fvw[d] = fv[d];
+                }
+                Fp += Fpw;
+                Fv += Fvw;
+                Mp += (xw - CofR) ^ Fpw;
+                Mv += (xw - CofR) ^ Fvw;
+            }
         }
-        Fp += Fpw;
-        Fv += Fvw;
-        Mp += (xw - CofR) ^ Fpw;
-        Mv += (xw - CofR) ^ Fvw;
-    }
+    );
 }
 
 
@@ -1325,22 +1168,7 @@ void Foam::SPH::sphSystemD<D>::fluidEnergies
     scalar& internal
 ) const
 {
-    // Specific internal energy e(rho) = int_rho0^rho p(r)/r^2 dr, in terms
-    // of d = rho/rho0 - 1 (log1p, expm1: no cancellation near rho0):
-    //   linear: p = c0^2 (rho - rho0) + pb
-    //       e = c0^2 (ln(1 + d) - d/(1 + d)) + pb d/(rho0 (1 + d))
-    //   Tait:   p = B ((rho/rho0)^gamma - 1) + pb, B = rho0 c0^2/gamma
-    //       e = B/(rho0 (gamma - 1)) ((1 + d)^(gamma - 1) - 1)
-    //         - (B - pb) d/(rho0 (1 + d))       (gamma = 1: B ln(1 + d)/rho0)
     const equationOfState& eos = eos_();
-    const double rho0 = eos.rho0();
-    const double c2 = sqr(eos.c0());
-    const double pb = eos.backgroundPressure();
-    const bool tait = eos.kind() == eosKind::tait;
-    const double gam =
-        tait ? eos.dict().getOrDefault<scalar>("gamma", 7) : 1;
-    const double B = rho0*c2/gam;
-
     double K = 0, P = 0, E = 0;
     for (label i = 0; i < ps_.nOwned; ++i)
     {
@@ -1348,145 +1176,11 @@ void Foam::SPH::sphSystemD<D>::fluidEnergies
         const double m = ps_.m[i];
         K += 0.5*m*magSqr(ps_.U[i]);
         P -= m*dot(g_, ps_.x[i]);
-        const double d = ps_.rho[i]/rho0 - 1;
-        const double inv = d/(rho0*(1 + d));       // 1/rho0 - 1/rho
-        double e;
-        if (!tait)
-        {
-            e = c2*(std::log1p(d) - d/(1 + d)) + pb*inv;
-        }
-        else if (std::abs(gam - 1) < 1e-12)
-        {
-            e = B*std::log1p(d)/rho0 - (B - pb)*inv;
-        }
-        else
-        {
-            e = B/(rho0*(gam - 1))*std::expm1((gam - 1)*std::log1p(d))
-              - (B - pb)*inv;
-        }
-        E += m*e;
+        E += m*eos.internalEnergy(ps_.rho[i]);
     }
     kinetic = K;
     potential = P;
     internal = E;
-}
-
-
-template<int D>
-void Foam::SPH::sphSystemD<D>::stepKickDriftKick(const scalar dt)
-{
-    const label n = ps_.nOwned;
-    std::vector<vec>& a = ps_.extraVector("dUdt");
-    std::vector<double>& dr = ps_.extraScalar("dRhodt");
-    std::vector<vec>& Uh = ps_.extraVector("Uhalf");
-    std::vector<double>& rh = ps_.extraScalar("rhoHalf");
-    const bool dbc = walls_->kind() == wallKind::dynamic;
-    const double hdt = 0.5*dt;
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        if (ps_.type[i] == fluidParticle)
-        {
-            Uh[i] = ps_.U[i] + hdt*a[i];
-            rh[i] = ps_.rho[i] + hdt*dr[i];
-            ps_.x[i] += dt*Uh[i];
-            ps_.U[i] = Uh[i] + hdt*a[i];
-            ps_.rho[i] = rh[i] + hdt*dr[i];
-        }
-        else if (dbc)
-        {
-            rh[i] = ps_.rho[i] + hdt*dr[i];
-            ps_.rho[i] = rh[i] + hdt*dr[i];
-        }
-    }
-
-    evaluate();
-
-    {
-        const label n = ps_.nOwned;
-        std::vector<vec>& a = ps_.extraVector("dUdt");
-        std::vector<double>& dr = ps_.extraScalar("dRhodt");
-        std::vector<vec>& Uh = ps_.extraVector("Uhalf");
-        std::vector<double>& rh = ps_.extraScalar("rhoHalf");
-
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            if (ps_.type[i] == fluidParticle)
-            {
-                ps_.U[i] = Uh[i] + hdt*a[i];
-                ps_.rho[i] = rh[i] + hdt*dr[i];
-            }
-            else if (dbc)
-            {
-                ps_.rho[i] = rh[i] + hdt*dr[i];
-            }
-        }
-    }
-}
-
-
-template<int D>
-void Foam::SPH::sphSystemD<D>::stepPredictorCorrector(const scalar dt)
-{
-    const bool dbc = walls_->kind() == wallKind::dynamic;
-    const double hdt = 0.5*dt;
-
-    evaluate();
-    {
-        const label n = ps_.nOwned;
-        std::vector<vec>& a = ps_.extraVector("dUdt");
-        std::vector<double>& dr = ps_.extraScalar("dRhodt");
-        std::vector<vec>& U0 = ps_.extraVector("Uhalf");
-        std::vector<vec>& x0 = ps_.extraVector("x0");
-        std::vector<double>& r0 = ps_.extraScalar("rhoHalf");
-
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            if (ps_.type[i] == fluidParticle)
-            {
-                U0[i] = ps_.U[i];
-                x0[i] = ps_.x[i];
-                r0[i] = ps_.rho[i];
-                ps_.x[i] += hdt*ps_.U[i];
-                ps_.U[i] += hdt*a[i];
-                ps_.rho[i] += hdt*dr[i];
-            }
-            else if (dbc)
-            {
-                r0[i] = ps_.rho[i];
-                ps_.rho[i] += hdt*dr[i];
-            }
-        }
-    }
-
-    evaluate();
-    {
-        const label n = ps_.nOwned;
-        std::vector<vec>& a = ps_.extraVector("dUdt");
-        std::vector<double>& dr = ps_.extraScalar("dRhodt");
-        std::vector<vec>& U0 = ps_.extraVector("Uhalf");
-        std::vector<vec>& x0 = ps_.extraVector("x0");
-        std::vector<double>& r0 = ps_.extraScalar("rhoHalf");
-
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            if (ps_.type[i] == fluidParticle)
-            {
-                const vec Un = U0[i] + dt*a[i];
-                ps_.x[i] = x0[i] + hdt*(U0[i] + Un);
-                ps_.U[i] = Un;
-                ps_.rho[i] = r0[i] + dt*dr[i];
-            }
-            else if (dbc)
-            {
-                ps_.rho[i] = r0[i] + dt*dr[i];
-            }
-        }
-    }
 }
 
 
@@ -1574,7 +1268,7 @@ void Foam::SPH::sphSystemD<D>::writeState
             runTime_, tmp, timeName, cloudName_, pos, U, rho, p, m, type, id
         );
 
-        if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
+        if (timeScheme_->ratesInState())
         {
             const auto ia = ps.vectors.find("dUdt");
             const auto ir = ps.scalars.find("dRhodt");
@@ -1667,7 +1361,7 @@ void Foam::SPH::sphSystemD<D>::initialise()
     {
         updateNeighbours();
         updateState();
-        prePass();
+        passes(false);
         Info<< "    rates of the last step read from the restart time" << endl;
     }
     else
@@ -1703,10 +1397,7 @@ Foam::scalar Foam::SPH::sphSystemD<D>::stableDeltaT() const
     amax = std::sqrt(amax);
 
     double dt = maxCo_*h_/(c0 + umax);
-    if (viscosity_->kind() == viscosityKind::laminar)
-    {
-        dt = std::min(dt, 0.125*h_*h_/viscosity_->nu());
-    }
+    dt = std::min(dt, viscosity_->maxDeltaT(h_));
     if (amax > 0)
     {
         dt = std::min(dt, 0.25*std::sqrt(h_/amax));
@@ -1723,16 +1414,19 @@ void Foam::SPH::sphSystemD<D>::evolve()
     backup_.copyFrom(ps_);
     backupTime_ = runTime_.value() - dt;
 
-    if (timeScheme_->kind() == timeSchemeKind::kickDriftKick)
-    {
-        stepKickDriftKick(dt);
-    }
-    else
-    {
-        stepPredictorCorrector(dt);
-    }
+    timeScheme_->step
+    (
+        ps_, [this]() { evaluate(); }, dt, walls_->evolvesDensity()
+    );
 
-    applyShifting(dt);
+    if (shifting_->needsKernelSums())
+    {
+        const shiftingStep step
+        {
+            dt, h_, dx_, shifting_->globalVelocity() ? maxSpeed() : 0
+        };
+        shifting_->shift(ps_, step);
+    }
 
     ++step_;
     particleSteps_ += ps_.nFluid();
@@ -1881,9 +1575,9 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
         << "  " << rate << " particle-steps/s"
         << "  threads " << nThreads_ << " (" << cores << " cores)"
         << "  ETA " << eta << " s";
-    if (wallGuardCount_)
+    if (walls_->guardCorrections())
     {
-        Info<< "  wall guard " << wallGuardCount_;
+        Info<< "  wall guard " << walls_->guardCorrections();
     }
     Info<< endl;
     if (starved)
@@ -1905,7 +1599,7 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
             << ", relative change " << (m - startFluidMass_)/startFluidMass_
             << ")" << nl
             << "    particles removed (left the domain) " << nRemoved_ << nl
-            << "    wall guard corrections " << wallGuardCount_
+            << "    wall guard corrections " << walls_->guardCorrections()
             << " (fluid particles put back onto the wall surface)" << nl
             << "    largest Mach number warned about "
             << (machWarned_ > 0 ? Foam::name(machWarned_) : word("none"))

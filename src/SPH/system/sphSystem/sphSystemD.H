@@ -8,18 +8,15 @@ Description
       1. neighbours: wrap periodic positions, reorder the particles in cell
          order (cache locality), append periodic halos, build the cell list;
       2. state: p = p(rho) for the owned particles, halos refreshed;
-      3. pre-pass (only when needed): Adami wall pressure/density/velocity
-         and the renormalised density gradient of the antuono diffusion,
-         both gathered from fluid neighbours in one neighbour pass;
-      4. the fused rate loop: continuity, pressure gradient, viscosity and
-         density diffusion in one gathered neighbour pass, instantiated for
-         (kernel x viscosity x diffusion x shifting); the terms switched off
-         are not in the instantiation;
-      5. after the step, particle shifting (when selected).
+      3.-4. the neighbour passes of src/SPH/pairLoop/ratePasses: the models'
+         pre-passes (Adami walls, the antuono gradient) and the fused rate
+         loop of the pair terms of the case; the terms switched off are not
+         in the instantiation;
+      5. the time scheme's step calls 1-4 as it needs; after the step the
+         shifting model's displacement, the wall model's guard.
 
 SourceFiles
     sphSystemD.C
-    sphSystemDRates.C
     sphSystem2D.C
     sphSystem3D.C
 
@@ -39,6 +36,7 @@ SourceFiles
 #include "wallBoundary.H"
 #include "timeScheme.H"
 #include "particleShifting.H"
+#include "ratePasses.H"
 #include "clockTime.H"
 #include "OFstream.H"
 #include "PtrList.H"
@@ -130,11 +128,6 @@ private:
 
         label step_;
         label nRemoved_;
-        //- Wall-guard corrections so far
-        label wallGuardCount_;
-        //- Fluid particles within the support of a wall particle (set by
-        //  the Adami pre-pass, used by the wall guard)
-        std::vector<std::uint8_t> nearWall_;
         label particleSteps_;
         clockTime clock_;
         scalar lastReportWall_;
@@ -170,51 +163,26 @@ private:
         //- p(rho), viscous velocity of fluid, halos
         void updateState();
 
-        //- Adami wall values and antuono gradient
-        void prePass();
+        //- What the pair terms read in this evaluation
+        evaluationState<D> state();
 
-        //- The fused rate loop
-        void computeRates();
+        //- The models, as the passes see them
+        schemeModels models() const;
 
-        //- Extra sums of the rate loop, compiled in only where an option
-        //  needs them (bits of its EX parameter)
-        enum extraSums
-        {
-            gammaSums = 1,      //!< Gamma, grad Gamma (shifting, TIC)
-            clusterSum = 2,     //!< delta-plus anti-clustering term
-            matrixSum = 4       //!< renormalisation matrix (KGC, TIC)
-        };
-
-        template<class K, viscosityKind VK, diffusionKind DK, int EX>
-        void rateLoop(const K& kern);
-
-        //- Move the fluid particles by the shifting displacement
-        void applyShifting(const scalar dt);
-
-        template<class K>
-        void prePassLoop(const K& kern, const bool adami, const bool grad);
+        //- The neighbour passes (ratePasses.H): pre-passes, and the rate
+        //  loop when rates
+        void passes(const bool rates);
 
         //- Steps 1-4
         void evaluate();
-
-        void stepKickDriftKick(const scalar dt);
-        void stepPredictorCorrector(const scalar dt);
 
         //- Returns the owned fluid particle that failed, or -1
         label checkState() const;
 
         void removeEscaped();
 
-        //- Wall guard (Adami walls): a fluid particle that has passed the
-        //  wall surface (half a spacing beyond the centre of the nearest
-        //  wall particle, along the normal -sum_w grad W V_w) is put back on
-        //  it and its velocity into the wall removed.  The extrapolated wall
-        //  pressure cannot hold a lone particle or a thin film against
-        //  gravity or a fast impact; in a resolved flow it never acts.
+        //- The wall model's guard after the step (adamiWall::guard)
         void wallGuard();
-
-        template<class K>
-        void wallGuardLoop(const K& kern);
 
         //- Outside the domain bounds along a non-periodic direction
         inline bool escaped(const vec& x) const

@@ -21,3 +21,90 @@ Foam::SPH::timeSchemes::kickDriftKick::kickDriftKick(const dictionary& dict)
 :
     timeScheme(dict)
 {}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+template<int D>
+void Foam::SPH::timeSchemes::kickDriftKick::advance
+(
+    particleSet<D>& ps,
+    const std::function<void()>& evaluate,
+    const scalar dt,
+    const bool wallDensity
+)
+{
+    typedef Vec<D> vec;
+
+    std::vector<vec>& a = ps.vectorField("dUdt");
+    std::vector<double>& dr = ps.scalarField("dRhodt");
+    std::vector<vec>& Uh = ps.addVector("Uhalf");
+    std::vector<double>& rh = ps.addScalar("rhoHalf");
+    const double hdt = 0.5*dt;
+
+    // Kick with the rates of the last evaluation, drift, and the predicted
+    // end values (the particles' state if the evaluation below fails)
+    label n = ps.nOwned;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps.type[i] == fluidParticle)
+        {
+            Uh[i] = ps.U[i] + hdt*a[i];
+            rh[i] = ps.rho[i] + hdt*dr[i];
+            ps.x[i] += dt*Uh[i];
+            ps.U[i] = Uh[i] + hdt*a[i];
+            ps.rho[i] = rh[i] + hdt*dr[i];
+        }
+        else if (wallDensity)
+        {
+            rh[i] = ps.rho[i] + hdt*dr[i];
+            ps.rho[i] = rh[i] + hdt*dr[i];
+        }
+    }
+
+    evaluate();
+
+    // Closing kick with the new rates (the evaluation may have reordered
+    // the particles: the fields moved with them)
+    n = ps.nOwned;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps.type[i] == fluidParticle)
+        {
+            ps.U[i] = Uh[i] + hdt*a[i];
+            ps.rho[i] = rh[i] + hdt*dr[i];
+        }
+        else if (wallDensity)
+        {
+            ps.rho[i] = rh[i] + hdt*dr[i];
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::SPH::timeSchemes::kickDriftKick::step
+(
+    particleSet<2>& ps,
+    const std::function<void()>& evaluate,
+    const scalar dt,
+    const bool wallDensity
+) const
+{
+    advance(ps, evaluate, dt, wallDensity);
+}
+
+
+void Foam::SPH::timeSchemes::kickDriftKick::step
+(
+    particleSet<3>& ps,
+    const std::function<void()>& evaluate,
+    const scalar dt,
+    const bool wallDensity
+) const
+{
+    advance(ps, evaluate, dt, wallDensity);
+}

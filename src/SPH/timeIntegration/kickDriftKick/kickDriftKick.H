@@ -43,6 +43,16 @@ class kickDriftKick
 {
 
 
+    //- One step for dimension D
+    template<int D>
+    static void advance
+    (
+        particleSet<D>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    );
+
 public:
 
     //- Runtime type information
@@ -50,7 +60,24 @@ public:
 
     explicit kickDriftKick(const dictionary& dict);
 
-    virtual timeSchemeKind kind() const { return timeSchemeKind::kickDriftKick; }
+    virtual void step
+    (
+        particleSet<2>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    ) const;
+
+    virtual void step
+    (
+        particleSet<3>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    ) const;
+
+    //- The closing kick's rates start the next step
+    virtual bool ratesInState() const { return true; }
 
     virtual label nEvaluations() const { return 1; }
 };

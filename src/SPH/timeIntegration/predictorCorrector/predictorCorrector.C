@@ -21,3 +21,95 @@ Foam::SPH::timeSchemes::predictorCorrector::predictorCorrector(const dictionary&
 :
     timeScheme(dict)
 {}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+template<int D>
+void Foam::SPH::timeSchemes::predictorCorrector::advance
+(
+    particleSet<D>& ps,
+    const std::function<void()>& evaluate,
+    const scalar dt,
+    const bool wallDensity
+)
+{
+    typedef Vec<D> vec;
+
+    const double hdt = 0.5*dt;
+
+    evaluate();
+
+    std::vector<vec>& a = ps.vectorField("dUdt");
+    std::vector<double>& dr = ps.scalarField("dRhodt");
+    std::vector<vec>& U0 = ps.addVector("Uhalf");
+    std::vector<vec>& x0 = ps.addVector("x0");
+    std::vector<double>& r0 = ps.addScalar("rhoHalf");
+
+    // Predictor: half a step with the rates of the start
+    label n = ps.nOwned;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps.type[i] == fluidParticle)
+        {
+            U0[i] = ps.U[i];
+            x0[i] = ps.x[i];
+            r0[i] = ps.rho[i];
+            ps.x[i] += hdt*ps.U[i];
+            ps.U[i] += hdt*a[i];
+            ps.rho[i] += hdt*dr[i];
+        }
+        else if (wallDensity)
+        {
+            r0[i] = ps.rho[i];
+            ps.rho[i] += hdt*dr[i];
+        }
+    }
+
+    evaluate();
+
+    // Corrector: the full step with the rates of the half step
+    n = ps.nOwned;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps.type[i] == fluidParticle)
+        {
+            const vec Un = U0[i] + dt*a[i];
+            ps.x[i] = x0[i] + hdt*(U0[i] + Un);
+            ps.U[i] = Un;
+            ps.rho[i] = r0[i] + dt*dr[i];
+        }
+        else if (wallDensity)
+        {
+            ps.rho[i] = r0[i] + dt*dr[i];
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::SPH::timeSchemes::predictorCorrector::step
+(
+    particleSet<2>& ps,
+    const std::function<void()>& evaluate,
+    const scalar dt,
+    const bool wallDensity
+) const
+{
+    advance(ps, evaluate, dt, wallDensity);
+}
+
+
+void Foam::SPH::timeSchemes::predictorCorrector::step
+(
+    particleSet<3>& ps,
+    const std::function<void()>& evaluate,
+    const scalar dt,
+    const bool wallDensity
+) const
+{
+    advance(ps, evaluate, dt, wallDensity);
+}

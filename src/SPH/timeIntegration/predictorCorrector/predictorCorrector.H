@@ -38,6 +38,16 @@ class predictorCorrector
 {
 
 
+    //- One step for dimension D
+    template<int D>
+    static void advance
+    (
+        particleSet<D>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    );
+
 public:
 
     //- Runtime type information
@@ -45,7 +55,21 @@ public:
 
     explicit predictorCorrector(const dictionary& dict);
 
-    virtual timeSchemeKind kind() const { return timeSchemeKind::predictorCorrector; }
+    virtual void step
+    (
+        particleSet<2>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    ) const;
+
+    virtual void step
+    (
+        particleSet<3>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    ) const;
 
     virtual label nEvaluations() const { return 2; }
 };

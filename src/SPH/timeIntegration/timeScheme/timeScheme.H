@@ -28,6 +28,8 @@ SourceFiles
 #include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
+#include "particleSet.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -35,14 +37,6 @@ namespace Foam
 {
 namespace SPH
 {
-
-//- Identities used for the compile-time dispatch of the pair loops
-enum class timeSchemeKind
-{
-    kickDriftKick,
-    predictorCorrector
-};
-
 
 class timeScheme
 {
@@ -83,7 +77,30 @@ public:
     // Member Functions
 
         //- Identity for the compile-time dispatch
-        virtual timeSchemeKind kind() const = 0;
+        //- Advance the particles by dt: positions, velocities and densities
+        //  of the fluid (and the densities of the walls when wallDensity),
+        //  calling evaluate() for the rates (dUdt, dRhodt) where the scheme
+        //  needs them; the rates of the start of the step are those of the
+        //  last evaluation
+        virtual void step
+        (
+            particleSet<2>& ps,
+            const std::function<void()>& evaluate,
+            const scalar dt,
+            const bool wallDensity
+        ) const = 0;
+
+        virtual void step
+        (
+            particleSet<3>& ps,
+            const std::function<void()>& evaluate,
+            const scalar dt,
+            const bool wallDensity
+        ) const = 0;
+
+        //- The rates of the last step are part of the state (written, and
+        //  read back for an exact restart)
+        virtual bool ratesInState() const { return false; }
 
         //- The entries its dictionary may hold: any other is refused by
         //  New() (a misspelled keyword must not leave a default in use)

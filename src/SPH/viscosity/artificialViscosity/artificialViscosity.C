@@ -19,9 +19,9 @@ namespace viscosityModels
 
 Foam::SPH::viscosityModels::artificialViscosity::artificialViscosity(const dictionary& dict)
 :
-    viscosityModel(dict)
+    viscosityModel(dict),
+    alpha_(dict.get<scalar>("alpha"))
 {
-    alpha_ = dict.get<scalar>("alpha");
     if (!(alpha_ > 0))
     {
         FatalIOErrorInFunction(dict)

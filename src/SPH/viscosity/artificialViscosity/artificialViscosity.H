@@ -42,6 +42,11 @@ class artificialViscosity
 :
     public viscosityModel
 {
+    // Private Data
+
+        //- Coefficient alpha [-]
+        scalar alpha_;
+
 
 
 public:
@@ -51,7 +56,15 @@ public:
 
     explicit artificialViscosity(const dictionary& dict);
 
-    virtual viscosityKind kind() const { return viscosityKind::artificial; }
+    //- The pair term (artificialViscosityTerm.H)
+    template<int D>
+    class term;
+
+    //- Coefficient alpha [-]
+    scalar alpha() const { return alpha_; }
+
+    //- eta^2/h^2 of the 1/(|x_ij|^2 + eta^2) factor (Monaghan's 0.01)
+    static constexpr double eta2OverH2 = 0.01;
 
     //- The base entries and 'alpha'
     virtual wordList entries() const;

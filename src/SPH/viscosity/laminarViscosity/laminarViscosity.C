@@ -19,9 +19,9 @@ namespace viscosityModels
 
 Foam::SPH::viscosityModels::laminarViscosity::laminarViscosity(const dictionary& dict)
 :
-    viscosityModel(dict)
+    viscosityModel(dict),
+    nu_(dict.get<scalar>("nu"))
 {
-    nu_ = dict.get<scalar>("nu");
     if (!(nu_ > 0))
     {
         FatalIOErrorInFunction(dict)
@@ -38,4 +38,13 @@ Foam::wordList Foam::SPH::viscosityModels::laminarViscosity::entries() const
     wordList names(viscosityModel::entries());
     names.append(wordList({"nu"}));
     return names;
+}
+
+
+Foam::scalar Foam::SPH::viscosityModels::laminarViscosity::maxDeltaT
+(
+    const scalar h
+) const
+{
+    return 0.125*h*h/nu_;
 }

@@ -46,6 +46,11 @@ class laminarViscosity
 :
     public viscosityModel
 {
+    // Private Data
+
+        //- Kinematic viscosity [m^2/s]
+        scalar nu_;
+
 
 
 public:
@@ -55,7 +60,19 @@ public:
 
     explicit laminarViscosity(const dictionary& dict);
 
-    virtual viscosityKind kind() const { return viscosityKind::laminar; }
+    //- The pair term (laminarViscosityTerm.H)
+    template<int D>
+    class term;
+
+    //- Kinematic viscosity [m^2/s]
+    scalar nu() const { return nu_; }
+
+    //- eta^2/h^2: eta only guards |x_ij| -> 0 (0.01 would lower the
+    //  Laplacian by about 1.5 % at every resolution)
+    static constexpr double eta2OverH2 = 1e-4;
+
+    //- Explicit diffusion limit 0.125 h^2/nu
+    virtual scalar maxDeltaT(const scalar h) const;
 
     //- The base entries and 'nu'
     virtual wordList entries() const;

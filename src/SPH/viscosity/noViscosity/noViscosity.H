@@ -17,6 +17,7 @@ SourceFiles
 #define SPH_viscosityModels_noViscosity_H
 
 #include "viscosityModel.H"
+#include "pairTerm.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,7 +41,11 @@ public:
 
     explicit noViscosity(const dictionary& dict);
 
-    virtual viscosityKind kind() const { return viscosityKind::none; }
+    //- Adds nothing to the rate loop
+    template<int D>
+    using term = emptyTerm<D>;
+
+    virtual bool viscous() const { return false; }
 
 };
 

@@ -16,9 +16,7 @@ namespace SPH
 
 Foam::SPH::viscosityModel::viscosityModel(const dictionary& dict)
 :
-    dict_(dict),
-    alpha_(0),
-    nu_(0)
+    dict_(dict)
 {}
 
 
@@ -30,3 +28,7 @@ Foam::wordList Foam::SPH::viscosityModel::entries() const
 }
 
 
+Foam::scalar Foam::SPH::viscosityModel::maxDeltaT(const scalar) const
+{
+    return GREAT;
+}

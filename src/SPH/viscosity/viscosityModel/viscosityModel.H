@@ -3,8 +3,11 @@ Class
     Foam::SPH::viscosityModel
 
 Description
-    Viscous term of the momentum equation.  The pair term is compiled into the
-    fused force loop for the selected kind; 'none' adds no work to that loop.
+    Viscous term of the momentum equation.  Each model holds its parameters
+    and, in its folder, its pair term (<model>Term.H: the formula, compiled
+    into the fused rate loop, src/SPH/pairLoop); 'none' adds no work to that
+    loop.  The models the loop is instantiated for are listed in
+    viscosityTypes.H.
 
 Usage
     Sub-dictionary \c viscosity of the \c fluid dictionary in
@@ -42,27 +45,12 @@ namespace Foam
 namespace SPH
 {
 
-//- Identities used for the compile-time dispatch of the pair loops
-enum class viscosityKind
-{
-    none,
-    artificial,
-    laminar
-};
-
-
 class viscosityModel
 {
 protected:
 
     //- The model's dictionary (kept for error messages)
     const dictionary& dict_;
-
-    //- Artificial viscosity coefficient alpha [-]
-    scalar alpha_;
-
-    //- Kinematic viscosity [m^2/s]
-    scalar nu_;
 
 public:
 
@@ -93,9 +81,6 @@ public:
 
     // Member Functions
 
-        //- Identity for the compile-time dispatch
-        virtual viscosityKind kind() const = 0;
-
         //- The entries its dictionary may hold: any other is refused by
         //  New() (a misspelled keyword must not leave a default in use)
         virtual wordList entries() const;
@@ -103,20 +88,13 @@ public:
         const dictionary& dict() const { return dict_; }
 
 
-        //- Artificial viscosity coefficient [-] (0 unless artificial)
-        scalar alpha() const { return alpha_; }
+        //- Largest stable time step of the term for smoothing length h
+        //  [s] (GREAT: no limit of its own)
+        virtual scalar maxDeltaT(const scalar h) const;
 
-        //- Kinematic viscosity [m^2/s] (0 unless laminar)
-        scalar nu() const { return nu_; }
-
-        //- eta^2/h^2 of the 1/(|x_ij|^2 + eta^2) factor: 0.01 for the
-        //  artificial term (Monaghan's), 1e-4 for the laminar one, where
-        //  eta only guards |x_ij| -> 0 (0.01 would lower the Laplacian by
-        //  about 1.5 % at every resolution)
-        scalar eta2OverH2() const
-        {
-            return kind() == viscosityKind::laminar ? 1e-4 : 0.01;
-        }
+        //- Force of the fluid on the wall particles (sphForces) includes
+        //  this term
+        virtual bool viscous() const { return true; }
 };
 
 

@@ -1,0 +1,206 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::wallBoundaries::adamiWall::prePassTerm
+
+Description
+    The extrapolation of Adami et al. (2012) for each wall particle w from
+    its fluid neighbours f (formula in adamiWall.H), fixed walls (a_w = 0):
+
+        p_w  = (sum_f p_f W_wf + g.sum_f rho_f x_wf W_wf)/sum_f W_wf
+               [clipped at p_b with noTension]
+        rho_w = rho(p_w),  V_w = m_w/rho_w
+        Uw_w = 2 u_w - u~_w (no slip) or u~_w (free slip),
+        u~_w = sum_f u_f W_wf/sum_f W_wf
+
+    and, for a wall with no fluid in its support, p_b, rho0 and u_w.  The
+    fluid neighbours of a wall are flagged (nearWall) for the guard.
+
+    guard: see adamiWall::guard.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_wallBoundaries_adamiWallTerm_H
+#define SPH_wallBoundaries_adamiWallTerm_H
+
+#include "adamiWall.H"
+#include "equationOfState.H"
+#include "evaluationState.H"
+#include "pairTerm.H"
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace wallBoundaries
+{
+
+template<int D>
+class adamiWall::prePassTerm
+{
+    typedef Vec<D> vec;
+
+    // Not restrict: the wall entries of p, rho, Uw and V are written here
+    // while the fluid entries are read
+    particleSet<D>& ps_;
+    double* V_;
+    const equationOfState& eos_;
+    vec g_;
+    bool noSlip_;
+    bool noTension_;
+    double pb_;
+    double rho0_;
+    std::uint8_t* near_;
+
+public:
+
+    static constexpr bool needsW = true;
+
+    struct accumulator
+    {
+        double sumW;
+        double sumPW;
+        vec sumRhoRW;
+        vec sumUW;
+    };
+
+    prePassTerm
+    (
+        const adamiWall& model,
+        const evaluationState<D>& s,
+        const equationOfState& eos
+    )
+    :
+        ps_(s.ps),
+        V_(s.ps.scalarField("V").data()),
+        eos_(eos),
+        g_(s.g),
+        noSlip_(model.noSlip()),
+        noTension_(model.noTension()),
+        pb_(eos.backgroundPressure()),
+        rho0_(eos.rho0()),
+        near_(model.nearWall().data())
+    {}
+
+    //- Computed for the wall particles
+    inline bool selects(const label i) const
+    {
+        return ps_.type[i] == wallParticle;
+    }
+
+    inline void begin(const label, accumulator& acc) const
+    {
+        acc.sumW = 0;
+        acc.sumPW = 0;
+        acc.sumRhoRW = vec::zero();
+        acc.sumUW = vec::zero();
+    }
+
+    inline void pair(accumulator& acc, const pairGeometry<D>& g) const
+    {
+        const label j = g.j;
+        if (ps_.type[j] != fluidParticle) return;
+        // Fluid within the support of a wall: checked by the guard after
+        // the step (the same value from every writer)
+        const label n = ps_.nOwned;
+        const label src = j < n ? j : ps_.haloSource[j - n];
+        #pragma omp atomic write
+        near_[src] = 1;
+        const double W = g.W;
+        acc.sumW += W;
+        acc.sumPW += ps_.p[j]*W;
+        acc.sumRhoRW += (ps_.rho[j]*W)*g.rij;
+        acc.sumUW += W*ps_.U[j];
+    }
+
+    template<class Sums>
+    inline void finish
+    (
+        const label i,
+        accumulator& acc,
+        const Sums&,
+        particleRates<D>&
+    ) const
+    {
+        if (acc.sumW > 0)
+        {
+            ps_.p[i] = (acc.sumPW + dot(g_, acc.sumRhoRW))/acc.sumW;
+            if (noTension_ && ps_.p[i] < pb_) ps_.p[i] = pb_;
+            ps_.rho[i] = eos_.density(ps_.p[i]);
+            const vec ut = (1.0/acc.sumW)*acc.sumUW;
+            ps_.Uw[i] = noSlip_ ? 2.0*ps_.U[i] - ut : ut;
+        }
+        else
+        {
+            ps_.p[i] = pb_;
+            ps_.rho[i] = rho0_;
+            ps_.Uw[i] = ps_.U[i];
+        }
+        V_[i] = ps_.m[i]/ps_.rho[i];
+    }
+};
+
+
+template<int D, class Kernel>
+void adamiWall::guard
+(
+    const Kernel& kern,
+    particleSet<D>& ps,
+    const cellList<D>& cells,
+    const double dx
+) const
+{
+    typedef Vec<D> vec;
+
+    const label n = ps.nOwned;
+    if (nearWall_.size() != size_t(n)) return;
+    const auto& type = ps.type;
+    const std::vector<double>& V = ps.scalarField("V");
+    const double halfDx = 0.5*dx;
+    label nFixed = 0;
+
+    #pragma omp parallel for schedule(dynamic, 64) reduction(+: nFixed)
+    for (label i = 0; i < n; ++i)
+    {
+        if (!nearWall_[i] || type[i] != fluidParticle) continue;
+        const vec xi = ps.x[i];
+        vec gW = vec::zero();
+        double best = GREAT;
+        label jw = -1;
+        cells.forNeighbours
+        (
+            xi, ps.x,
+            [&](const label j, const vec& rij, const double r2)
+            {
+                if (type[j] != wallParticle) return;
+                gW += (kern.F(std::sqrt(r2))*V[j])*rij;
+                if (r2 < best) { best = r2; jw = j; }
+            }
+        );
+        const double g = mag(gW);
+        if (jw < 0 || !(g > 0)) continue;
+        // Unit normal out of the wall (grad_i W points toward the walls)
+        const vec nw = (-1.0/g)*gW;
+        // Distance to the wall surface, half a spacing beyond the nearest
+        // wall particle's centre
+        const double d = dot(xi - ps.x[jw], nw) - halfDx;
+        if (d < 0)
+        {
+            ps.x[i] = xi - d*nw;
+            const double un = dot(ps.U[i], nw);
+            if (un < 0) ps.U[i] -= un*nw;
+            ++nFixed;
+        }
+    }
+    guardCount_ += nFixed;
+}
+
+} // End namespace wallBoundaries
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

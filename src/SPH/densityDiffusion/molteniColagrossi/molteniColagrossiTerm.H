@@ -1,0 +1,15 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The pair term of the Molteni & Colagrossi diffusion is
+    densityDiffusionTerm with no correction: psi_ij = -2 (rho_j - rho_i).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_densityDiffusions_molteniColagrossiTerm_H
+#define SPH_densityDiffusions_molteniColagrossiTerm_H
+
+#include "molteniColagrossi.H"
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The neighbour passes of one rate evaluation and the wall guard, for a
+    compile-time kernel and dimension (definitions in ratePassesI.H,
+    instantiated per kernel in ratePasses<Kernel>.C, so that they compile
+    in parallel):
+
+      evaluatePasses:
+        1. the models' pre-passes (the Adami wall extrapolation, the
+           renormalised density gradient of the antuono diffusion), each a
+           fusedLoop over the particles it selects; halos refreshed;
+        2. the rate loop: one fusedLoop of the terms of the case,
+             [renormalisationTerm] [kernelSumsTerm] shifting's term,
+             continuityTerm, viscosity's term, diffusion's term,
+             pressureGradientTerm
+           (bracketed: only when an option needs them), with the models'
+           terms chosen from their type lists (viscosityTypes.H,
+           densityDiffusionTypes.H, particleShiftingTypes.H), and gravity
+           as the rates' start value; dUdt and dRhodt of the fluid (and of
+           the walls of a model that evolves their density).
+
+      (rates false: the pre-passes only, for a restart that read the rates)
+
+      wallGuardPass: the wall model's guard after the step (if it has one).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_ratePasses_H
+#define SPH_ratePasses_H
+
+#include "evaluationState.H"
+#include "cellList.H"
+#include "equationOfState.H"
+#include "viscosityModel.H"
+#include "densityDiffusion.H"
+#include "wallBoundary.H"
+#include "particleShifting.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+//- The models and options of the scheme, as the passes see them
+struct schemeModels
+{
+    const equationOfState& eos;
+    const viscosityModel& viscosity;
+    const densityDiffusion& diffusion;
+    const wallBoundary& walls;
+    const particleShifting& shifting;
+
+    //- Kernel-gradient correction of the continuity / momentum terms
+    bool kgcContinuity;
+    bool kgcMomentum;
+
+    //- Tensile instability control
+    bool tic;
+};
+
+
+template<int D, class Kernel>
+void evaluatePasses
+(
+    const Kernel& kern,
+    const schemeModels& models,
+    const evaluationState<D>& state,
+    cellList<D>& cells,
+    const bool rates = true
+);
+
+
+template<int D, class Kernel>
+void wallGuardPass
+(
+    const Kernel& kern,
+    const schemeModels& models,
+    particleSet<D>& ps,
+    const cellList<D>& cells,
+    const double dx
+);
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,295 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Definitions of ratePasses.H, included by the per-kernel translation
+    units only.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_ratePassesI_H
+#define SPH_ratePassesI_H
+
+#include "ratePasses.H"
+#include "fusedLoop.H"
+#include "typeList.H"
+#include "continuityTerm.H"
+#include "pressureGradientTerm.H"
+#include "kernelSumsTerm.H"
+#include "renormalisationTerm.H"
+#include "viscosityTypes.H"
+#include "densityDiffusionTypes.H"
+#include "particleShiftingTypes.H"
+#include "wallBoundaryTypes.H"
+#include <type_traits>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace detail
+{
+
+//- The rate loop over a given list of terms
+template<int D, class Kernel, class... Terms>
+void rateLoop
+(
+    const Kernel& kern,
+    const evaluationState<D>& s,
+    const cellList<D>& cells,
+    const Terms&... terms
+)
+{
+    typedef Vec<D> vec;
+    particleSet<D>& ps = s.ps;
+    vec* __restrict__ a = ps.vectorField("dUdt").data();
+    double* __restrict__ dr = ps.scalarField("dRhodt").data();
+    const std::uint8_t* __restrict__ type = ps.type.data();
+    const bool wallRates = s.wallRates;
+    const vec g = s.g;
+
+    fusedLoop<D>
+    (
+        cells, ps.x, s.V(), ps.nOwned, kern,
+        [=](const label i) { return type[i] == fluidParticle || wallRates; },
+        everyParticle(),
+        [=](const label i, particleRates<D>& out)
+        {
+            out.dUdt = type[i] == fluidParticle ? g : vec::zero();
+            out.dRhodt = 0;
+        },
+        [=](const label i, const particleRates<D>& out)
+        {
+            a[i] = out.dUdt;
+            dr[i] = out.dRhodt;
+        },
+        [=](const label i)
+        {
+            a[i] = vec::zero();
+            dr[i] = 0;
+        },
+        terms...
+    );
+}
+
+
+//- A pre-pass: the term over the particles it selects (scan: whether to
+//  visit the neighbours of a selected one)
+template<int D, class Kernel, class Term, class Scan>
+void prePassLoop
+(
+    const Kernel& kern,
+    const evaluationState<D>& s,
+    const cellList<D>& cells,
+    const Term& term,
+    const Scan& scan
+)
+{
+    fusedLoop<D>
+    (
+        cells, s.ps.x, s.V(), s.ps.nOwned, kern,
+        [&](const label i) { return term.selects(i); },
+        scan,
+        [](const label, particleRates<D>&) {},
+        noStore(),
+        [](const label) {},
+        term
+    );
+}
+
+
+//- The models' pre-passes; returns whether any ran
+template<int D, class Kernel>
+bool prePasses
+(
+    const Kernel& kern,
+    const schemeModels& models,
+    const evaluationState<D>& s,
+    cellList<D>& cells
+)
+{
+    particleSet<D>& ps = s.ps;
+    bool ran = false;
+
+    visitType<wallBoundaryTypes>
+    (
+        models.walls,
+        [&](const auto& walls)
+        {
+            typedef std::decay_t<decltype(walls)> model;
+            if constexpr (model::hasPrePass)
+            {
+                if (ps.nFluid() == ps.nOwned) return;
+                walls.nearWall().assign(ps.nOwned, 0);
+                // Wall particles with no fluid in the cells around (most
+                // of a 3D tank's walls) are not scanned
+                cells.countMarked(ps.type.data(), fluidParticle);
+                const typename model::template prePassTerm<D> term
+                (
+                    walls, s, models.eos
+                );
+                prePassLoop<D>
+                (
+                    kern, s, cells, term,
+                    [&](const label i)
+                    {
+                        return cells.anyMarkedAround(ps.x[i]);
+                    }
+                );
+                ran = true;
+            }
+        }
+    );
+
+    visitType<densityDiffusionTypes>
+    (
+        models.diffusion,
+        [&](const auto& diffusion)
+        {
+            typedef std::decay_t<decltype(diffusion)> model;
+            if constexpr (model::hasPrePass)
+            {
+                const typename model::template prePassTerm<D> term
+                (
+                    diffusion, s
+                );
+                prePassLoop<D>(kern, s, cells, term, everyParticle());
+                ran = true;
+            }
+        }
+    );
+
+    return ran;
+}
+
+} // End namespace detail
+
+
+template<int D, class Kernel>
+void evaluatePasses
+(
+    const Kernel& kern,
+    const schemeModels& models,
+    const evaluationState<D>& s,
+    cellList<D>& cells,
+    const bool rates
+)
+{
+    particleSet<D>& ps = s.ps;
+
+    if (detail::prePasses<D>(kern, models, s, cells) && ps.size() > ps.nOwned)
+    {
+        ps.updateHalos();
+    }
+    if (!rates) return;
+
+    // Shared sums, compiled in only where an option needs them: the kernel
+    // sums for shifting, the diffusion's surface fade and TIC; the
+    // renormalisation matrix for the kernel corrections and TIC
+    const bool kernelSums =
+        models.shifting.needsKernelSums()
+     || models.diffusion.surfaceFade()
+     || models.tic;
+    const bool matrix =
+        models.kgcContinuity || models.kgcMomentum || models.tic;
+
+    const continuityTerm<D> continuity(s, models.kgcContinuity);
+    const pressureGradientTerm<D> pressure(s, models.tic, models.kgcMomentum);
+
+    visitType<viscosityTypes>(models.viscosity, [&](const auto& vm)
+    {
+    visitType<densityDiffusionTypes>(models.diffusion, [&](const auto& dm)
+    {
+    visitType<particleShiftingTypes>(models.shifting, [&](const auto& sm)
+    {
+    visitIndex<2>(kernelSums, [&](auto withSums)
+    {
+    visitIndex<2>(matrix, [&](auto withMatrix)
+    {
+        typedef typename std::decay_t<decltype(vm)>::template term<D> vTerm;
+        typedef typename std::decay_t<decltype(dm)>::template term<D> dTerm;
+        typedef typename std::decay_t<decltype(sm)>::template term<D> sTerm;
+        constexpr bool S = decltype(withSums)::value;
+        constexpr bool M = decltype(withMatrix)::value;
+
+        // A shifting term reads the kernel sums: never selected without
+        if constexpr (S || std::is_same<sTerm, emptyTerm<D>>::value)
+        {
+            const vTerm viscous(vm, s);
+            const dTerm diffusion(dm, s);
+            const sTerm shifting(sm, s, kern);
+            if constexpr (S && M)
+            {
+                detail::rateLoop<D>
+                (
+                    kern, s, cells,
+                    renormalisationTerm<D>(s, models.kgcContinuity || models.kgcMomentum),
+                    kernelSumsTerm<D>(s, kern.W0()),
+                    shifting, continuity, viscous, diffusion, pressure
+                );
+            }
+            else if constexpr (M)
+            {
+                detail::rateLoop<D>
+                (
+                    kern, s, cells,
+                    renormalisationTerm<D>(s, models.kgcContinuity || models.kgcMomentum),
+                    shifting, continuity, viscous, diffusion, pressure
+                );
+            }
+            else if constexpr (S)
+            {
+                detail::rateLoop<D>
+                (
+                    kern, s, cells,
+                    kernelSumsTerm<D>(s, kern.W0()),
+                    shifting, continuity, viscous, diffusion, pressure
+                );
+            }
+            else
+            {
+                detail::rateLoop<D>
+                (
+                    kern, s, cells,
+                    shifting, continuity, viscous, diffusion, pressure
+                );
+            }
+        }
+    });
+    });
+    });
+    });
+    });
+}
+
+
+template<int D, class Kernel>
+void wallGuardPass
+(
+    const Kernel& kern,
+    const schemeModels& models,
+    particleSet<D>& ps,
+    const cellList<D>& cells,
+    const double dx
+)
+{
+    visitType<wallBoundaryTypes>
+    (
+        models.walls,
+        [&](const auto& walls)
+        {
+            typedef std::decay_t<decltype(walls)> model;
+            if constexpr (model::hasGuard)
+            {
+                walls.guard(kern, ps, cells, dx);
+            }
+        }
+    );
+}
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

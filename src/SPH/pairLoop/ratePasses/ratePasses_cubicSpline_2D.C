@@ -1,0 +1,22 @@
+// The passes for the cubicSpline kernel in 2D (one translation unit per kernel
+// and dimension: they compile in parallel)
+#include "ratePassesI.H"
+#include "cubicSpline.H"
+
+namespace Foam
+{
+namespace SPH
+{
+    typedef kernelEval<cubicSplineFunction, 2> cubicSpline2D;
+    template void evaluatePasses<2, cubicSpline2D>
+    (
+        const cubicSpline2D&, const schemeModels&, const evaluationState<2>&,
+        cellList<2>&, const bool
+    );
+    template void wallGuardPass<2, cubicSpline2D>
+    (
+        const cubicSpline2D&, const schemeModels&, particleSet<2>&,
+        const cellList<2>&, const double
+    );
+}
+}

@@ -1,0 +1,22 @@
+// The passes for the gaussian kernel in 2D (one translation unit per kernel
+// and dimension: they compile in parallel)
+#include "ratePassesI.H"
+#include "gaussian.H"
+
+namespace Foam
+{
+namespace SPH
+{
+    typedef kernelEval<gaussianFunction, 2> gaussian2D;
+    template void evaluatePasses<2, gaussian2D>
+    (
+        const gaussian2D&, const schemeModels&, const evaluationState<2>&,
+        cellList<2>&, const bool
+    );
+    template void wallGuardPass<2, gaussian2D>
+    (
+        const gaussian2D&, const schemeModels&, particleSet<2>&,
+        const cellList<2>&, const double
+    );
+}
+}

@@ -1,0 +1,22 @@
+// The passes for the quinticSpline kernel in 3D (one translation unit per kernel
+// and dimension: they compile in parallel)
+#include "ratePassesI.H"
+#include "quinticSpline.H"
+
+namespace Foam
+{
+namespace SPH
+{
+    typedef kernelEval<quinticSplineFunction, 3> quinticSpline3D;
+    template void evaluatePasses<3, quinticSpline3D>
+    (
+        const quinticSpline3D&, const schemeModels&, const evaluationState<3>&,
+        cellList<3>&, const bool
+    );
+    template void wallGuardPass<3, quinticSpline3D>
+    (
+        const quinticSpline3D&, const schemeModels&, particleSet<3>&,
+        const cellList<3>&, const double
+    );
+}
+}

@@ -1,0 +1,22 @@
+// The passes for the wendlandC2 kernel in 2D (one translation unit per kernel
+// and dimension: they compile in parallel)
+#include "ratePassesI.H"
+#include "wendlandC2.H"
+
+namespace Foam
+{
+namespace SPH
+{
+    typedef kernelEval<wendlandC2Function, 2> wendlandC22D;
+    template void evaluatePasses<2, wendlandC22D>
+    (
+        const wendlandC22D&, const schemeModels&, const evaluationState<2>&,
+        cellList<2>&, const bool
+    );
+    template void wallGuardPass<2, wendlandC22D>
+    (
+        const wendlandC22D&, const schemeModels&, particleSet<2>&,
+        const cellList<2>&, const double
+    );
+}
+}

@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::shiftingModels::deltaPlusShifting::term
+
+Description
+    The anti-clustering sums of delta-plus shifting (formula in
+    deltaPlusShifting.H), after kernelSumsTerm in the list:
+
+        G_i   = sum_j (W_ij/W(dx))^4 grad_i W_ij V_j
+        G_c,i = sum_j max((W_ij/W(dx))^4 - (W(rc)/W(dx))^4, 0) grad_i W_ij V_j
+
+    stored as shiftGradient = grad Gamma_i + R G_i and shiftCloseGradient
+    = R G_c,i (only with closePairRadius > 0).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_shiftingModels_deltaPlusShiftingTerm_H
+#define SPH_shiftingModels_deltaPlusShiftingTerm_H
+
+#include "deltaPlusShifting.H"
+#include "kernelSumsTerm.H"
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace shiftingModels
+{
+
+template<int D>
+class deltaPlusShifting::term
+{
+    typedef Vec<D> vec;
+
+    double R_;
+    double invWdx_;
+    bool closeOn_;
+    double wc4_;
+    vec* __restrict__ shiftGradient_;
+    vec* __restrict__ closeGradient_;
+
+public:
+
+    static constexpr bool needsW = true;
+
+    struct accumulator
+    {
+        vec gC;
+        vec gCc;
+    };
+
+    template<class Kernel>
+    term
+    (
+        const deltaPlusShifting& model,
+        const evaluationState<D>& s,
+        const Kernel& kern
+    )
+    :
+        R_(model.R()),
+        invWdx_(1.0/kern.W(s.dx)),
+        closeOn_(model.closePairRadius() > 0),
+        wc4_
+        (
+            closeOn_
+          ? std::pow(kern.W(model.closePairRadius()*s.dx)*invWdx_, 4)
+          : 0.0
+        ),
+        shiftGradient_(s.ps.addVector("shiftGradient").data()),
+        closeGradient_
+        (
+            closeOn_ ? s.ps.addVector("shiftCloseGradient").data() : nullptr
+        )
+    {}
+
+    inline void begin(const label, accumulator& acc) const
+    {
+        acc.gC = vec::zero();
+        acc.gCc = vec::zero();
+    }
+
+    inline void pair(accumulator& acc, const pairGeometry<D>& g) const
+    {
+        const double w2 = g.W*invWdx_*g.W*invWdx_;
+        acc.gC += (w2*w2*g.FV)*g.rij;
+        // Pairs closer than rc: the part above the value at rc (zero on a
+        // lattice)
+        if (closeOn_)
+        {
+            acc.gCc += (std::max(w2*w2 - wc4_, 0.0)*g.FV)*g.rij;
+        }
+    }
+
+    template<class Sums>
+    inline void finish
+    (
+        const label i,
+        accumulator& acc,
+        const Sums& sums,
+        particleRates<D>&
+    ) const
+    {
+        static_assert
+        (
+            Sums::template has<kernelSumsTerm<D>>(),
+            "deltaPlusShifting::term comes after kernelSumsTerm"
+        );
+        shiftGradient_[i] =
+            sums.template find<kernelSumsTerm<D>>()->gradGamma + R_*acc.gC;
+        if (closeOn_) closeGradient_[i] = R_*acc.gCc;
+    }
+};
+
+} // End namespace shiftingModels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

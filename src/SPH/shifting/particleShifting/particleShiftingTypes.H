@@ -1,0 +1,33 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The particle shifting models the pair loops are instantiated for (see
+    viscosityTypes.H for what a missing entry does).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_particleShiftingTypes_H
+#define SPH_particleShiftingTypes_H
+
+#include "typeList.H"
+#include "noShifting.H"
+#include "fickianShifting.H"
+#include "deltaPlusShiftingTerm.H"
+
+namespace Foam
+{
+namespace SPH
+{
+
+typedef typeList
+<
+    shiftingModels::noShifting,
+    shiftingModels::fickianShifting,
+    shiftingModels::deltaPlusShifting
+> particleShiftingTypes;
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

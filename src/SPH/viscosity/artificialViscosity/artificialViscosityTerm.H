@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::viscosityModels::artificialViscosity::term
+
+Description
+    The pair term of the artificial viscosity (formula in
+    artificialViscosity.H), for approaching pairs only:
+
+        a_i += sum_j m_j alpha h c0 min(u_ij.x_ij, 0)
+               /((|x_ij|^2 + 0.01 h^2) rho_ij) F_ij x_ij
+
+    u_ij uses the wall velocity Uw_j of wall neighbours.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_viscosityModels_artificialViscosityTerm_H
+#define SPH_viscosityModels_artificialViscosityTerm_H
+
+#include "artificialViscosity.H"
+#include "evaluationState.H"
+#include "pairTerm.H"
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace viscosityModels
+{
+
+template<int D>
+class artificialViscosity::term
+{
+    typedef Vec<D> vec;
+
+    const vec* __restrict__ U_;
+    const vec* __restrict__ Uw_;
+    const double* __restrict__ rho_;
+    const double* __restrict__ m_;
+    const std::uint8_t* __restrict__ type_;
+    double alphaHc0_;
+    double eta2_;
+
+public:
+
+    static constexpr bool needsW = false;
+
+    struct accumulator
+    {
+        vec ui;
+        double rhoi;
+        vec accV;
+    };
+
+    term(const artificialViscosity& model, const evaluationState<D>& s)
+    :
+        U_(s.ps.U.data()),
+        Uw_(s.ps.Uw.data()),
+        rho_(s.ps.rho.data()),
+        m_(s.ps.m.data()),
+        type_(s.ps.type.data()),
+        alphaHc0_(model.alpha()*s.h*s.c0),
+        eta2_(eta2OverH2*s.h*s.h)
+    {}
+
+    //- Acceleration of i by neighbour j (velocity ui, density rhoi)
+    inline vec pairAcceleration
+    (
+        const vec& ui,
+        const double rhoi,
+        const pairGeometry<D>& g
+    ) const
+    {
+        // Pi_ij = -alpha h c0 vr/(r2 + eta2)/rho_ij for approaching pairs
+        // (vr < 0): branch-free
+        const label j = g.j;
+        const vec vij = ui - Uw_[j];
+        const double vr = std::min(dot(vij, g.rij), 0.0);
+        const double mPiF =
+            m_[j]*alphaHc0_*vr*g.F/((g.r2 + eta2_)*0.5*(rhoi + rho_[j]));
+        return mPiF*g.rij;
+    }
+
+    inline void begin(const label i, accumulator& acc) const
+    {
+        acc.ui = U_[i];
+        acc.rhoi = rho_[i];
+        acc.accV = vec::zero();
+    }
+
+    inline void pair(accumulator& acc, const pairGeometry<D>& g) const
+    {
+        acc.accV += pairAcceleration(acc.ui, acc.rhoi, g);
+    }
+
+    template<class Sums>
+    inline void finish
+    (
+        const label i,
+        accumulator& acc,
+        const Sums&,
+        particleRates<D>& out
+    ) const
+    {
+        if (type_[i] == fluidParticle) out.dUdt += acc.accV;
+    }
+};
+
+} // End namespace viscosityModels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
