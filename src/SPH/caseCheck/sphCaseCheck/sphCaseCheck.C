@@ -3,15 +3,11 @@
 #include "sphSystem.H"
 #include "kernel.H"
 #include "equationOfState.H"
-#include "cellList.H"
 #include "uniformDimensionedFields.H"
 #include "OStringStream.H"
 #include <cmath>
-#include <queue>
-#include <vector>
 #include <limits>
 #include <algorithm>
-#include <cstdint>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -79,471 +75,6 @@ string percent(const scalar ns)
 }
 
 
-//- Voxels of the domain: 0 empty, 1 fluid, 2 wall
-template<int D>
-class voxels
-{
-public:
-
-    int n[D];
-    double lo[D];
-    double c[D];
-    bool per[D];
-    label size;
-    std::vector<std::uint8_t> state;
-
-    voxels
-    (
-        const boundBox& bb,
-        const FixedList<bool, 3>& periodic,
-        const double dx,
-        const label maxCells
-    )
-    {
-        double side = dx;
-        for (int pass = 0; pass < 200; ++pass)
-        {
-            double total = 1;
-            for (int d = 0; d < D; ++d)
-            {
-                total *= std::max(1.0, std::floor(bb.span()[d]/side));
-            }
-            if (total <= maxCells) break;
-            side *= 1.1;
-        }
-        size = 1;
-        for (int d = 0; d < D; ++d)
-        {
-            n[d] = std::max(1, int(std::floor(bb.span()[d]/side)));
-            c[d] = bb.span()[d]/n[d];
-            lo[d] = bb.min()[d];
-            per[d] = periodic[d];
-            size *= n[d];
-        }
-        state.assign(size, 0);
-    }
-
-    double maxSide() const
-    {
-        double m = 0;
-        for (int d = 0; d < D; ++d) m = std::max(m, c[d]);
-        return m;
-    }
-
-    label index(const int* ijk) const
-    {
-        label k = 0;
-        for (int d = D - 1; d >= 0; --d) k = k*n[d] + ijk[d];
-        return k;
-    }
-
-    void coords(label k, int* ijk) const
-    {
-        for (int d = 0; d < D; ++d)
-        {
-            ijk[d] = int(k % n[d]);
-            k /= n[d];
-        }
-    }
-
-    point centre(const label k) const
-    {
-        int ijk[D];
-        coords(k, ijk);
-        point p(Zero);
-        for (int d = 0; d < D; ++d) p[d] = lo[d] + (ijk[d] + 0.5)*c[d];
-        return p;
-    }
-
-    //- Cell of a point; false when outside (in a non-periodic direction)
-    bool cellOf(const point& p, int* ijk) const
-    {
-        for (int d = 0; d < D; ++d)
-        {
-            int i = int(std::floor((p[d] - lo[d])/c[d]));
-            if (per[d])
-            {
-                i = ((i % n[d]) + n[d]) % n[d];
-            }
-            else if (i < 0 || i >= n[d])
-            {
-                return false;
-            }
-            ijk[d] = i;
-        }
-        return true;
-    }
-
-    //- On a face of the domain that is not periodic
-    bool onOpenFace(const label k) const
-    {
-        int ijk[D];
-        coords(k, ijk);
-        for (int d = 0; d < D; ++d)
-        {
-            if (!per[d] && (ijk[d] == 0 || ijk[d] == n[d] - 1)) return true;
-        }
-        return false;
-    }
-
-    //- f(nb) for the face neighbours of cell k (periodic wrap)
-    template<class F>
-    void forFaceNeighbours(const label k, F&& f) const
-    {
-        int ijk[D];
-        coords(k, ijk);
-        for (int d = 0; d < D; ++d)
-        {
-            for (int s = -1; s <= 1; s += 2)
-            {
-                int q[D];
-                for (int e = 0; e < D; ++e) q[e] = ijk[e];
-                q[d] += s;
-                if (q[d] < 0 || q[d] >= n[d])
-                {
-                    if (!per[d] || n[d] < 3) continue;
-                    q[d] = (q[d] + n[d]) % n[d];
-                }
-                f(index(q));
-            }
-        }
-    }
-
-    //- f(k, distance) for the cells whose centre lies within r of p
-    //  (periodic wrap; the distance to the nearest image)
-    template<class F>
-    void forCellsNear(const point& p, const double r, F&& f) const
-    {
-        int lo_[D], hi_[D];
-        for (int d = 0; d < D; ++d)
-        {
-            lo_[d] = int(std::floor((p[d] - r - lo[d])/c[d] - 0.5)) + 1;
-            hi_[d] = int(std::floor((p[d] + r - lo[d])/c[d] - 0.5));
-            if (!per[d])
-            {
-                lo_[d] = std::max(lo_[d], 0);
-                hi_[d] = std::min(hi_[d], n[d] - 1);
-            }
-        }
-        int q[D];
-        for (int d = 0; d < D; ++d) q[d] = lo_[d];
-        if (D > 0)
-        {
-            for (int d = 0; d < D; ++d) if (lo_[d] > hi_[d]) return;
-        }
-        while (true)
-        {
-            double r2 = 0;
-            int w[D];
-            for (int d = 0; d < D; ++d)
-            {
-                const double x = lo[d] + (q[d] + 0.5)*c[d] - p[d];
-                r2 += x*x;
-                w[d] = per[d] ? ((q[d] % n[d]) + n[d]) % n[d] : q[d];
-            }
-            if (r2 < r*r) f(index(w), std::sqrt(r2));
-            int d = 0;
-            while (d < D && ++q[d] > hi_[d])
-            {
-                q[d] = lo_[d];
-                ++d;
-            }
-            if (d == D) break;
-        }
-    }
-};
-
-
-//- The voxel analysis of the particles (see sphCaseCheck.H)
-template<int D>
-SPH::sphCaseCheck::sceneData analyseScene
-(
-    const vectorField& x,
-    const labelField& type,
-    const double dx,
-    const double R,
-    const vector& up,
-    const boundBox& domain,
-    const FixedList<bool, 3>& periodic,
-    label& layersNeeded
-)
-{
-    typedef SPH::Vec<D> vec;
-
-    SPH::sphCaseCheck::sceneData sd;
-    sd.gravity = mag(up) > 0;
-
-    voxels<D> vox(domain, periodic, dx, 4000000);
-    sd.cell = vox.maxSide();
-    sd.nCells = vox.size;
-    const double rMark = 0.9*std::max(dx, sd.cell);
-
-    auto height = [&](const point& p) { return double(p & up); };
-
-    // Walls first, then fluid where no wall is
-    for (int pass = 0; pass < 2; ++pass)
-    {
-        const label want = pass == 0 ? 1 : 0;
-        const std::uint8_t value = pass == 0 ? 2 : 1;
-        forAll(x, i)
-        {
-            if (type[i] != want) continue;
-            vox.forCellsNear
-            (
-                x[i], rMark,
-                [&](const label k, const double)
-                {
-                    if (vox.state[k] == 0) vox.state[k] = value;
-                }
-            );
-        }
-    }
-
-    // Fluid heights
-    sd.sTop = -GREAT;
-    sd.sBottom = GREAT;
-    label nf = 0;
-    forAll(x, i)
-    {
-        if (type[i] != 0) continue;
-        ++nf;
-        sd.sTop = std::max(sd.sTop, height(x[i]));
-        sd.sBottom = std::min(sd.sBottom, height(x[i]));
-    }
-    if (!nf) sd.sTop = sd.sBottom = 0;
-    sd.H = sd.gravity ? sd.sTop - sd.sBottom + dx : 0;
-
-    std::vector<double> s(vox.size);
-    for (label k = 0; k < vox.size; ++k) s[k] = height(vox.centre(k));
-
-    // The rim: the least highest point of a path through non-wall cells
-    // from the fluid to an open face (a minimax path, Dijkstra's order)
-    {
-        typedef std::pair<double, label> item;
-        std::priority_queue<item, std::vector<item>, std::greater<item>> q;
-        std::vector<double> key(vox.size, GREAT);
-        std::vector<label> saddle(vox.size, -1);
-        for (label k = 0; k < vox.size; ++k)
-        {
-            if (vox.state[k] == 1)
-            {
-                key[k] = s[k];
-                saddle[k] = k;
-                q.push(item(s[k], k));
-            }
-        }
-        sd.enclosed = true;
-        while (!q.empty())
-        {
-            const item it = q.top();
-            q.pop();
-            const label k = it.second;
-            if (it.first > key[k]) continue;
-            if (vox.onOpenFace(k))
-            {
-                sd.enclosed = false;
-                sd.sRim = it.first;
-                sd.rimAt = vox.centre(saddle[k]);
-                break;
-            }
-            vox.forFaceNeighbours
-            (
-                k,
-                [&](const label nb)
-                {
-                    if (vox.state[nb] == 2) return;
-                    const double kn = std::max(it.first, s[nb]);
-                    if (kn < key[nb])
-                    {
-                        key[nb] = kn;
-                        saddle[nb] = s[nb] > it.first ? nb : saddle[k];
-                        q.push(item(kn, nb));
-                    }
-                }
-            );
-        }
-    }
-
-    // The basin: the cells the fluid reaches without passing the rim
-    std::vector<std::uint8_t> basin(vox.size, 0);
-    {
-        const double limit =
-            (!sd.gravity || sd.enclosed) ? GREAT : sd.sRim - 0.5*sd.cell;
-        std::vector<label> front;
-        for (label k = 0; k < vox.size; ++k)
-        {
-            if (vox.state[k] == 1)
-            {
-                basin[k] = 1;
-                front.push_back(k);
-            }
-        }
-        while (!front.empty())
-        {
-            const label k = front.back();
-            front.pop_back();
-            vox.forFaceNeighbours
-            (
-                k,
-                [&](const label nb)
-                {
-                    if (basin[nb] || vox.state[nb] == 2 || s[nb] > limit)
-                    {
-                        return;
-                    }
-                    basin[nb] = 1;
-                    front.push_back(nb);
-                }
-            );
-        }
-    }
-
-    // Free surface: empty space next to the fluid, or fluid on an open
-    // face of the domain
-    label nFluidCells = 0;
-    for (label k = 0; k < vox.size; ++k)
-    {
-        if (vox.state[k] == 1)
-        {
-            ++nFluidCells;
-            if (vox.onOpenFace(k)) sd.freeSurface = true;
-        }
-        else if (vox.state[k] == 0 && !sd.freeSurface)
-        {
-            vox.forFaceNeighbours
-            (
-                k,
-                [&](const label nb)
-                {
-                    if (vox.state[nb] == 1) sd.freeSurface = true;
-                }
-            );
-        }
-    }
-
-    // The lowest point of the basin, and its empty space below the
-    // fluid's top (into which the fluid will spread)
-    sd.sLow = sd.sBottom;
-    for (label k = 0; k < vox.size; ++k)
-    {
-        if (!basin[k]) continue;
-        sd.sLow = std::min(sd.sLow, s[k]);
-        if (vox.state[k] == 0 && sd.gravity && s[k] < sd.sTop - sd.cell)
-        {
-            ++sd.nEmptyBelowTop;
-        }
-    }
-    sd.spreads =
-        sd.gravity
-     && sd.nEmptyBelowTop >= std::max(label(10), nFluidCells/50);
-
-    // Distance from the fluid to an open face (for scenes without gravity)
-    if (!sd.enclosed)
-    {
-        forAll(x, i)
-        {
-            if (type[i] != 0) continue;
-            for (int d = 0; d < D; ++d)
-            {
-                if (periodic[d]) continue;
-                sd.openDistance = std::min
-                (
-                    sd.openDistance,
-                    std::min
-                    (
-                        x[i][d] - domain.min()[d],
-                        domain.max()[d] - x[i][d]
-                    )
-                );
-            }
-        }
-    }
-
-    // Wall layers: for each wall particle with the fluid's cells in front
-    // of it, the number of wall particles behind it along the normal
-    layersNeeded = label(std::floor(R/dx + 0.5));
-    std::vector<vec> w;
-    forAll(x, i)
-    {
-        if (type[i] != 1) continue;
-        vec v;
-        for (int d = 0; d < D; ++d) v[d] = x[i][d];
-        w.push_back(v);
-    }
-    if (!w.empty())
-    {
-        SPH::cellList<D> cl;
-        cl.build(w, label(w.size()), R);
-        // A wall particle within 0.85 dx of a point: 0 or >= dx on a lattice,
-        // and no gaps along curved body-fitted layers (sphPacking)
-        const double tol2 = 0.7225*dx*dx;
-
-        auto wallNear = [&](const vec& p, const label self)
-        {
-            bool found = false;
-            cl.forNeighbours
-            (
-                p, w,
-                [&](const label j, const vec&, const double r2)
-                {
-                    if (j != self && r2 < tol2) found = true;
-                }
-            );
-            return found;
-        };
-        auto inBasin = [&](const vec& p)
-        {
-            point q(Zero);
-            for (int d = 0; d < D; ++d) q[d] = p[d];
-            int ijk[D];
-            return vox.cellOf(q, ijk) && basin[vox.index(ijk)];
-        };
-
-        // Test points for the fluid's cells in front of an open side: past
-        // the wall marking of the voxels (0.9 max(dx, cell))
-        const int kWet0 = 2;
-        const int kWet1 = std::max(3, int(std::ceil(2*sd.cell/dx)) + 1);
-
-        for (label i = 0; i < label(w.size()); ++i)
-        {
-            const vec& xi = w[i];
-            // Each open side along the axes (no wall particle one spacing
-            // away): the surface of the wall there if the fluid's cells
-            // lie in front of it; its layers are counted backwards
-            for (int d = 0; d < D; ++d)
-            {
-                for (int sgn = -1; sgn <= 1; sgn += 2)
-                {
-                    vec e = vec::zero();
-                    e[d] = sgn*dx;
-                    if (wallNear(xi + e, i)) continue;
-                    bool wet = false;
-                    for (int k = kWet0; k <= kWet1 && !wet; ++k)
-                    {
-                        wet = inBasin(xi + double(k)*e);
-                    }
-                    if (!wet) continue;
-                    label layers = 1;
-                    for (label k = 1; k < layersNeeded + 1; ++k)
-                    {
-                        if (!wallNear(xi - double(k)*e, i)) break;
-                        ++layers;
-                    }
-                    ++sd.nWet;
-                    if (layers < sd.layersMin)
-                    {
-                        sd.layersMin = layers;
-                        for (int c = 0; c < D; ++c) sd.thinAt[c] = xi[c];
-                    }
-                    if (layers < layersNeeded) ++sd.nThin;
-                }
-            }
-        }
-    }
-
-    return sd;
-}
-
 } // End anonymous namespace
 
 
@@ -591,20 +122,7 @@ Foam::SPH::sphCaseCheck::sphCaseCheck(const Time& runTime)
 {
     const IOdictionary dict(sphSystem::propertiesIO(runTime));
     readSettings(dict);
-
-    // The model's kernel and equation of state, as sphFoam selects them
-    const dictionary emptyDict;
-    const autoPtr<kernel> K
-    (
-        kernel::New
-        (
-            dict.found("kernel") ? dict.subDict("kernel") : emptyDict,
-            dim_
-        )
-    );
-    hdx_ = K->hdx();
-    h_ = hdx_*dx_;
-    R_ = K->support(h_);
+    readKernel(dict);
 
     const dictionary& fluid = dict.subDict("fluid");
     autoPtr<equationOfState> eos
@@ -615,195 +133,27 @@ Foam::SPH::sphCaseCheck::sphCaseCheck(const Time& runTime)
     eosType_ = fluid.subDict("equationOfState").get<word>("type");
 
     // Particles of the current time
-    const word cloudName(dict.getOrDefault<word>("cloudName", "particles"));
-    cloudDir_ = runTime.path()/instance_/cloudIO::cloudDir(cloudName);
-    const vectorField x(cloudIO::readPositions(cloudDir_/"positions"));
-    const label n = x.size();
-    labelField type(n, 0);
-    cloudIO::readField(runTime, instance_, cloudName, "type", type, n, false);
-    vectorField U(n, Zero);
-    cloudIO::readField(runTime, instance_, cloudName, "U", U, n, false);
-    forAll(type, i)
-    {
-        if (type[i] == 0) ++nFluid_;
-        else ++nWall_;
-    }
+    vectorField x;
+    labelField type;
+    vectorField U;
+    readParticles(dict, x, type, U);
     if (nFluid_ == 0)
     {
         FatalErrorInFunction
             << "No fluid particles in " << cloudDir_ << exit(FatalError);
     }
-
     if (!userDomain_)
     {
-        // sphFoam's default: the particles' box grown by 25 % of its extent
-        point lo(point::uniform(GREAT)), hi(point::uniform(-GREAT));
-        for (const point& p : x)
-        {
-            lo = min(lo, p);
-            hi = max(hi, p);
-        }
-        for (direction d = 0; d < 3; ++d)
-        {
-            const scalar ext = std::max(hi[d] - lo[d], 10*dx_);
-            lo[d] -= 0.25*ext;
-            hi[d] += 0.25*ext;
-        }
-        domain_ = boundBox(lo, hi);
+        defaultDomain(x);
     }
 
     analyse(x, type);
     speeds(U, type);
+    soundSpeed(*eos);
 
-    // Speed of sound: given, or derived by the equation of state from Ma
-    // with the fluid height and initial speed that sphFoam passes it
-    if (eos->Ma() > 0)
-    {
-        const scalar Hf = scene_.gravity ? scene_.H : 0;
-        eos->resolveSoundSpeed(mag(g_), Hf, U0_);
-        c0_ = eos->c0();
-        const dictionary& ed = eos->dict();
-        c0Source_ = cat
-        (
-            "derived by the equation of state from Ma = ", eos->Ma(),
-            ": c0 = max(Uref, sqrt(dpMax/rho0))/Ma with Uref = ",
-            ed.found("Uref")
-          ? cat(ed.get<scalar>("Uref"), " m/s (given)")
-          : cat
-            (
-                "max(sqrt(2 g H), U0) = ",
-                std::max(std::sqrt(2*mag(g_)*Hf), U0_), " m/s (H = ", Hf,
-                " m)"
-            ),
-            ", dpMax = ", ed.getOrDefault<scalar>("dpMax", rho0_*mag(g_)*Hf),
-            " Pa"
-        );
-    }
-    else
-    {
-        c0_ = eos->c0();
-        c0Source_ = "given: fluid/equationOfState/c0";
-    }
-
-    // Mach number
-    {
-        const scalar Ma = Umax_/c0_;
-        // 10 Umax plus a margin of 10 %: the estimates are not bounds
-        const scalar c0r = std::ceil(11*Umax_ - 1e-9);
-        if (Ma > 0.1*(1 + 1e-9))
-        {
-            add
-            (
-                "Mach", true,
-                cat
-                (
-                    "Mach number ", Ma, " = ", Umax_, "/", c0_,
-                    " exceeds 0.1 (", UmaxFrom_, " estimate): raise c0 to"
-                    " 10 Umax + 10 % = ", c0r, " m/s",
-                    eos->Ma() > 0
-                  ? cat
-                    (
-                        " (e.g. 'Uref ", std::ceil(110*Umax_)/100,
-                        ";' in fluid/equationOfState)"
-                    )
-                  : string(" (fluid/equationOfState/c0)")
-                )
-            );
-        }
-        else if (Umax_ > 0 && c0_ > 15*Umax_)
-        {
-            add
-            (
-                "Mach", false,
-                cat
-                (
-                    "c0 = ", c0_, " m/s is ", c0_/Umax_, " x Umax: c0 = ",
-                    c0r, " m/s (10 Umax + 10 %) keeps Ma <= 0.1 with about ",
-                    std::lround(100*(1 - (c0r + Umax_)/(c0_ + Umax_))),
-                    " % fewer steps"
-                )
-            );
-        }
-    }
-
-    // Wall layers
-    if (nWall_ && scene_.nWet)
-    {
-        if (scene_.nThin)
-        {
-            add
-            (
-                "walls", true,
-                cat
-                (
-                    scene_.nThin, " of ", scene_.nWet, " wall surface"
-                    " particles the fluid can reach have fewer than ",
-                    layersNeeded_,
-                    " layers behind them (fewest ", scene_.layersMin,
-                    " at ", scene_.thinAt, "): the kernel support R = ",
-                    R_/dx_, " dx = ", R_, " m reaches past the wall; give"
-                    " the walls ", layersNeeded_, " layers (",
-                    layersNeeded_*dx_, " m)"
-                )
-            );
-        }
-    }
-
-    // Leaving the domain
-    if (scene_.gravity)
-    {
-        if (!scene_.enclosed && scene_.sTop > scene_.sRim - 0.5*dx_)
-        {
-            add
-            (
-                "domain", true,
-                cat
-                (
-                    "the fluid's top s = ", scene_.sTop, " m lies above the"
-                    " rim of its container s = ", scene_.sRim, " m (at ",
-                    scene_.rimAt, "): the walls are lower than the fluid"
-                    " column, the fluid spills out and leaves the domain"
-                    " (removed: the fluid mass is not kept)"
-                )
-            );
-        }
-        else if (!scene_.enclosed && sReach_ > scene_.sRim)
-        {
-            add
-            (
-                "domain", true,
-                cat
-                (
-                    "splash height estimate s = ", sReach_, " m (s_low + "
-                    "Umax^2/(2 g)) exceeds the rim of the container s = ",
-                    scene_.sRim, " m (at ", scene_.rimAt, "): particles"
-                    " can fly over the walls and leave the domain (removed:"
-                    " the fluid mass is not kept); raise the walls by ",
-                    sReach_ - scene_.sRim, " m (and the domain with"
-                    " them) or close the container with a lid"
-                )
-            );
-        }
-    }
-    else if
-    (
-        !scene_.enclosed
-     && Umax_*(endTime_ - startTime_) > scene_.openDistance
-    )
-    {
-        add
-        (
-            "domain", true,
-            cat
-            (
-                "the fluid is not enclosed and moves up to Umax (endTime -"
-                " startTime) = ", Umax_*(endTime_ - startTime_), " m, more"
-                " than its distance ", scene_.openDistance, " m to an open"
-                " face of the domain: particles can leave it (removed)"
-            )
-        );
-    }
-
+    checkMach(eos->Ma() > 0);
+    checkWallLayers();
+    checkDomain();
     runTimeEstimate();
     switches();
 }
@@ -903,28 +253,64 @@ void Foam::SPH::sphCaseCheck::readSettings(const IOdictionary& dict)
 }
 
 
-void Foam::SPH::sphCaseCheck::analyse
+void Foam::SPH::sphCaseCheck::readKernel(const dictionary& dict)
+{
+    // The model's kernel, as sphFoam selects it
+    const dictionary emptyDict;
+    const autoPtr<kernel> K
+    (
+        kernel::New
+        (
+            dict.found("kernel") ? dict.subDict("kernel") : emptyDict,
+            dim_
+        )
+    );
+    hdx_ = K->hdx();
+    h_ = hdx_*dx_;
+    R_ = K->support(h_);
+}
+
+
+void Foam::SPH::sphCaseCheck::readParticles
 (
-    const vectorField& x,
-    const labelField& type
+    const dictionary& dict,
+    vectorField& x,
+    labelField& type,
+    vectorField& U
 )
 {
-    const scalar gMag = mag(g_);
-    const vector up(gMag > 0 ? vector(-g_/gMag) : vector(Zero));
-    if (dim_ == 2)
+    const word cloudName(dict.getOrDefault<word>("cloudName", "particles"));
+    cloudDir_ = runTime_.path()/instance_/cloudIO::cloudDir(cloudName);
+    x = cloudIO::readPositions(cloudDir_/"positions");
+    const label n = x.size();
+    type = labelField(n, 0);
+    cloudIO::readField(runTime_, instance_, cloudName, "type", type, n, false);
+    U = vectorField(n, Zero);
+    cloudIO::readField(runTime_, instance_, cloudName, "U", U, n, false);
+    forAll(type, i)
     {
-        scene_ = analyseScene<2>
-        (
-            x, type, dx_, R_, up, domain_, periodic_, layersNeeded_
-        );
+        if (type[i] == 0) ++nFluid_;
+        else ++nWall_;
     }
-    else
+}
+
+
+void Foam::SPH::sphCaseCheck::defaultDomain(const vectorField& x)
+{
+    // sphFoam's default: the particles' box grown by 25 % of its extent
+    point lo(point::uniform(GREAT)), hi(point::uniform(-GREAT));
+    for (const point& p : x)
     {
-        scene_ = analyseScene<3>
-        (
-            x, type, dx_, R_, up, domain_, periodic_, layersNeeded_
-        );
+        lo = min(lo, p);
+        hi = max(hi, p);
     }
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar ext = std::max(hi[d] - lo[d], 10*dx_);
+        lo[d] -= 0.25*ext;
+        hi[d] += 0.25*ext;
+    }
+    domain_ = boundBox(lo, hi);
 }
 
 
@@ -989,6 +375,40 @@ void Foam::SPH::sphCaseCheck::speeds
 }
 
 
+void Foam::SPH::sphCaseCheck::soundSpeed(equationOfState& eos)
+{
+    // Given, or derived by the equation of state from Ma with the fluid
+    // height and initial speed that sphFoam passes it
+    if (eos.Ma() > 0)
+    {
+        const scalar Hf = scene_.gravity ? scene_.H : 0;
+        eos.resolveSoundSpeed(mag(g_), Hf, U0_);
+        c0_ = eos.c0();
+        const dictionary& ed = eos.dict();
+        c0Source_ = cat
+        (
+            "derived by the equation of state from Ma = ", eos.Ma(),
+            ": c0 = max(Uref, sqrt(dpMax/rho0))/Ma with Uref = ",
+            ed.found("Uref")
+          ? cat(ed.get<scalar>("Uref"), " m/s (given)")
+          : cat
+            (
+                "max(sqrt(2 g H), U0) = ",
+                std::max(std::sqrt(2*mag(g_)*Hf), U0_), " m/s (H = ", Hf,
+                " m)"
+            ),
+            ", dpMax = ", ed.getOrDefault<scalar>("dpMax", rho0_*mag(g_)*Hf),
+            " Pa"
+        );
+    }
+    else
+    {
+        c0_ = eos.c0();
+        c0Source_ = "given: fluid/equationOfState/c0";
+    }
+}
+
+
 void Foam::SPH::sphCaseCheck::runTimeEstimate()
 {
     const scalar g = mag(g_);
@@ -1044,11 +464,143 @@ void Foam::SPH::sphCaseCheck::runTimeEstimate()
 }
 
 
+void Foam::SPH::sphCaseCheck::checkMach(const bool c0FromMa)
+{
+    const scalar Ma = Umax_/c0_;
+    // 10 Umax plus a margin of 10 %: the estimates are not bounds
+    const scalar c0r = std::ceil(11*Umax_ - 1e-9);
+    if (Ma > 0.1*(1 + 1e-9))
+    {
+        add
+        (
+            "Mach", true,
+            cat
+            (
+                "Mach number ", Ma, " = ", Umax_, "/", c0_,
+                " exceeds 0.1 (", UmaxFrom_, " estimate): raise c0 to"
+                " 10 Umax + 10 % = ", c0r, " m/s",
+                c0FromMa
+              ? cat
+                (
+                    " (e.g. 'Uref ", std::ceil(110*Umax_)/100,
+                    ";' in fluid/equationOfState)"
+                )
+              : string(" (fluid/equationOfState/c0)")
+            )
+        );
+    }
+    else if (Umax_ > 0 && c0_ > 15*Umax_)
+    {
+        add
+        (
+            "Mach", false,
+            cat
+            (
+                "c0 = ", c0_, " m/s is ", c0_/Umax_, " x Umax: c0 = ",
+                c0r, " m/s (10 Umax + 10 %) keeps Ma <= 0.1 with about ",
+                std::lround(100*(1 - (c0r + Umax_)/(c0_ + Umax_))),
+                " % fewer steps"
+            )
+        );
+    }
+}
+
+
+void Foam::SPH::sphCaseCheck::checkWallLayers()
+{
+    if (nWall_ && scene_.nWet && scene_.nThin)
+    {
+        add
+        (
+            "walls", true,
+            cat
+            (
+                scene_.nThin, " of ", scene_.nWet, " wall surface"
+                " particles the fluid can reach have fewer than ",
+                layersNeeded_,
+                " layers behind them (fewest ", scene_.layersMin,
+                " at ", scene_.thinAt, "): the kernel support R = ",
+                R_/dx_, " dx = ", R_, " m reaches past the wall; give"
+                " the walls ", layersNeeded_, " layers (",
+                layersNeeded_*dx_, " m)"
+            )
+        );
+    }
+}
+
+
+void Foam::SPH::sphCaseCheck::checkDomain()
+{
+    if (scene_.gravity)
+    {
+        if (!scene_.enclosed && scene_.sTop > scene_.sRim - 0.5*dx_)
+        {
+            add
+            (
+                "domain", true,
+                cat
+                (
+                    "the fluid's top s = ", scene_.sTop, " m lies above the"
+                    " rim of its container s = ", scene_.sRim, " m (at ",
+                    scene_.rimAt, "): the walls are lower than the fluid"
+                    " column, the fluid spills out and leaves the domain"
+                    " (removed: the fluid mass is not kept)"
+                )
+            );
+        }
+        else if (!scene_.enclosed && sReach_ > scene_.sRim)
+        {
+            add
+            (
+                "domain", true,
+                cat
+                (
+                    "splash height estimate s = ", sReach_, " m (s_low + "
+                    "Umax^2/(2 g)) exceeds the rim of the container s = ",
+                    scene_.sRim, " m (at ", scene_.rimAt, "): particles"
+                    " can fly over the walls and leave the domain (removed:"
+                    " the fluid mass is not kept); raise the walls by ",
+                    sReach_ - scene_.sRim, " m (and the domain with"
+                    " them) or close the container with a lid"
+                )
+            );
+        }
+    }
+    else if
+    (
+        !scene_.enclosed
+     && Umax_*(endTime_ - startTime_) > scene_.openDistance
+    )
+    {
+        add
+        (
+            "domain", true,
+            cat
+            (
+                "the fluid is not enclosed and moves up to Umax (endTime -"
+                " startTime) = ", Umax_*(endTime_ - startTime_), " m, more"
+                " than its distance ", scene_.openDistance, " m to an open"
+                " face of the domain: particles can leave it (removed)"
+            )
+        );
+    }
+}
+
+
 void Foam::SPH::sphCaseCheck::switches()
+{
+    const bool moving = U0_ > 0 || Uwall_ > 0;
+    switchesDiffusion(moving);
+    switchesNegativePressure(moving);
+    switchesWalls();
+    switchesCostly();
+}
+
+
+void Foam::SPH::sphCaseCheck::switchesDiffusion(const bool moving)
 {
     const bool gravity = scene_.gravity;
     const bool fs = scene_.freeSurface;
-    const bool moving = U0_ > 0 || Uwall_ > 0;
     const bool atRest = gravity && !scene_.spreads && !moving;
     const bool walls = nWall_ > 0;
     const scalar Tstar =
@@ -1056,7 +608,6 @@ void Foam::SPH::sphCaseCheck::switches()
       ? (endTime_ - startTime_)*std::sqrt(mag(g_)/scene_.H)
       : 0;
 
-    // Density diffusion
     if (gravity && fs && scene_.spreads && walls)
     {
         if (diffusionType_ == "none" || diffusionType_ == "molteniColagrossi")
@@ -1133,8 +684,13 @@ void Foam::SPH::sphCaseCheck::switches()
             )
         );
     }
+}
 
-    // Negative pressures
+
+void Foam::SPH::sphCaseCheck::switchesNegativePressure(const bool moving)
+{
+    const bool gravity = scene_.gravity;
+    const bool fs = scene_.freeSurface;
     const bool internalVortical = !gravity && !fs && moving;
     const bool surfaceTension = !gravity && fs && moving;
     if (internalVortical)
@@ -1203,8 +759,12 @@ void Foam::SPH::sphCaseCheck::switches()
             )
         );
     }
+}
 
-    // Viscous walls
+
+void Foam::SPH::sphCaseCheck::switchesWalls()
+{
+    const bool walls = nWall_ > 0;
     if (viscosityType_ == "laminar" && walls && wallSlip_ != "noSlip")
     {
         add
@@ -1228,7 +788,11 @@ void Foam::SPH::sphCaseCheck::switches()
             )
         );
     }
+}
 
+
+void Foam::SPH::sphCaseCheck::switchesCostly()
+{
     // Costly switches the scene does not ask for
     if (kgc_)
     {
@@ -1259,21 +823,9 @@ void Foam::SPH::sphCaseCheck::switches()
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::label Foam::SPH::sphCaseCheck::nWarnings() const
-{
-    label n = 0;
-    for (const finding& f : findings_) n += f.warning;
-    return n;
-}
-
-
-void Foam::SPH::sphCaseCheck::write(Ostream& os) const
+void Foam::SPH::sphCaseCheck::writeCase(Ostream& os) const
 {
     const scalar g = mag(g_);
-    const label p0 = os.precision();
-    os.precision(4);
 
     os  << nl << "Case check (sphCaseCheck): particles of time " << instance_
         << " in " << cloudDir_.relative(runTime_.path()) << nl
@@ -1289,7 +841,11 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
     {
         os  << "    no gravity" << nl;
     }
+}
 
+
+void Foam::SPH::sphCaseCheck::writeScene(Ostream& os) const
+{
     os  << nl << "Scene (voxels of " << scene_.cell << " m, "
         << scene_.nCells << " cells)" << nl;
     if (scene_.gravity)
@@ -1326,7 +882,11 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
               : "is at rest in its container (no empty space below its top)")
             << nl;
     }
+}
 
+
+void Foam::SPH::sphCaseCheck::writeSpeeds(Ostream& os) const
+{
     os  << nl << "Largest speed" << nl;
     if (scene_.gravity)
     {
@@ -1350,7 +910,11 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
         << "    Mach number Umax/c0 = " << Umax_/c0_ << " (limit 0.1: c0 >="
         << " 10 Umax = " << 10*Umax_ << " m/s; recommended c0 = 10 Umax +"
         << " 10 % = " << recommendedC0() << " m/s)" << nl;
+}
 
+
+void Foam::SPH::sphCaseCheck::writeWallLayers(Ostream& os) const
+{
     os  << nl << "Wall layers" << nl;
     if (!nWall_)
     {
@@ -1370,7 +934,11 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
         }
         os  << nl;
     }
+}
 
+
+void Foam::SPH::sphCaseCheck::writeDomain(Ostream& os) const
+{
     os  << nl << "Leaving the domain" << nl
         << "    domain " << domain_.min() << " " << domain_.max()
         << (userDomain_ ? " (constant/sphProperties)"
@@ -1384,7 +952,11 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
         else os << "s = " << scene_.sRim << " m";
         os  << nl;
     }
+}
 
+
+void Foam::SPH::sphCaseCheck::writeRunTime(Ostream& os) const
+{
     os  << nl << "Expected run time" << nl
         << "    " << nFluid_ << " fluid particles x " << label(nSteps_ + 0.5)
         << " steps (dt = "
@@ -1412,7 +984,11 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
             << " objects; damBreak2D, 3,200 fluid + 1,952 wall particles,"
             << " measured 2,070 ns on 1 thread, 5 x the estimate)" << nl;
     }
+}
 
+
+void Foam::SPH::sphCaseCheck::writeVerdict(Ostream& os) const
+{
     const label nw = nWarnings();
     os  << nl << "Verdict: " << nw << " WARNING" << (nw == 1 ? "" : "s")
         << nl;
@@ -1442,6 +1018,31 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
         << " m, splash " << sReach_ << " m, run time "
         << nFluid_*nSteps_*ns1_*1e-9 << " s (1 thread), " << nw
         << " warnings" << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::SPH::sphCaseCheck::nWarnings() const
+{
+    label n = 0;
+    for (const finding& f : findings_) n += f.warning;
+    return n;
+}
+
+
+void Foam::SPH::sphCaseCheck::write(Ostream& os) const
+{
+    const label p0 = os.precision();
+    os.precision(4);
+
+    writeCase(os);
+    writeScene(os);
+    writeSpeeds(os);
+    writeWallLayers(os);
+    writeDomain(os);
+    writeRunTime(os);
+    writeVerdict(os);
 
     os.precision(p0);
 }

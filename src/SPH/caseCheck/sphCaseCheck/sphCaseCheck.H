@@ -95,6 +95,7 @@ Usage
 
 SourceFiles
     sphCaseCheck.C
+    sphCaseCheckScene.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -116,6 +117,8 @@ namespace Foam
 namespace SPH
 {
 
+class equationOfState;
+
 class sphCaseCheck
 {
 public:
@@ -130,7 +133,7 @@ public:
         string text;
     };
 
-    //- What the voxel analysis of the particles gives (sphCaseCheck.C)
+    //- What the voxel analysis of the particles gives (sphCaseCheckScene.C)
     struct sceneData
     {
         bool gravity = false;
@@ -217,12 +220,63 @@ private:
 
     // Private Member Functions
 
-        void readSettings(const IOdictionary& dict);
-        void analyse(const vectorField& x, const labelField& type);
-        void speeds(const vectorField& U, const labelField& type);
-        void runTimeEstimate();
-        void switches();
-        void add(const word& topic, const bool warning, const string& text);
+        // Reading the case
+
+            void readSettings(const IOdictionary& dict);
+
+            //- h and the support R of the kernel sphFoam selects
+            void readKernel(const dictionary& dict);
+
+            //- Positions, types and velocities of the particles of the
+            //  current time; counts the fluid and wall particles
+            void readParticles
+            (
+                const dictionary& dict,
+                vectorField& x,
+                labelField& type,
+                vectorField& U
+            );
+
+            //- sphFoam's domain without one in sphProperties
+            void defaultDomain(const vectorField& x);
+
+
+        // The estimates (sphCaseCheckScene.C: the voxel analysis)
+
+            void analyse(const vectorField& x, const labelField& type);
+            void speeds(const vectorField& U, const labelField& type);
+
+            //- c0, given or derived by the equation of state from Ma
+            void soundSpeed(equationOfState& eos);
+
+            void runTimeEstimate();
+
+
+        // The checks, each adding its findings
+
+            void checkMach(const bool c0FromMa);
+            void checkWallLayers();
+            void checkDomain();
+
+            //- The switches the scene needs or does not need
+            void switches();
+            void switchesDiffusion(const bool moving);
+            void switchesNegativePressure(const bool moving);
+            void switchesWalls();
+            void switchesCostly();
+
+            void add(const word& topic, const bool warning, const string& text);
+
+
+        // Writing the sections of the check
+
+            void writeCase(Ostream& os) const;
+            void writeScene(Ostream& os) const;
+            void writeSpeeds(Ostream& os) const;
+            void writeWallLayers(Ostream& os) const;
+            void writeDomain(Ostream& os) const;
+            void writeRunTime(Ostream& os) const;
+            void writeVerdict(Ostream& os) const;
 
 
 public:
