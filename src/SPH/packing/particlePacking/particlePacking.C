@@ -173,6 +173,317 @@ void Foam::SPH::particlePacking<D>::constrain(const label i)
 }
 
 
+template<int D>
+void Foam::SPH::particlePacking<D>::checkLatticeSize() const
+{
+    // The lattice below is allocated in full: refuse a count that would
+    // exhaust the memory (or overflow a label) before allocating
+    const double nLattice = latticePoints();
+    const double limit = setupChecks::maxParticles(dict_);
+    if (!(nLattice <= limit) || !(nLattice < double(labelMax)))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The lattice over the regions (dx = " << dx_ << ") has about "
+            << nLattice << " points, more than maxParticles = " << limit
+            << " of " << dict_.name() << ": give a larger dx"
+            << exit(FatalIOError);
+    }
+}
+
+
+template<int D>
+typename Foam::SPH::particlePacking<D>::latticeBox
+Foam::SPH::particlePacking<D>::regionLattice() const
+{
+    // Lattice over the regions, widened by the support for the frozen layer
+    boundBox bb(boundBox::invertedBox);
+    forAll(shapes_, ri)
+    {
+        bb.add(shapes_[ri].bounds());
+    }
+    latticeBox lat;
+    for (int d = 0; d < D; ++d)
+    {
+        lat.lo[d] = int(std::floor((bb.min()[d] - R_ - origin_[d])/dx_)) - 1;
+        const int hi =
+            int(std::ceil((bb.max()[d] + R_ - origin_[d])/dx_)) + 1;
+        lat.n[d] = hi - lat.lo[d] + 1;
+        lat.size *= lat.n[d];
+    }
+    return lat;
+}
+
+
+template<int D>
+Foam::point Foam::SPH::particlePacking<D>::latticePoint
+(
+    const latticeBox& lat,
+    const label idx
+) const
+{
+    label rem = idx;
+    point p(origin_);
+    for (int d = 0; d < D; ++d)
+    {
+        const label id = rem % lat.n[d];
+        rem /= lat.n[d];
+        p[d] = origin_[d] + (lat.lo[d] + id + 0.5)*dx_;
+    }
+    return p;
+}
+
+
+template<int D>
+Foam::label Foam::SPH::particlePacking<D>::frozenOwner(const point& p) const
+{
+    // Fluid regions first: a frozen particle owned by a fluid region marks
+    // a free surface
+    for (label pass = 0; pass < 2; ++pass)
+    {
+        forAll(shapes_, ri)
+        {
+            if (isFluid_[ri] != (pass == 0)) continue;
+            const boundBox& sb = shapes_[ri].bounds();
+            bool near = true;
+            for (int d = 0; d < D; ++d)
+            {
+                near = near
+                    && p[d] > sb.min()[d] - R_ && p[d] < sb.max()[d] + R_;
+            }
+            if (near && shapes_[ri].distance(p) < R_)
+            {
+                return ri;
+            }
+        }
+    }
+    return -1;
+}
+
+
+template<int D>
+void Foam::SPH::particlePacking<D>::classifyLattice
+(
+    const latticeBox& lat,
+    latticeClasses& lc
+) const
+{
+    const label total = lat.size;
+    lc.kind.assign(total, -1);
+    lc.owner.assign(total, -1);
+    lc.depth.assign(total, 0);
+    lc.normal.assign(total, vector::zero);
+
+    // Points inside two regions of the same type: they go to the first
+    // (one particle, never two at the same position); counted and reported
+    label nSameType = 0;
+    labelPair sameTypePair(-1, -1);
+    label sameTypeFirst = -1;
+
+    #pragma omp parallel for schedule(dynamic, 512) reduction(+:nSameType)
+    for (label idx = 0; idx < total; ++idx)
+    {
+        const point p(latticePoint(lat, idx));
+
+        label fluidOwner = -1, wallOwner = -1;
+        forAll(shapes_, ri)
+        {
+            const boundBox& sb = shapes_[ri].bounds();
+            bool inBox = true;
+            for (int d = 0; d < D; ++d)
+            {
+                inBox = inBox && p[d] >= sb.min()[d] && p[d] <= sb.max()[d];
+            }
+            if (!inBox || !shapes_[ri].inside(p)) continue;
+            label& o = isFluid_[ri] ? fluidOwner : wallOwner;
+            if (o >= 0)
+            {
+                ++nSameType;
+                // The first such point in lattice order (deterministic)
+                #pragma omp critical(sphPackingSameType)
+                if (sameTypeFirst < 0 || idx < sameTypeFirst)
+                {
+                    sameTypeFirst = idx;
+                    sameTypePair = labelPair(o, ri);
+                }
+                continue;
+            }
+            o = ri;
+        }
+
+        if (fluidOwner >= 0 && wallOwner >= 0)
+        {
+            lc.kind[idx] = 3;
+            lc.owner[idx] = fluidOwner;
+        }
+        else if (fluidOwner >= 0)
+        {
+            lc.kind[idx] = 0;
+            lc.owner[idx] = fluidOwner;
+        }
+        else if (wallOwner >= 0)
+        {
+            vector n;
+            const scalar dep = -shapes_[wallOwner].distance(p, n);
+            if (dep < layers_[wallOwner]*dx_ + R_)
+            {
+                // Wall layers, and frozen layers below them (so that a
+                // wall particle sees a full kernel too)
+                lc.kind[idx] = dep < layers_[wallOwner]*dx_ ? 1 : 2;
+                lc.owner[idx] = wallOwner;
+                lc.depth[idx] = dep;
+                lc.normal[idx] = n;
+            }
+        }
+        else if (frozenSurface_)
+        {
+            const label ri = frozenOwner(p);
+            if (ri >= 0)
+            {
+                lc.kind[idx] = 2;
+                lc.owner[idx] = ri;
+            }
+        }
+    }
+
+    if (nSameType)
+    {
+        Info<< "Regions of the same type overlap (e.g. "
+            << regionNames_[sameTypePair.first()] << " and "
+            << regionNames_[sameTypePair.second()] << "): " << nSameType
+            << " lattice points lie inside more than one; each goes to the"
+            << " first of its regions in the dictionary (one particle per"
+            << " point)" << endl;
+    }
+}
+
+
+template<int D>
+void Foam::SPH::particlePacking<D>::checkOverlaps
+(
+    const latticeBox& lat,
+    const latticeClasses& lc
+) const
+{
+    // Overlapping fluid and wall regions: the first point reports them all
+    for (label idx = 0; idx < lat.size; ++idx)
+    {
+        if (lc.kind[idx] != 3) continue;
+        const point p(latticePoint(lat, idx));
+        label w = -1;
+        forAll(shapes_, ri)
+        {
+            if (!isFluid_[ri] && shapes_[ri].inside(p))
+            {
+                w = ri;
+                break;
+            }
+        }
+        label nOverlap = 0;
+        for (const signed char k : lc.kind) nOverlap += (k == 3);
+        FatalIOErrorInFunction(*regionDicts_[lc.owner[idx]])
+            << "Fluid region " << regionNames_[lc.owner[idx]]
+            << " overlaps wall region " << (w >= 0 ? regionNames_[w] : word("?"))
+            << ": " << nOverlap << " lattice points lie inside both, e.g. "
+            << p << nl
+            << "Cut the wall out of the fluid (a 'difference' shape)"
+            << exit(FatalIOError);
+    }
+}
+
+
+template<int D>
+void Foam::SPH::particlePacking<D>::fillParticles
+(
+    const latticeBox& lat,
+    const latticeClasses& lc
+)
+{
+    label n = 0;
+    for (const signed char k : lc.kind) n += (k >= 0);
+    ps_ = particleSet<D>();
+    ps_.resize(n);
+    ps_.nOwned = n;
+    std::vector<double>& role = ps_.extraScalar("role");
+    std::vector<double>& region = ps_.extraScalar("region");
+    std::vector<double>& dep = ps_.extraScalar("depth");
+    std::vector<double>& clearance = ps_.extraScalar("clearance");
+    std::vector<double>& moved = ps_.extraScalar("moved");
+    std::vector<vec>& nrm = ps_.extraVector("n");
+    std::vector<double>& snap = ps_.extraScalar("snap");
+
+    labelList count(shapes_.size(), Zero);
+    label nFrozen = 0;
+    const scalar V = std::pow(dx_, D);
+    label k = 0;
+    for (label idx = 0; idx < lat.size; ++idx)
+    {
+        const signed char kind = lc.kind[idx];
+        if (kind < 0) continue;
+        const label owner = lc.owner[idx];
+        ps_.x[k] = toVec(latticePoint(lat, idx));
+        ps_.m[k] = V;
+        ps_.rho[k] = 1;
+        ps_.type[k] = (kind == 0 ? fluidParticle : wallParticle);
+        ps_.id[k] = k;
+        role[k] = kind;
+        region[k] = owner;
+        clearance[k] = 0;
+        moved[k] = 0;
+        if (kind == 1 || (kind == 2 && !isFluid_[owner]))
+        {
+            // Body-fitted layer: depth (floor(delta/dx) + 1/2) dx
+            const scalar target = (std::floor(lc.depth[idx]/dx_) + 0.5)*dx_;
+            dep[k] = target;
+            snap[k] = lc.depth[idx] - target;
+            nrm[k] = toVec(lc.normal[idx]);
+        }
+        if (kind == 2)
+        {
+            ++nFrozen;
+        }
+        else
+        {
+            ++count[owner];
+        }
+        ++k;
+    }
+
+    reportRegions(count, nFrozen, n);
+}
+
+
+template<int D>
+void Foam::SPH::particlePacking<D>::reportRegions
+(
+    const labelList& count,
+    const label nFrozen,
+    const label n
+) const
+{
+    forAll(shapes_, ri)
+    {
+        if (count[ri] == 0)
+        {
+            FatalIOErrorInFunction(*regionDicts_[ri])
+                << "Region " << regionNames_[ri] << " holds no particle: its"
+                << " shape contains no lattice point"
+                << (isFluid_[ri] ? "" : " within its wall layers")
+                << " (dx = " << dx_ << ", origin " << origin_ << ")"
+                << exit(FatalIOError);
+        }
+        Info<< "Region " << regionNames_[ri] << ": " << count[ri] << " "
+            << (isFluid_[ri] ? "fluid" : "wall") << " particles";
+        if (!isFluid_[ri]) Info<< " (" << layers_[ri] << " layers)";
+        Info<< endl;
+    }
+    Info<< "Frozen particles (fixed, counted in Gamma, not written): "
+        << nFrozen << (frozenSurface_ ? " below the wall layers and beyond"
+        " the regions' surfaces" : " below the wall layers") << endl;
+    Info<< "Lattice: dx = " << dx_ << ", h = " << h_ << ", support R = " << R_
+        << ", " << n << " particles" << nl << endl;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<int D>
@@ -320,256 +631,14 @@ double Foam::SPH::particlePacking<D>::regionPoints() const
 template<int D>
 void Foam::SPH::particlePacking<D>::generate()
 {
-    // The lattice below is allocated in full: refuse a count that would
-    // exhaust the memory (or overflow a label) before allocating
-    const double nLattice = latticePoints();
-    const double limit = setupChecks::maxParticles(dict_);
-    if (!(nLattice <= limit) || !(nLattice < double(labelMax)))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "The lattice over the regions (dx = " << dx_ << ") has about "
-            << nLattice << " points, more than maxParticles = " << limit
-            << " of " << dict_.name() << ": give a larger dx"
-            << exit(FatalIOError);
-    }
+    // The lattice is allocated in full: its size is checked first
+    checkLatticeSize();
+    const latticeBox lat(regionLattice());
 
-    // Lattice over the regions, widened by the support for the frozen layer
-    boundBox bb(boundBox::invertedBox);
-    forAll(shapes_, ri)
-    {
-        bb.add(shapes_[ri].bounds());
-    }
-    int lo[3] = {0, 0, 0}, nPts[3] = {1, 1, 1};
-    label total = 1;
-    for (int d = 0; d < D; ++d)
-    {
-        lo[d] = int(std::floor((bb.min()[d] - R_ - origin_[d])/dx_)) - 1;
-        const int hi =
-            int(std::ceil((bb.max()[d] + R_ - origin_[d])/dx_)) + 1;
-        nPts[d] = hi - lo[d] + 1;
-        total *= nPts[d];
-    }
-
-    // Classify every lattice point (in parallel; the shapes are read-only)
-    //   kind: -1 none, 0 fluid, 1 wall, 2 frozen, 3 fluid-wall overlap
-    std::vector<signed char> kind(total, -1);
-    std::vector<label> owner(total, -1);
-    std::vector<double> depth(total, 0);
-    std::vector<vector> normal(total, vector::zero);
-
-    const scalar bigR = R_;
-
-    // Points inside two regions of the same type: they go to the first
-    // (one particle, never two at the same position); counted and reported
-    label nSameType = 0;
-    labelPair sameTypePair(-1, -1);
-    label sameTypeFirst = -1;
-
-    #pragma omp parallel for schedule(dynamic, 512) reduction(+:nSameType)
-    for (label idx = 0; idx < total; ++idx)
-    {
-        label rem = idx;
-        point p(origin_);
-        for (int d = 0; d < D; ++d)
-        {
-            const label id = rem % nPts[d];
-            rem /= nPts[d];
-            p[d] = origin_[d] + (lo[d] + id + 0.5)*dx_;
-        }
-
-        label fluidOwner = -1, wallOwner = -1;
-        forAll(shapes_, ri)
-        {
-            const boundBox& sb = shapes_[ri].bounds();
-            bool inBox = true;
-            for (int d = 0; d < D; ++d)
-            {
-                inBox = inBox && p[d] >= sb.min()[d] && p[d] <= sb.max()[d];
-            }
-            if (!inBox || !shapes_[ri].inside(p)) continue;
-            label& o = isFluid_[ri] ? fluidOwner : wallOwner;
-            if (o >= 0)
-            {
-                ++nSameType;
-                // The first such point in lattice order (deterministic)
-                #pragma omp critical(sphPackingSameType)
-                if (sameTypeFirst < 0 || idx < sameTypeFirst)
-                {
-                    sameTypeFirst = idx;
-                    sameTypePair = labelPair(o, ri);
-                }
-                continue;
-            }
-            o = ri;
-        }
-
-        if (fluidOwner >= 0 && wallOwner >= 0)
-        {
-            kind[idx] = 3;
-            owner[idx] = fluidOwner;
-        }
-        else if (fluidOwner >= 0)
-        {
-            kind[idx] = 0;
-            owner[idx] = fluidOwner;
-        }
-        else if (wallOwner >= 0)
-        {
-            vector n;
-            const scalar dep = -shapes_[wallOwner].distance(p, n);
-            if (dep < layers_[wallOwner]*dx_ + bigR)
-            {
-                // Wall layers, and frozen layers below them (so that a
-                // wall particle sees a full kernel too)
-                kind[idx] = dep < layers_[wallOwner]*dx_ ? 1 : 2;
-                owner[idx] = wallOwner;
-                depth[idx] = dep;
-                normal[idx] = n;
-            }
-        }
-        else if (frozenSurface_)
-        {
-            // Fluid regions first: a frozen particle owned by a fluid region
-            // marks a free surface
-            for (label pass = 0; pass < 2 && kind[idx] < 0; ++pass)
-            forAll(shapes_, ri)
-            {
-                if (isFluid_[ri] != (pass == 0)) continue;
-                const boundBox& sb = shapes_[ri].bounds();
-                bool near = true;
-                for (int d = 0; d < D; ++d)
-                {
-                    near = near
-                        && p[d] > sb.min()[d] - bigR && p[d] < sb.max()[d] + bigR;
-                }
-                if (near && shapes_[ri].distance(p) < bigR)
-                {
-                    kind[idx] = 2;
-                    owner[idx] = ri;
-                    break;
-                }
-            }
-        }
-    }
-
-    if (nSameType)
-    {
-        Info<< "Regions of the same type overlap (e.g. "
-            << regionNames_[sameTypePair.first()] << " and "
-            << regionNames_[sameTypePair.second()] << "): " << nSameType
-            << " lattice points lie inside more than one; each goes to the"
-            << " first of its regions in the dictionary (one particle per"
-            << " point)" << endl;
-    }
-
-    // Overlapping fluid and wall regions
-    for (label idx = 0; idx < total; ++idx)
-    {
-        if (kind[idx] != 3) continue;
-        label rem = idx;
-        point p(origin_);
-        for (int d = 0; d < D; ++d)
-        {
-            const label id = rem % nPts[d];
-            rem /= nPts[d];
-            p[d] = origin_[d] + (lo[d] + id + 0.5)*dx_;
-        }
-        label w = -1;
-        forAll(shapes_, ri)
-        {
-            if (!isFluid_[ri] && shapes_[ri].inside(p))
-            {
-                w = ri;
-                break;
-            }
-        }
-        label nOverlap = 0;
-        for (const signed char k : kind) nOverlap += (k == 3);
-        FatalIOErrorInFunction(*regionDicts_[owner[idx]])
-            << "Fluid region " << regionNames_[owner[idx]]
-            << " overlaps wall region " << (w >= 0 ? regionNames_[w] : word("?"))
-            << ": " << nOverlap << " lattice points lie inside both, e.g. "
-            << p << nl
-            << "Cut the wall out of the fluid (a 'difference' shape)"
-            << exit(FatalIOError);
-    }
-
-    // Fill the particle set
-    label n = 0;
-    for (const signed char k : kind) n += (k >= 0);
-    ps_ = particleSet<D>();
-    ps_.resize(n);
-    ps_.nOwned = n;
-    std::vector<double>& role = ps_.extraScalar("role");
-    std::vector<double>& region = ps_.extraScalar("region");
-    std::vector<double>& dep = ps_.extraScalar("depth");
-    std::vector<double>& clearance = ps_.extraScalar("clearance");
-    std::vector<double>& moved = ps_.extraScalar("moved");
-    std::vector<vec>& nrm = ps_.extraVector("n");
-    std::vector<double>& snap = ps_.extraScalar("snap");
-
-    labelList count(shapes_.size(), Zero);
-    label nFrozen = 0;
-    const scalar V = std::pow(dx_, D);
-    label k = 0;
-    for (label idx = 0; idx < total; ++idx)
-    {
-        if (kind[idx] < 0) continue;
-        label rem = idx;
-        for (int d = 0; d < D; ++d)
-        {
-            const label id = rem % nPts[d];
-            rem /= nPts[d];
-            ps_.x[k][d] = origin_[d] + (lo[d] + id + 0.5)*dx_;
-        }
-        ps_.m[k] = V;
-        ps_.rho[k] = 1;
-        ps_.type[k] = (kind[idx] == 0 ? fluidParticle : wallParticle);
-        ps_.id[k] = k;
-        role[k] = kind[idx];
-        region[k] = owner[idx];
-        clearance[k] = 0;
-        moved[k] = 0;
-        if (kind[idx] == 1 || (kind[idx] == 2 && !isFluid_[owner[idx]]))
-        {
-            // Body-fitted layer: depth (floor(delta/dx) + 1/2) dx
-            const scalar target = (std::floor(depth[idx]/dx_) + 0.5)*dx_;
-            dep[k] = target;
-            snap[k] = depth[idx] - target;
-            nrm[k] = toVec(normal[idx]);
-        }
-        if (kind[idx] == 2)
-        {
-            ++nFrozen;
-        }
-        else
-        {
-            ++count[owner[idx]];
-        }
-        ++k;
-    }
-
-    forAll(shapes_, ri)
-    {
-        if (count[ri] == 0)
-        {
-            FatalIOErrorInFunction(*regionDicts_[ri])
-                << "Region " << regionNames_[ri] << " holds no particle: its"
-                << " shape contains no lattice point"
-                << (isFluid_[ri] ? "" : " within its wall layers")
-                << " (dx = " << dx_ << ", origin " << origin_ << ")"
-                << exit(FatalIOError);
-        }
-        Info<< "Region " << regionNames_[ri] << ": " << count[ri] << " "
-            << (isFluid_[ri] ? "fluid" : "wall") << " particles";
-        if (!isFluid_[ri]) Info<< " (" << layers_[ri] << " layers)";
-        Info<< endl;
-    }
-    Info<< "Frozen particles (fixed, counted in Gamma, not written): "
-        << nFrozen << (frozenSurface_ ? " below the wall layers and beyond"
-        " the regions' surfaces" : " below the wall layers") << endl;
-    Info<< "Lattice: dx = " << dx_ << ", h = " << h_ << ", support R = " << R_
-        << ", " << n << " particles" << nl << endl;
+    latticeClasses lc;
+    classifyLattice(lat, lc);
+    checkOverlaps(lat, lc);
+    fillParticles(lat, lc);
 }
 
 

@@ -227,6 +227,29 @@ private:
         label iterations_;
 
 
+    // Lattice of generate()
+
+        //- First index and number of points along each axis
+        struct latticeBox
+        {
+            int lo[3] = {0, 0, 0};
+            int n[3] = {1, 1, 1};
+            label size = 1;
+        };
+
+        //- What each lattice point becomes
+        struct latticeClasses
+        {
+            //- -1 none, 0 fluid, 1 wall, 2 frozen, 3 fluid-wall overlap
+            std::vector<signed char> kind;
+            //- The region it belongs to
+            std::vector<label> owner;
+            //- Depth below the wall surface, and the surface's normal
+            std::vector<double> depth;
+            std::vector<vector> normal;
+        };
+
+
     // Private Member Functions
 
         point toPoint(const vec& x) const;
@@ -241,6 +264,53 @@ private:
 
         //- Enforce the region constraints of particle i
         void constrain(const label i);
+
+
+        // Steps of generate()
+
+            //- FatalIOError for more lattice points than maxParticles
+            void checkLatticeSize() const;
+
+            //- The lattice over the regions' bounding box, widened by the
+            //  support for the frozen layer
+            latticeBox regionLattice() const;
+
+            //- Position of lattice point idx
+            point latticePoint(const latticeBox& lat, const label idx) const;
+
+            //- The region whose frozen layer (within R of its surface)
+            //  holds p, fluid regions first; -1 for none
+            label frozenOwner(const point& p) const;
+
+            //- Classify every lattice point (in parallel)
+            void classifyLattice
+            (
+                const latticeBox& lat,
+                latticeClasses& lc
+            ) const;
+
+            //- FatalIOError for fluid and wall regions that overlap
+            void checkOverlaps
+            (
+                const latticeBox& lat,
+                const latticeClasses& lc
+            ) const;
+
+            //- The particle set from the classified lattice
+            void fillParticles
+            (
+                const latticeBox& lat,
+                const latticeClasses& lc
+            );
+
+            //- Particles per region (FatalIOError for an empty one) and
+            //  the lattice
+            void reportRegions
+            (
+                const labelList& count,
+                const label nFrozen,
+                const label n
+            ) const;
 
 
 public:
