@@ -138,6 +138,136 @@ void writeVTK
 }
 
 
+//- postProcessing/sphPacking/metrics.dat: the metrics of the cut lattice
+//  and (unless latticeOnly) of the packed particles
+void writeMetricsFile
+(
+    const Time& runTime,
+    const scalar dx,
+    const scalar h,
+    const SPH::packingMetrics& before,
+    const SPH::packingMetrics& after,
+    const label iterations,
+    const bool latticeOnly
+)
+{
+    const fileName dir(runTime.path()/"postProcessing"/"sphPacking");
+    mkDir(dir);
+    OFstream os(dir/"metrics.dat");
+    os.precision(8);
+    os  << "# sphPacking metrics: Gamma = sum_j W_ij V_j (fluid, wall and"
+        << " frozen neighbours), dx = " << dx << ", h = " << h
+        << nl << "# stage set n mean std min max" << nl;
+    writeMetrics(os, "lattice", before, 0);
+    if (!latticeOnly)
+    {
+        writeMetrics(os, "packed", after, iterations);
+    }
+    Info<< "Wrote " << os.name() << endl;
+}
+
+
+//- Density, pressure and mass of the particles of the start time: the
+//  background pressure, plus the hydrostatic pressure below the free
+//  surface if asked; c0 resolved with the fluid's height
+template<int D>
+void startState
+(
+    const dictionary& packingDict,
+    SPH::equationOfState& eos,
+    const scalar dx,
+    const vector& g,
+    const bool hydrostatic,
+    const UList<point>& pos,
+    const UList<label>& type,
+    scalarField& rho,
+    scalarField& p,
+    scalarField& mass
+)
+{
+    const scalar gMag = mag(g);
+    const vector up = gMag > 0 ? -g/gMag : vector(Zero);
+    scalar sTop = -GREAT, sBottom = GREAT;
+    forAll(pos, i)
+    {
+        if (type[i] == 0)
+        {
+            sTop = max(sTop, pos[i] & up);
+            sBottom = min(sBottom, pos[i] & up);
+        }
+    }
+    const scalar H =
+        packingDict.getOrDefault<scalar>("freeSurface", sTop + 0.5*dx);
+    eos.resolveSoundSpeed(gMag, gMag > 0 ? sTop - sBottom + dx : 0, 0);
+
+    const label n = pos.size();
+    rho.setSize(n);
+    p.setSize(n);
+    mass.setSize(n);
+    const scalar V = std::pow(dx, D);
+    forAll(pos, i)
+    {
+        scalar pi = eos.backgroundPressure();
+        if (hydrostatic && gMag > 0)
+        {
+            pi += eos.rho0()*gMag*max(H - (pos[i] & up), 0.0);
+        }
+        p[i] = pi;
+        rho[i] = eos.density(pi);
+        mass[i] = rho[i]*V;
+    }
+}
+
+
+//- Write the cloud as the start time, keeping anything else there (e.g. a
+//  mesh or fields)
+void writeStartTime
+(
+    Time& runTime,
+    const word& cloudName,
+    const vectorField& pos,
+    const labelUList& type,
+    const scalarField& rho,
+    const scalarField& p,
+    const scalarField& mass
+)
+{
+    const label n = pos.size();
+    const word timeName(runTime.timeName());
+    const fileName tmp(SPH::cloudIO::writingDir(runTime, timeName));
+    if (isDir(runTime.path()/tmp)) rmDir(runTime.path()/tmp);
+    SPH::cloudIO::writeCloud
+    (
+        runTime, tmp, timeName, cloudName,
+        pos, vectorField(n, Zero), rho, p, mass, labelField(type),
+        labelField(identity(n))
+    );
+    // Keep anything else of the start time (e.g. a mesh or fields)
+    if (isDir(runTime.path()/timeName))
+    {
+        for
+        (
+            const fileName& sub
+          : {
+                fileName("lagrangian")/cloudName,
+                fileName("uniform")/"lagrangian"/cloudName
+            }
+        )
+        {
+            const fileName to(runTime.path()/timeName/sub);
+            if (isDir(to)) rmDir(to);
+            mkDir(to.path());
+            mv(runTime.path()/tmp/sub, to);
+        }
+        rmDir(runTime.path()/tmp);
+    }
+    else
+    {
+        SPH::cloudIO::commit(runTime, timeName);
+    }
+}
+
+
 template<int D>
 void run
 (
@@ -187,22 +317,11 @@ void run
         writeVTK(writer, packer, max(packer.iterations(), 1));
     }
 
-    // Metrics file
-    {
-        const fileName dir(runTime.path()/"postProcessing"/"sphPacking");
-        mkDir(dir);
-        OFstream os(dir/"metrics.dat");
-        os.precision(8);
-        os  << "# sphPacking metrics: Gamma = sum_j W_ij V_j (fluid, wall and"
-            << " frozen neighbours), dx = " << dx << ", h = " << packer.h()
-            << nl << "# stage set n mean std min max" << nl;
-        writeMetrics(os, "lattice", before, 0);
-        if (!latticeOnly)
-        {
-            writeMetrics(os, "packed", after, packer.iterations());
-        }
-        Info<< "Wrote " << os.name() << endl;
-    }
+    writeMetricsFile
+    (
+        runTime, dx, packer.h(), before, after, packer.iterations(),
+        latticeOnly
+    );
 
     // No two particles at the same position (overlapping wall layers of
     // two regions snapped onto one another, ...)
@@ -229,70 +348,17 @@ void run
         type.append(r == SPH::packFluid ? 0 : 1);
     }
 
-    const scalar gMag = mag(g);
-    const vector up = gMag > 0 ? -g/gMag : vector(Zero);
     const bool hydrostatic =
         packingDict.getOrDefault<bool>("hydrostatic", false);
-    scalar sTop = -GREAT, sBottom = GREAT;
-    forAll(pos, i)
-    {
-        if (type[i] == 0)
-        {
-            sTop = max(sTop, pos[i] & up);
-            sBottom = min(sBottom, pos[i] & up);
-        }
-    }
-    const scalar H =
-        packingDict.getOrDefault<scalar>("freeSurface", sTop + 0.5*dx);
-    eos.resolveSoundSpeed(gMag, gMag > 0 ? sTop - sBottom + dx : 0, 0);
+    scalarField rho, p, mass;
+    startState<D>
+    (
+        packingDict, eos, dx, g, hydrostatic, pos, type, rho, p, mass
+    );
 
     const label n = pos.size();
-    scalarField rho(n), p(n), mass(n);
-    const scalar V = std::pow(dx, D);
-    forAll(pos, i)
-    {
-        scalar pi = eos.backgroundPressure();
-        if (hydrostatic && gMag > 0)
-        {
-            pi += eos.rho0()*gMag*max(H - (pos[i] & up), 0.0);
-        }
-        p[i] = pi;
-        rho[i] = eos.density(pi);
-        mass[i] = rho[i]*V;
-    }
-
     const word timeName(runTime.timeName());
-    const fileName tmp(SPH::cloudIO::writingDir(runTime, timeName));
-    if (isDir(runTime.path()/tmp)) rmDir(runTime.path()/tmp);
-    SPH::cloudIO::writeCloud
-    (
-        runTime, tmp, timeName, cloudName,
-        pos, vectorField(n, Zero), rho, p, mass, labelField(type),
-        labelField(identity(n))
-    );
-    // Keep anything else of the start time (e.g. a mesh or fields)
-    if (isDir(runTime.path()/timeName))
-    {
-        for
-        (
-            const fileName& sub
-          : {
-                fileName("lagrangian")/cloudName,
-                fileName("uniform")/"lagrangian"/cloudName
-            }
-        )
-        {
-            const fileName to(runTime.path()/timeName/sub);
-            if (isDir(to)) rmDir(to);
-            mkDir(to.path());
-            mv(runTime.path()/tmp/sub, to);
-        }
-        rmDir(runTime.path()/tmp);
-    }
-    else
-    {
-        SPH::cloudIO::commit(runTime, timeName);
-    }
+    writeStartTime(runTime, cloudName, pos, type, rho, p, mass);
 
     label nFluid = 0;
     for (const label t : type) nFluid += (t == 0);
