@@ -62,9 +62,13 @@ Usage
 
 using namespace Foam;
 
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
-int main(int argc, char *argv[])
+namespace
+{
+
+//- The note and the options of the utility
+void addOptions()
 {
     argList::addNote
     (
@@ -104,16 +108,12 @@ int main(int argc, char *argv[])
         "Cloud name (default: cloudName of constant/sphProperties,"
         " else 'particles')"
     );
+}
 
-    #include "setRootCase.H"
-    #include "createTime.H"
 
-    const bool ascii = args.found("ascii");
-
-    wordRes selectedFields;
-    args.readListIfPresent<wordRe>("fields", selectedFields);
-
-    // Cloud name: option, constant/sphProperties, 'particles'
+//- Cloud name: option, constant/sphProperties, 'particles'
+word cloudNameOf(const argList& args, const Time& runTime)
+{
     word cloudName("particles");
     if (!args.readIfPresent("cloud", cloudName))
     {
@@ -131,6 +131,28 @@ int main(int argc, char *argv[])
         );
         sphProperties.readIfPresent("cloudName", cloudName);
     }
+
+    return cloudName;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    addOptions();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    const bool ascii = args.found("ascii");
+
+    wordRes selectedFields;
+    args.readListIfPresent<wordRe>("fields", selectedFields);
+
+    const word cloudName(cloudNameOf(args, runTime));
 
     const word vtkDirName = args.getOrDefault<word>("name", "VTK");
     const fileName outputDir(args.globalPath()/vtkDirName);
