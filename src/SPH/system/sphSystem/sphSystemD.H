@@ -26,6 +26,8 @@ SourceFiles
 #define SPH_sphSystemD_H
 
 #include "sphSystem.H"
+#include "sphSettings.H"
+#include "fluidSampling.H"
 #include "particleSet.H"
 #include "cellList.H"
 #include "periodicHalos.H"
@@ -62,48 +64,20 @@ private:
 
     // Settings
 
-        scalar dx_;
-        scalar h_;
-        word cloudName_;
-        label logInterval_;
+        //- The case's settings and models (constant/sphProperties,
+        //  constant/g, system/controlDict)
+        sphSettings settings_;
 
-        //- Fewer particles than this per thread: fewer threads
-        label minParticlesPerThread_;
-        scalar maxDensityVariation_;
+        //- Spacing and smoothing length [m]
+        const scalar dx_;
+        const scalar h_;
 
-        autoPtr<kernel> kernel_;
-        autoPtr<equationOfState> eos_;
-        autoPtr<viscosityModel> viscosity_;
-        autoPtr<densityDiffusion> diffusion_;
-        autoPtr<wallBoundary> walls_;
-        autoPtr<timeScheme> timeScheme_;
-        autoPtr<particleShifting> shifting_;
-
-        //- Kernel-gradient correction of the continuity / momentum terms
-        bool kgcContinuity_;
-        bool kgcMomentum_;
-
-        //- Tensile instability control (Sun et al. 2018)
-        bool tic_;
-
+        //- Gravity (full value) and the domain, in D components
         vec g_;
-
-        //- Time over which gravity is ramped up smoothly (0: none)
-        scalar gravityRampTime_;
-
         periodicBox<D> box_;
-        bool userDomain_;
 
         //- Third coordinate of a 2D case (written back unchanged)
         scalar zPlane_;
-
-        bool adjustTimeStep_;
-        scalar maxCo_;
-        scalar maxDeltaT_;
-
-        //- VTK output at every write time (controlDict writeVTK, vtkFormat)
-        bool writeVTK_;
-        bool vtkAscii_;
 
 
     // State
@@ -152,10 +126,6 @@ private:
 
     // Private Member Functions
 
-        void readSettings();
-        void readParticles();
-        void checkInput();
-        void setSoundSpeed();
 
         //- Neighbour structures for the current positions
         void updateNeighbours();
@@ -165,9 +135,6 @@ private:
 
         //- What the pair terms read in this evaluation
         evaluationState<D> state();
-
-        //- The models, as the passes see them
-        schemeModels models() const;
 
         //- The neighbour passes (ratePasses.H): pre-passes, and the rate
         //  loop when rates
@@ -196,32 +163,6 @@ private:
             return out;
         }
 
-        //- Cell list of all entries (owned and halo) at their present
-        //  positions, for the function-object accessors
-        void buildSearch(cellList<D>& cl) const;
-
-        template<class K>
-        void wallForceLoop
-        (
-            const K& kern,
-            const boundBox& box,
-            const point& CofR,
-            vector& Fp,
-            vector& Fv,
-            vector& Mp,
-            vector& Mv,
-            label& nWall
-        ) const;
-
-        void writeState
-        (
-            const particleSet<D>& ps,
-            const scalar t,
-            const word& timeName,
-            const label timeIndex,
-            const scalar dt
-        ) const;
-
         scalar maxSpeed() const;
 
         //- Gravity at the current time (ramped during gravityRampTime)
@@ -247,7 +188,7 @@ public:
 
         //- Access for tests
         const particleSet<D>& particles() const { return ps_; }
-        const equationOfState& eos() const { return eos_(); }
+        const equationOfState& eos() const { return settings_.eos(); }
         const vec& g() const { return g_; }
 
 
@@ -255,8 +196,8 @@ public:
 
         virtual scalar dx() const { return dx_; }
         virtual scalar h() const { return h_; }
-        virtual scalar support() const { return kernel_->support(h_); }
-        virtual scalar rho0() const { return eos_->rho0(); }
+        virtual scalar support() const { return settings_.kern().support(h_); }
+        virtual scalar rho0() const { return settings_.eos().rho0(); }
         virtual vector gravity() const;
         virtual scalar fluidMass() const;
 

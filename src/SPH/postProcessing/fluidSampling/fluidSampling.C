@@ -1,0 +1,257 @@
+#include "fluidSampling.H"
+#include "kernelDispatch.H"
+#include "viscosityTypes.H"
+#include "pressureGradientTerm.H"
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<int D>
+Foam::SPH::fluidSampling<D>::fluidSampling
+(
+    const sphSettings& settings,
+    const particleSet<D>& ps,
+    const Vec<D>& g
+)
+:
+    settings_(settings),
+    ps_(ps),
+    dx_(settings.dx()),
+    h_(settings.h()),
+    g_(g)
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<int D>
+void Foam::SPH::fluidSampling<D>::buildSearch(cellList<D>& cl) const
+{
+    cl.build(ps_.x, ps_.size(), settings_.kern().support(h_));
+}
+
+
+template<int D>
+template<class K>
+void Foam::SPH::fluidSampling<D>::wallForceLoop
+(
+    const K& kern,
+    const boundBox& box,
+    const point& CofR,
+    vector& Fp,
+    vector& Fv,
+    vector& Mp,
+    vector& Mv,
+    label& nWall
+) const
+{
+    cellList<D> cl;
+    buildSearch(cl);
+
+    // The force of fluid f on wall w is minus m_f times the pair terms of
+    // the momentum equation of f (the pressure term's symmetric sum, the
+    // viscosity's pair acceleration with the wall velocity Uw_w)
+    const evaluationState<D> s
+    {
+        const_cast<particleSet<D>&>(ps_), h_, dx_, settings_.eos().c0(), settings_.eos().rho0(),
+        g_, settings_.walls().evolvesDensity()
+    };
+    visitType<viscosityTypes>
+    (
+        settings_.viscosity(),
+        [&](const auto& vm)
+        {
+            typedef typename std::decay_t<decltype(vm)>::template term<D> vTerm;
+            const vTerm viscous(vm, s);
+            for (label w = 0; w < ps_.nOwned; ++w)
+            {
+                if (ps_.type[w] != wallParticle) continue;
+                point xw(Zero);
+                for (int d = 0; d < D; ++d) xw[d] = ps_.x[w][d];
+                if (!box.contains(xw)) continue;     // 2D: the box spans z = 0
+                ++nWall;
+
+                const double pw = ps_.p[w];
+                const double Vw = ps_.m[w]/ps_.rho[w];
+                vec fp = vec::zero(), fv = vec::zero();
+                cl.forNeighbours
+                (
+                    ps_.x[w], ps_.x,
+                    [&](const label f, const vec& rwf, const double r2)
+                    {
+                        if (ps_.type[f] != fluidParticle) return;
+                        pairGeometry<D> g;
+                        g.j = w;
+                        g.rij = -1.0*rwf;                 // x_f - x_w
+                        g.r2 = r2;
+                        g.r = std::sqrt(r2);
+                        g.F = kern.F(g.r);
+                        g.Vj = Vw;
+                        g.FV = g.F*Vw;
+                        const double mf = ps_.m[f];
+                        const double rhof = ps_.rho[f];
+                        fp += (mf/rhof)*pressureGradientTerm<D>::pairSum
+                        (
+                            ps_.p[f], pw, g.FV, g.rij
+                        );
+                        if constexpr (!std::is_same<vTerm, emptyTerm<D>>::value)
+                        {
+                            fv -= mf*viscous.pairAcceleration(ps_.U[f], rhof, g);
+                        }
+                    }
+                );
+
+                vector Fpw(Zero), Fvw(Zero);
+                for (int d = 0; d < D; ++d)
+                {
+                    Fpw[d] = fp[d];
+                    Fvw[d] = fv[d];
+                }
+                Fp += Fpw;
+                Fv += Fvw;
+                Mp += (xw - CofR) ^ Fpw;
+                Mv += (xw - CofR) ^ Fvw;
+            }
+        }
+    );
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<int D>
+Foam::scalar Foam::SPH::fluidSampling<D>::fluidMass() const
+{
+    double M = 0;
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        if (ps_.type[i] == fluidParticle) M += ps_.m[i];
+    }
+    return M;
+}
+
+
+template<int D>
+void Foam::SPH::fluidSampling<D>::sampleFluid
+(
+    const UList<point>& points,
+    scalarField& gamma,
+    scalarField& p,
+    scalarField& rho,
+    vectorField& U
+) const
+{
+    const label np = points.size();
+    gamma.setSize(np);
+    p.setSize(np);
+    rho.setSize(np);
+    U.setSize(np);
+
+    cellList<D> cl;
+    buildSearch(cl);
+
+    visitKernel<D>
+    (
+        settings_.kern(), h_,
+        [&](const auto& K)
+        {
+            #pragma omp parallel for schedule(dynamic, 64)
+            for (label pi = 0; pi < np; ++pi)
+            {
+                vec xp;
+                for (int d = 0; d < D; ++d) xp[d] = points[pi][d];
+                double sW = 0, sP = 0, sR = 0;
+                vec sU = vec::zero();
+                cl.forNeighbours
+                (
+                    xp, ps_.x,
+                    [&](const label j, const vec&, const double r2)
+                    {
+                        if (ps_.type[j] != fluidParticle) return;
+                        const double w =
+                            K.W(std::sqrt(r2))*ps_.m[j]/ps_.rho[j];
+                        sW += w;
+                        sP += w*ps_.p[j];
+                        sR += w*ps_.rho[j];
+                        sU += w*ps_.U[j];
+                    }
+                );
+                gamma[pi] = sW;
+                p[pi] = sW > 0 ? sP/sW : 0;
+                rho[pi] = sW > 0 ? sR/sW : 0;
+                vector u(Zero);
+                if (sW > 0)
+                {
+                    for (int d = 0; d < D; ++d) u[d] = sU[d]/sW;
+                }
+                U[pi] = u;
+            }
+        }
+    );
+}
+
+
+template<int D>
+Foam::label Foam::SPH::fluidSampling<D>::wallForce
+(
+    const boundBox& box,
+    const point& CofR,
+    vector& pressureForce,
+    vector& viscousForce,
+    vector& pressureMoment,
+    vector& viscousMoment
+) const
+{
+    pressureForce = Zero;
+    viscousForce = Zero;
+    pressureMoment = Zero;
+    viscousMoment = Zero;
+    label nWall = 0;
+    point c(CofR);
+    if (D == 2) c.z() = 0;
+    visitKernel<D>
+    (
+        settings_.kern(), h_,
+        [&](const auto& K)
+        {
+            this->wallForceLoop
+            (
+                K, box, c, pressureForce, viscousForce,
+                pressureMoment, viscousMoment, nWall
+            );
+        }
+    );
+    return nWall;
+}
+
+
+template<int D>
+void Foam::SPH::fluidSampling<D>::fluidEnergies
+(
+    scalar& kinetic,
+    scalar& potential,
+    scalar& internal
+) const
+{
+    const equationOfState& eos = settings_.eos();
+    double K = 0, P = 0, E = 0;
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        if (ps_.type[i] != fluidParticle) continue;
+        const double m = ps_.m[i];
+        K += 0.5*m*magSqr(ps_.U[i]);
+        P -= m*dot(g_, ps_.x[i]);
+        E += m*eos.internalEnergy(ps_.rho[i]);
+    }
+    kinetic = K;
+    potential = P;
+    internal = E;
+}
+
+
+// * * * * * * * * * * * * * * Explicit Instantiation  * * * * * * * * * * //
+
+template class Foam::SPH::fluidSampling<2>;
+template class Foam::SPH::fluidSampling<3>;
+
+// ************************************************************************* //

@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::fluidSampling
+
+Description
+    The post-processing of the particle state for the function objects
+    (sphProbes, sphWaveGauges, sphForces, sphEnergy), dimension-independent
+    in its results (2D: z = 0):
+
+      - sampleFluid: the kernel sum gamma = sum_j W(x - x_j) V_j over fluid
+        j at points, and the Shepard-normalised p, rho, U;
+      - wallForce: the force of the fluid on the wall particles in a box,
+        from the same pair terms as the momentum equation of the fluid
+        (pressureGradientTerm::pairSum, the viscosity's pairAcceleration
+        with the wall velocity of the last evaluation), and its moment;
+      - fluidEnergies: kinetic, gravitational (full g) and internal energy
+        (equationOfState::internalEnergy) of the fluid.
+
+SourceFiles
+    fluidSampling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_fluidSampling_H
+#define SPH_fluidSampling_H
+
+#include "particleSet.H"
+#include "cellList.H"
+#include "sphSettings.H"
+#include "boundBox.H"
+#include "scalarField.H"
+#include "vectorField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+template<int D>
+class fluidSampling
+{
+    typedef Vec<D> vec;
+
+    // Private Data
+
+        const sphSettings& settings_;
+        const particleSet<D>& ps_;
+        const scalar dx_;
+        const scalar h_;
+        const vec g_;
+
+
+    // Private Member Functions
+
+        //- Cell list of all entries (owned and halo) at their positions
+        void buildSearch(cellList<D>& cl) const;
+
+        template<class K>
+        void wallForceLoop
+        (
+            const K& kern,
+            const boundBox& box,
+            const point& CofR,
+            vector& Fp,
+            vector& Fv,
+            vector& Mp,
+            vector& Mv,
+            label& nWall
+        ) const;
+
+public:
+
+    //- g: gravity (full value)
+    fluidSampling
+    (
+        const sphSettings& settings,
+        const particleSet<D>& ps,
+        const Vec<D>& g
+    );
+
+
+    // Member Functions (see sphSystem)
+
+        scalar fluidMass() const;
+
+        void sampleFluid
+        (
+            const UList<point>& points,
+            scalarField& gamma,
+            scalarField& p,
+            scalarField& rho,
+            vectorField& U
+        ) const;
+
+        label wallForce
+        (
+            const boundBox& box,
+            const point& CofR,
+            vector& pressureForce,
+            vector& viscousForce,
+            vector& pressureMoment,
+            vector& viscousMoment
+        ) const;
+
+        void fluidEnergies
+        (
+            scalar& kinetic,
+            scalar& potential,
+            scalar& internal
+        ) const;
+};
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
