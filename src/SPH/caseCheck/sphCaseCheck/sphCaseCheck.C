@@ -1,4 +1,5 @@
 #include "sphCaseCheck.H"
+#include "sphSettings.H"
 #include "cloudIO.H"
 #include "sphSystem.H"
 #include "kernel.H"
@@ -120,7 +121,7 @@ Foam::SPH::sphCaseCheck::sphCaseCheck(const Time& runTime)
     ns2_(0),
     switchFactor_(1)
 {
-    const IOdictionary dict(sphSystem::propertiesIO(runTime));
+    const IOdictionary dict(sphSettings::propertiesIO(runTime));
     readSettings(dict);
     readKernel(dict);
 
@@ -1051,7 +1052,7 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
 Foam::label Foam::SPH::sphCaseCheck::report(const Time& runTime)
 {
     {
-        const IOdictionary dict(sphSystem::propertiesIO(runTime));
+        const IOdictionary dict(sphSettings::propertiesIO(runTime));
         if (!dict.getOrDefault<bool>("caseCheck", true)) return 0;
     }
     const sphCaseCheck check(runTime);

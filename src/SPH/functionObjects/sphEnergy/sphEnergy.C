@@ -28,7 +28,7 @@ Foam::functionObjects::sphEnergy::sphEnergy
     total0_(0)
 {
     scalar K, P, I;
-    sph().fluidEnergies(K, P, I);
+    sph().sampling().fluidEnergies(K, P, I);
     potential0_ = P;
     total0_ = K + I;
 
@@ -65,7 +65,7 @@ bool Foam::functionObjects::sphEnergy::read(const dictionary& dict)
 bool Foam::functionObjects::sphEnergy::write()
 {
     scalar K, P, I;
-    sph().fluidEnergies(K, P, I);
+    sph().sampling().fluidEnergies(K, P, I);
     P -= potential0_;
     const scalar E = K + P + I;
     const scalar Dis = total0_ - E;

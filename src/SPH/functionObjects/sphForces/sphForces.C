@@ -102,7 +102,7 @@ bool Foam::functionObjects::sphForces::read(const dictionary& dict)
 bool Foam::functionObjects::sphForces::write()
 {
     vector Fp, Fv, Mp, Mv;
-    const label n = sph().wallForce(box_, CofR_, Fp, Fv, Mp, Mv);
+    const label n = sph().sampling().wallForce(box_, CofR_, Fp, Fv, Mp, Mv);
 
     if (writeToFile())
     {

@@ -99,7 +99,7 @@ bool Foam::functionObjects::sphProbes::write()
 
     scalarField gamma, p, rho;
     vectorField U;
-    sph().sampleFluid(pts, gamma, p, rho, U);
+    sph().sampling().sampleFluid(pts, gamma, p, rho, U);
 
     const label w = writePrecision_ + 7;
     forAll(files_, k)

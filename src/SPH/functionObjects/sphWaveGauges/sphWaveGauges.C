@@ -155,7 +155,7 @@ bool Foam::functionObjects::sphWaveGauges::write()
 {
     scalarField gamma, p, rho;
     vectorField U;
-    sph().sampleFluid(samples_, gamma, p, rho, U);
+    sph().sampling().sampleFluid(samples_, gamma, p, rho, U);
 
     scalarField eta(positions_.size());
     forAll(positions_, gi)

@@ -2,6 +2,7 @@
 #include "cloudIO.H"
 #include "OSspecific.H"
 #include "FlatOutput.H"
+#include "StringStream.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -278,6 +279,40 @@ void Foam::SPH::particleStateIO<D>::write
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<int D>
+Foam::string Foam::SPH::particleStateIO<D>::keepLastGood
+(
+    particleSet<D>& backup,
+    const scalar zPlane,
+    const scalar backupTime,
+    const label backupIndex,
+    const scalar dt,
+    const word& startTimeName,
+    const label lastWriteIndex
+) const
+{
+    const word tn(runTime_.timeName(backupTime));
+    OStringStream where;
+    if (tn == startTimeName || backupIndex == runTime_.startTimeIndex())
+    {
+        where
+            << "is the start time " << startTimeName
+            << ", whose files are unchanged";
+    }
+    else if (backupIndex == lastWriteIndex)
+    {
+        where << "was written at the last write time, " << runTime_.path()/tn;
+    }
+    else
+    {
+        backup.clearHalos();
+        write(backup, zPlane, backupTime, tn, backupIndex, dt);
+        where << "was written to " << runTime_.path()/tn;
+    }
+    return where.str();
+}
+
 
 // * * * * * * * * * * * * * * Explicit Instantiation  * * * * * * * * * * //
 

@@ -83,6 +83,22 @@ public:
         //- The rates of the last step were read (after read)
         bool ratesRead() const { return ratesRead_; }
 
+        //- On a blow-up: the state before the step (backup, at backupTime,
+        //  time index backupIndex) is the last good one.  It is written to
+        //  its own time directory unless that is the start time (whose
+        //  files are the run's input and stay untouched) or this run wrote
+        //  it already at a write time; returns where it is
+        string keepLastGood
+        (
+            particleSet<D>& backup,
+            const scalar zPlane,
+            const scalar backupTime,
+            const label backupIndex,
+            const scalar dt,
+            const word& startTimeName,
+            const label lastWriteIndex
+        ) const;
+
         //- Write ps (owned entries) as time timeName (atomic)
         void write
         (

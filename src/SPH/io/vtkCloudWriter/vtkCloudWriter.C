@@ -500,4 +500,21 @@ Foam::fileName Foam::SPH::vtkCloudWriter::write
 }
 
 
+void Foam::SPH::vtkCloudWriter::writeTime
+(
+    const Time& runTime,
+    const word& cloudName,
+    const bool ascii
+)
+{
+    vtkCloudWriter vtk(runTime.path()/"VTK", cloudName, ascii);
+    vtk.readCloud(runTime, runTime.timeName());
+    const fileName file
+    (
+        vtk.write(timeValue(runTime.timeName()), runTime.timeIndex())
+    );
+    Info<< "Wrote " << file.relative(runTime.path()) << endl;
+}
+
+
 // ************************************************************************* //

@@ -183,6 +183,15 @@ public:
         //- Write the .vtp of time index timeIndex with time value t and
         //  update the .series; returns the path of the .vtp
         fileName write(const scalar t, const label timeIndex);
+
+    //- Write the cloud of the current time directory of runTime (as
+    //  written) to <case>/VTK, foamToVTK's layout; logs the file
+    static void writeTime
+    (
+        const Time& runTime,
+        const word& cloudName,
+        const bool ascii
+    );
 };
 
 

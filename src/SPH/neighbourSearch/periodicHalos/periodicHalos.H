@@ -32,6 +32,17 @@ struct periodicBox
     }
 
     double length(const int d) const { return hi[d] - lo[d]; }
+
+    //- Outside the bounds along a non-periodic direction
+    bool outside(const Vec<D>& x) const
+    {
+        bool out = false;
+        for (int d = 0; d < D; ++d)
+        {
+            out = out || (!periodic[d] && (x[d] < lo[d] || x[d] > hi[d]));
+        }
+        return out;
+    }
 };
 
 

@@ -27,9 +27,7 @@ SourceFiles
 #include "particleSet.H"
 #include "cellList.H"
 #include "sphSettings.H"
-#include "boundBox.H"
-#include "scalarField.H"
-#include "vectorField.H"
+#include "particleSampling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,6 +38,8 @@ namespace SPH
 
 template<int D>
 class fluidSampling
+:
+    public particleSampling
 {
     typedef Vec<D> vec;
 
@@ -49,7 +49,7 @@ class fluidSampling
         const particleSet<D>& ps_;
         const scalar dx_;
         const scalar h_;
-        const vec g_;
+        const vec& g_;
 
 
     // Private Member Functions
@@ -83,9 +83,9 @@ public:
 
     // Member Functions (see sphSystem)
 
-        scalar fluidMass() const;
+        virtual scalar fluidMass() const;
 
-        void sampleFluid
+        virtual void sampleFluid
         (
             const UList<point>& points,
             scalarField& gamma,
@@ -94,7 +94,7 @@ public:
             vectorField& U
         ) const;
 
-        label wallForce
+        virtual label wallForce
         (
             const boundBox& box,
             const point& CofR,
@@ -104,7 +104,7 @@ public:
             vector& viscousMoment
         ) const;
 
-        void fluidEnergies
+        virtual void fluidEnergies
         (
             scalar& kinetic,
             scalar& potential,

@@ -381,6 +381,57 @@ Foam::SPH::sphSettings::sphSettings
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::IOobject Foam::SPH::sphSettings::propertiesIO
+(
+    const Time& runTime,
+    const bool registerObject
+)
+{
+    return IOobject
+    (
+        "sphProperties",
+        runTime.constant(),
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        registerObject
+    );
+}
+
+
+void Foam::SPH::sphSettings::describe
+(
+    const int nThreads,
+    const int maxThreads
+) const
+{
+    const scalar hh = h();
+    Info<< "    kernel " << kernel_->type() << ", h = " << hh
+        << " m (h/dx = " << kernel_->hdx() << "), support "
+        << kernel_->support(hh) << " m" << nl
+        << "    equation of state " << eos_->type() << ", rho0 = "
+        << eos_->rho0() << ", c0 = " << eos_->c0() << nl
+        << "    viscosity " << viscosity_->type()
+        << ", density diffusion " << diffusion_->type()
+        << ", walls " << walls_->type()
+        << ", time scheme " << timeScheme_->type()
+        << ", shifting " << shifting_->type()
+        << ", kernel correction (continuity " << kgcContinuity_
+        << ", momentum " << kgcMomentum_ << ")"
+        << ", tensile instability control " << tic_ << nl
+        << "    gravity (";
+    for (label d = 0; d < dim_; ++d) Info<< (d ? " " : "") << g_[d];
+    Info<< ")" << nl
+        << "    threads " << nThreads << " of " << maxThreads;
+    if (nThreads < maxThreads)
+    {
+        Info<< " (fewer than minParticlesPerThread "
+            << minParticlesPerThread_ << " particles per thread)";
+    }
+    Info<< endl;
+}
+
+
 Foam::SPH::schemeModels Foam::SPH::sphSettings::models() const
 {
     return schemeModels

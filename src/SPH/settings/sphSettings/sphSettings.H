@@ -220,6 +220,15 @@ public:
     sphSettings(const Time& runTime, dictionary& dict, const label dim);
 
 
+    //- The IOobject of constant/sphProperties (MUST_READ, NO_WRITE), for
+    //  every reader of the case's model dictionary
+    static IOobject propertiesIO
+    (
+        const Time& runTime,
+        const bool registerObject = false
+    );
+
+
     // Member Functions
 
         const dictionary& dict() const { return dict_; }
@@ -245,6 +254,9 @@ public:
         bool kgcContinuity() const { return kgcContinuity_; }
         bool kgcMomentum() const { return kgcMomentum_; }
         bool tic() const { return tic_; }
+
+        //- Log the models and switches (and the threads used)
+        void describe(const int nThreads, const int maxThreads) const;
 
         //- The models and switches, as the neighbour passes see them
         schemeModels models() const;

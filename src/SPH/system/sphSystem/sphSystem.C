@@ -1,4 +1,5 @@
 #include "sphSystem.H"
+#include "sphSettings.H"
 #include "sphSystemD.H"
 #include "dictionaryCheck.H"
 
@@ -29,26 +30,8 @@ Foam::SPH::sphSystem::sphSystem(Time& runTime)
         )
     ),
     runTime_(runTime),
-    dict_(propertiesIO(runTime, true))
+    dict_(sphSettings::propertiesIO(runTime, true))
 {}
-
-
-Foam::IOobject Foam::SPH::sphSystem::propertiesIO
-(
-    const Time& runTime,
-    const bool registerObject
-)
-{
-    return IOobject
-    (
-        "sphProperties",
-        runTime.constant(),
-        runTime,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        registerObject
-    );
-}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -87,7 +70,7 @@ Foam::autoPtr<Foam::SPH::sphSystem> Foam::SPH::sphSystem::New(Time& runTime)
         );
     }
 
-    IOdictionary dict(propertiesIO(runTime));
+    IOdictionary dict(sphSettings::propertiesIO(runTime));
 
     const label dim = dict.get<label>("dimension");
 

@@ -16,24 +16,11 @@ Description
                     [+ viscosity] + g
         p_i       = p(rho_i)  (barotropic equation of state)
 
-    The symmetric pressure term conserves linear and angular momentum.
-
-    Tensile instability control (Sun, Colagrossi, Marrone, Antuono & Zhang,
-    CMAME 348 (2019) 912-934, "A consistent approach to particle shifting in
-    the delta-Plus-SPH model"; TIC of Sun et al. 2018): where p_i < 0 and
-    particle i is inside the fluid, the pressure term is
-
-        du_i/dt = -1/rho_i sum_j (p_j - p_i) grad_i W_ij V_j
-
-    which does not push particles into clumps under tension (the
-    (p_i + p_j) form does, through its p_i grad Gamma_i part), and keeps the
-    conservative (p_i + p_j) form where p_i >= 0 and in the free-surface
-    region, where (p_j - p_i) would not hold the surface together.  The
-    free-surface region is where the smallest eigenvalue of the
-    renormalisation matrix M_i = sum_j grad_i W_ij (x) (x_j - x_i) V_j is
-    below 0.75 (Marrone et al. 2010: about one support from the surface).
-    Both forms share the neighbour sums: (p_j - p_i) = (p_i + p_j) - 2 p_i,
-    so the switch is applied after the pair loop.
+    Each term of the scheme is a pair-term class in its model's folder
+    (src/SPH/pairTerms: continuity, pressure gradient with the tensile
+    instability control, kernel sums, renormalisation; the viscosity,
+    density diffusion, shifting and wall folders); one time step as the data
+    flows through the classes: doc/architecture.md.
 
     The settings (constant/sphProperties, constant/g, system/controlDict
     entries) and their Usage tables: Foam::SPH::sphSettings.
@@ -51,9 +38,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "regIOobject.H"
 #include "autoPtr.H"
-#include "boundBox.H"
-#include "scalarField.H"
-#include "vectorField.H"
+#include "particleSampling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -83,14 +68,6 @@ public:
 
     //- Read constant/sphProperties and build the 2D or 3D system
     static autoPtr<sphSystem> New(Time& runTime);
-
-    //- The IOobject of constant/sphProperties (MUST_READ, NO_WRITE), for
-    //  every reader of the case's model dictionary
-    static IOobject propertiesIO
-    (
-        const Time& runTime,
-        const bool registerObject = false
-    );
 
     virtual ~sphSystem() = default;
 
@@ -145,50 +122,9 @@ public:
         //- Gravity of constant/g (full value, not ramped) [m/s^2]
         virtual vector gravity() const = 0;
 
-        //- Total mass of the fluid particles [kg]
-        virtual scalar fluidMass() const = 0;
-
-        //- Kernel interpolation of the fluid particles at points: the
-        //  kernel sum gamma = sum_j W(x - x_j) V_j over fluid j (1 inside
-        //  the fluid, about 1/2 on a free surface, 0 outside), and the
-        //  Shepard-normalised p, rho, U = sum_j f_j W V_j / gamma (0 where
-        //  gamma = 0)
-        virtual void sampleFluid
-        (
-            const UList<point>& points,
-            scalarField& gamma,
-            scalarField& p,
-            scalarField& rho,
-            vectorField& U
-        ) const = 0;
-
-        //- Force of the fluid on the wall particles inside box: the sum over
-        //  those walls w and their fluid neighbours f of the pair force of
-        //  the momentum equation of f on w (minus the force of w on f),
-        //  split into the pressure and the viscous parts, and the moments
-        //  (x_w - CofR) ^ F_w of both; returns the number of wall particles
-        //  in the box.  Uses the wall pressure and velocity of the last
-        //  rate evaluation.
-        virtual label wallForce
-        (
-            const boundBox& box,
-            const point& CofR,
-            vector& pressureForce,
-            vector& viscousForce,
-            vector& pressureMoment,
-            vector& viscousMoment
-        ) const = 0;
-
-        //- Energies of the fluid particles [J, or J/m in 2D]: kinetic
-        //  sum m |u|^2/2, gravitational sum -m g.x (absolute, full g), and
-        //  internal sum m e(rho), e = integral from rho0 to rho of p/rho^2
-        //  (exact for the linear and the Tait equation of state)
-        virtual void fluidEnergies
-        (
-            scalar& kinetic,
-            scalar& potential,
-            scalar& internal
-        ) const = 0;
+        //- Probes, wall forces, energies and the fluid mass of the current
+        //  state (Foam::SPH::particleSampling)
+        virtual const particleSampling& sampling() const = 0;
 
 
     // regIOobject

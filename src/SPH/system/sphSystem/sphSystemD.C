@@ -1,25 +1,9 @@
 #include "sphSystemD.H"
 #include "particleStateIO.H"
 #include "startChecks.H"
-#include "cloudIO.H"
-#include "dictionaryCheck.H"
 #include "vtkCloudWriter.H"
 #include "kernelDispatch.H"
-#include "ratePasses.H"
-#include "viscosityTypes.H"
-#include "pressureGradientTerm.H"
-#include "IOdictionary.H"
-#include "uniformDimensionedFields.H"
-#include "OSspecific.H"
-#include "StringStream.H"
-#include "FlatOutput.H"
 #include <cmath>
-#include <limits>
-#include <algorithm>
-#include <sys/resource.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -35,20 +19,10 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     backupTime_(0),
     evaluations_(0),
     ratesFromRestart_(false),
-    step_(0),
-    nRemoved_(0),
-    particleSteps_(0),
-    lastReportWall_(0),
-    lastReportParticleSteps_(0),
-    startTime_(runTime.value()),
-    startWall_(0),
-    machWarned_(0),
+    sampling_(settings_, ps_, g_),
+    monitor_(runTime, settings_.logInterval()),
     startTimeName_(runTime.timeName()),
-    lastWriteIndex_(-1),
-    startFluidMass_(0),
-    lastReportCpu_(0),
-    nThreads_(1),
-    bestRate_(0)
+    lastWriteIndex_(-1)
 {
     for (int d = 0; d < D; ++d)
     {
@@ -62,24 +36,6 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
 }
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- CPU time of the process, all threads [s]
-double processCpuTime()
-{
-    struct rusage ru;
-    ::getrusage(RUSAGE_SELF, &ru);
-    return
-        ru.ru_utime.tv_sec + 1e-6*ru.ru_utime.tv_usec
-      + ru.ru_stime.tv_sec + 1e-6*ru.ru_stime.tv_usec;
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<int D>
@@ -89,7 +45,6 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
 
     if (box_.any()) wrapPeriodic(ps_, box_);
 
-    // Reorder the owned particles in cell order, then add the halos
     // Reorder the owned particles in cell order every reorderInterval
     // evaluations (the cell list is rebuilt every time; between reorders it
     // indexes the nearly sorted particles through its order()), then add the
@@ -129,20 +84,13 @@ void Foam::SPH::sphSystemD<D>::updateState()
 
 
 template<int D>
-Foam::SPH::evaluationState<D> Foam::SPH::sphSystemD<D>::state()
-{
-    return evaluationState<D>
-    {
-        ps_, h_, dx_, settings_.eos().c0(), settings_.eos().rho0(), gravityNow(),
-        settings_.walls().evolvesDensity()
-    };
-}
-
-
-template<int D>
 void Foam::SPH::sphSystemD<D>::passes(const bool rates)
 {
-    const evaluationState<D> s(state());
+    const evaluationState<D> s
+    {
+        ps_, h_, dx_, settings_.eos().c0(), settings_.eos().rho0(),
+        gravityNow(), settings_.walls().evolvesDensity()
+    };
     const schemeModels mod(settings_.models());
     visitKernel<D>
     (
@@ -204,16 +152,14 @@ void Foam::SPH::sphSystemD<D>::removeEscaped()
     #pragma omp parallel for schedule(static) reduction(+: nOut)
     for (label i = 0; i < n; ++i)
     {
-        nOut += escaped(ps_.x[i]);
+        nOut += box_.outside(ps_.x[i]);
     }
     if (nOut)
     {
         std::vector<bool> keep(n, true);
-        for (label i = 0; i < n; ++i) keep[i] = !escaped(ps_.x[i]);
+        for (label i = 0; i < n; ++i) keep[i] = !box_.outside(ps_.x[i]);
         ps_.compact(keep);
-        nRemoved_ += nOut;
-        Info<< "Removed " << nOut << " particles that left the domain"
-            << " (total removed " << nRemoved_ << ")" << endl;
+        monitor_.removed(nOut);
         if (ps_.nFluid() == 0)
         {
             FatalErrorInFunction
@@ -260,62 +206,6 @@ Foam::scalar Foam::SPH::sphSystemD<D>::maxSpeed() const
 }
 
 
-// * * * * * * * * * * * * Access for function objects * * * * * * * * * * //
-
-template<int D>
-Foam::scalar Foam::SPH::sphSystemD<D>::fluidMass() const
-{
-    return fluidSampling<D>(settings_, ps_, g_).fluidMass();
-}
-
-
-template<int D>
-void Foam::SPH::sphSystemD<D>::sampleFluid
-(
-    const UList<point>& points,
-    scalarField& gamma,
-    scalarField& p,
-    scalarField& rho,
-    vectorField& U
-) const
-{
-    fluidSampling<D>(settings_, ps_, g_).sampleFluid(points, gamma, p, rho, U);
-}
-
-
-template<int D>
-Foam::label Foam::SPH::sphSystemD<D>::wallForce
-(
-    const boundBox& box,
-    const point& CofR,
-    vector& pressureForce,
-    vector& viscousForce,
-    vector& pressureMoment,
-    vector& viscousMoment
-) const
-{
-    return fluidSampling<D>(settings_, ps_, g_).wallForce
-    (
-        box, CofR, pressureForce, viscousForce, pressureMoment, viscousMoment
-    );
-}
-
-
-template<int D>
-void Foam::SPH::sphSystemD<D>::fluidEnergies
-(
-    scalar& kinetic,
-    scalar& potential,
-    scalar& internal
-) const
-{
-    fluidSampling<D>(settings_, ps_, g_).fluidEnergies
-    (
-        kinetic, potential, internal
-    );
-}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<int D>
@@ -329,50 +219,11 @@ void Foam::SPH::sphSystemD<D>::initialise()
     }
     startChecks<D>(runTime_, settings_, dict_, ps_, box_, g_).run();
 
-    #ifdef _OPENMP
-    // A thread's share of a small system's step is shorter than waking it
-    // costs, and with a busy core one descheduled thread stalls every
-    // parallel loop (a hundredfold slow-down measured on 2000 particles)
-    const int maxThreads = omp_get_max_threads();
-    const int nThreads = std::max
-    (
-        1,
-        std::min(maxThreads, int(ps_.nOwned/settings_.minParticlesPerThread()))
-    );
-    if (nThreads < maxThreads)
-    {
-        omp_set_num_threads(nThreads);
-    }
-    #else
-    const int maxThreads = 1, nThreads = 1;
-    #endif
-
+    monitor_.setThreads(ps_.nOwned, settings_.minParticlesPerThread());
     Info<< "SPH system: " << D << "D, " << ps_.nOwned << " particles ("
         << ps_.nFluid() << " fluid, " << ps_.nOwned - ps_.nFluid()
-        << " wall)" << nl
-        << "    kernel " << settings_.kern().type() << ", h = " << h_
-        << " m (h/dx = " << settings_.kern().hdx() << "), support "
-        << settings_.kern().support(h_) << " m" << nl
-        << "    equation of state " << settings_.eos().type() << ", rho0 = "
-        << settings_.eos().rho0() << ", c0 = " << settings_.eos().c0() << nl
-        << "    viscosity " << settings_.viscosity().type()
-        << ", density diffusion " << settings_.diffusion().type()
-        << ", walls " << settings_.walls().type()
-        << ", time scheme " << settings_.scheme().type()
-        << ", shifting " << settings_.shifting().type()
-        << ", kernel correction (continuity " << settings_.kgcContinuity()
-        << ", momentum " << settings_.kgcMomentum() << ")"
-        << ", tensile instability control " << settings_.tic() << nl
-        << "    gravity (";
-    for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << g_[d];
-    Info<< ")" << nl
-        << "    threads " << nThreads << " of " << maxThreads;
-    if (nThreads < maxThreads)
-    {
-        Info<< " (fewer than minParticlesPerThread "
-            << settings_.minParticlesPerThread() << " particles per thread)";
-    }
-    Info<< endl;
+        << " wall)" << nl;
+    settings_.describe(monitor_.nThreads(), monitor_.maxThreads());
 
     // Rates of the initial state (the kickDriftKick scheme needs them)
     if (ratesFromRestart_)
@@ -387,11 +238,7 @@ void Foam::SPH::sphSystemD<D>::initialise()
         evaluate();
     }
 
-    nThreads_ = nThreads;
-    startFluidMass_ = fluidMass();
-    startWall_ = clock_.elapsedTime();
-    lastReportWall_ = startWall_;
-    lastReportCpu_ = processCpuTime();
+    monitor_.start(sampling_.fluidMass());
 }
 
 
@@ -400,17 +247,11 @@ Foam::scalar Foam::SPH::sphSystemD<D>::stableDeltaT() const
 {
     const double c0 = settings_.eos().c0();
     const double umax = maxSpeed();
-    const auto ia = ps_.vectors.find("dUdt");
+    const std::vector<vec>& a = ps_.vectorField("dUdt");
     double amax = 0;
-    if (ia != ps_.vectors.end())
+    for (label i = 0; i < ps_.nOwned; ++i)
     {
-        for (label i = 0; i < ps_.nOwned; ++i)
-        {
-            if (ps_.type[i] == fluidParticle)
-            {
-                amax = std::max(amax, magSqr(ia->second[i]));
-            }
-        }
+        if (ps_.type[i] == fluidParticle) amax = std::max(amax, magSqr(a[i]));
     }
     amax = std::sqrt(amax);
 
@@ -446,38 +287,19 @@ void Foam::SPH::sphSystemD<D>::evolve()
         settings_.shifting().shift(ps_, step);
     }
 
-    ++step_;
-    particleSteps_ += ps_.nFluid();
+    monitor_.stepDone(ps_.nFluid());
 
     const label bad = checkState();
     if (bad >= 0)
     {
-        // The state before this step is the last good one.  It is written
-        // to its own time directory, unless that is the start time (whose
-        // files are the run's input and stay untouched) or this run wrote
-        // it already at a write time
-        const word tn(runTime_.timeName(backupTime_));
-        const label backupIndex = runTime_.timeIndex() - 1;
-        OStringStream where;
-        if (tn == startTimeName_ || backupIndex == runTime_.startTimeIndex())
-        {
-            where
-                << "is the start time " << startTimeName_
-                << ", whose files are unchanged";
-        }
-        else if (backupIndex == lastWriteIndex_)
-        {
-            where << "was written at the last write time, " << runTime_.path()/tn;
-        }
-        else
-        {
-            backup_.clearHalos();
-            particleStateIO<D>(runTime_, settings_, dict_, ps_).write
+        const string where
+        (
+            particleStateIO<D>(runTime_, settings_, dict_, ps_).keepLastGood
             (
-                backup_, zPlane_, backupTime_, tn, backupIndex, dt
-            );
-            where << "was written to " << runTime_.path()/tn;
-        }
+                backup_, zPlane_, backupTime_, runTime_.timeIndex() - 1, dt,
+                startTimeName_, lastWriteIndex_
+            )
+        );
         FatalErrorInFunction
             << "Blow-up at step " << runTime_.timeIndex()
             << " (time " << runTime_.value() << "): particle "
@@ -485,7 +307,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
             << ps_.U[bad][0] << " " << ps_.U[bad][1] << "...), x = ("
             << ps_.x[bad][0] << " " << ps_.x[bad][1] << "...)" << nl
             << "    The last good state (time " << backupTime_
-            << ") " << where.str().c_str() << nl
+            << ") " << where.c_str() << nl
             << "    Reduce maxCo or check the speed of sound." << nl
             << exit(FatalError);
     }
@@ -493,17 +315,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
     wallGuard();
     removeEscaped();
 
-    // Warn when the Mach number passes 0.1, and again each time it grows by
-    // a further 25 %
-    const scalar Ma = maxSpeed()/settings_.eos().c0();
-    if (Ma > max(0.1, 1.25*machWarned_))
-    {
-        WarningInFunction
-            << "Mach number " << Ma << " exceeds 0.1 at time "
-            << runTime_.value() << ": the flow is no longer weakly"
-            << " compressible; raise c0" << endl;
-        machWarned_ = Ma;
-    }
+    monitor_.checkMach(maxSpeed()/settings_.eos().c0());
 }
 
 
@@ -535,19 +347,11 @@ void Foam::SPH::sphSystemD<D>::writeParticles()
 
     if (settings_.writeVTK())
     {
-        // Converted from the committed time directory, as sphToVTK does:
-        // the same fields, and the values exactly as written
-        vtkCloudWriter vtk(runTime_.path()/"VTK", settings_.cloudName(), settings_.vtkAscii());
-        vtk.readCloud(runTime_, runTime_.timeName());
-        const fileName file
+        // Converted from the committed time directory, as sphToVTK does
+        vtkCloudWriter::writeTime
         (
-            vtk.write
-            (
-                vtkCloudWriter::timeValue(runTime_.timeName()),
-                runTime_.timeIndex()
-            )
+            runTime_, settings_.cloudName(), settings_.vtkAscii()
         );
-        Info<< "Wrote " << file.relative(runTime_.path()) << endl;
     }
 }
 
@@ -555,13 +359,7 @@ void Foam::SPH::sphSystemD<D>::writeParticles()
 template<int D>
 void Foam::SPH::sphSystemD<D>::report(const bool force)
 {
-    if (!force && step_ % settings_.logInterval() != 0) return;
-
-    const double now = clock_.elapsedTime();
-    const double dtWall = std::max(now - lastReportWall_, 1e-9);
-    const double rate = (particleSteps_ - lastReportParticleSteps_)/dtWall;
-    lastReportWall_ = now;
-    lastReportParticleSteps_ = particleSteps_;
+    if (!monitor_.due(force)) return;
 
     double rmin = GREAT, rmax = -GREAT;
     for (label i = 0; i < ps_.nOwned; ++i)
@@ -572,62 +370,21 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
             rmax = std::max(rmax, ps_.rho[i]);
         }
     }
-    const double umax = maxSpeed();
-    const double t = runTime_.value();
-    const double done = (t - startTime_)/max(runTime_.endTime().value() - startTime_, SMALL);
-    const double eta = done > 0 ? (now - startWall_)*(1 - done)/done : 0;
-
-    // The cores the run obtained over the interval: process CPU time over
-    // wall time.  Well below the thread count, another process holds the
-    // cores and every parallel loop waits for a descheduled thread
-    const double cpu = processCpuTime();
-    const double cores = (cpu - lastReportCpu_)/dtWall;
-    lastReportCpu_ = cpu;
-    const bool starved =
-        nThreads_ > 1 && dtWall > 0.1 && cores < 0.75*nThreads_;
-    bestRate_ = std::max(bestRate_, rate);
-
-    Info<< "Time = " << runTime_.timeName()
-        << "  deltaT = " << runTime_.deltaTValue()
-        << "  step " << runTime_.timeIndex()
-        << "  particles " << ps_.nOwned
-        << "  max|U| = " << umax
-        << "  Ma = " << umax/settings_.eos().c0()
-        << "  rho [" << rmin << ", " << rmax << "]"
-        << "  " << rate << " particle-steps/s"
-        << "  threads " << nThreads_ << " (" << cores << " cores)"
-        << "  ETA " << eta << " s";
-    if (settings_.walls().guardCorrections())
-    {
-        Info<< "  wall guard " << settings_.walls().guardCorrections();
-    }
-    Info<< endl;
-    if (starved)
-    {
-        Info<< "    Starved: " << nThreads_ << " threads obtained " << cores
-            << " cores since the last report (" << rate
-            << " particle-steps/s, best so far " << bestRate_
-            << "): another process competes for the cores; fewer threads"
-            << " (OMP_NUM_THREADS) run faster on a busy machine" << endl;
-    }
-
-    if (force)
-    {
-        const scalar m = fluidMass();
-        Info<< nl << "Summary: " << step_ << " steps, "
-            << particleSteps_/std::max(now - startWall_, 1e-9)
-            << " particle-steps/s on " << nThreads_ << " threads" << nl
-            << "    fluid mass " << m << " (start " << startFluidMass_
-            << ", relative change " << (m - startFluidMass_)/startFluidMass_
-            << ")" << nl
-            << "    particles removed (left the domain) " << nRemoved_ << nl
-            << "    wall guard corrections " << settings_.walls().guardCorrections()
-            << " (fluid particles put back onto the wall surface)" << nl
-            << "    largest Mach number warned about "
-            << (machWarned_ > 0 ? Foam::name(machWarned_) : word("none"))
-            << endl;
-    }
+    monitor_.report
+    (
+        runMonitor::snapshot
+        {
+            ps_.nOwned, maxSpeed(), settings_.eos().c0(), rmin, rmax,
+            settings_.walls().guardCorrections(), force ? sampling_.fluidMass() : 0
+        },
+        force
+    );
 }
 
+
+// * * * * * * * * * * * * * * Explicit Instantiation  * * * * * * * * * * //
+
+template class Foam::SPH::sphSystemD<2>;
+template class Foam::SPH::sphSystemD<3>;
 
 // ************************************************************************* //

@@ -17,8 +17,6 @@ Description
 
 SourceFiles
     sphSystemD.C
-    sphSystem2D.C
-    sphSystem3D.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -28,21 +26,9 @@ SourceFiles
 #include "sphSystem.H"
 #include "sphSettings.H"
 #include "fluidSampling.H"
-#include "particleSet.H"
+#include "runMonitor.H"
 #include "cellList.H"
 #include "periodicHalos.H"
-#include "kernel.H"
-#include "equationOfState.H"
-#include "viscosityModel.H"
-#include "densityDiffusion.H"
-#include "wallBoundary.H"
-#include "timeScheme.H"
-#include "particleShifting.H"
-#include "ratePasses.H"
-#include "clockTime.H"
-#include "OFstream.H"
-#include "PtrList.H"
-#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -98,30 +84,19 @@ private:
         bool ratesFromRestart_;
 
 
-    // Statistics
+    // Run
 
-        label step_;
-        label nRemoved_;
-        label particleSteps_;
-        clockTime clock_;
-        scalar lastReportWall_;
-        label lastReportParticleSteps_;
-        scalar startTime_;
-        scalar startWall_;
-        //- Mach number of the last warning (0: none yet)
-        scalar machWarned_;
+        //- The function objects' view of the particles
+        const fluidSampling<D> sampling_;
+
+        //- Steps, log lines, threads, Mach warnings, the Summary
+        runMonitor monitor_;
+
         //- The start time's name: its files are input, never written over
         word startTimeName_;
+
         //- Time index of the last write of this run (-1: none yet)
         label lastWriteIndex_;
-        //- Fluid mass at the start (the final summary's balance)
-        scalar startFluidMass_;
-        //- Process CPU time at the last report (the cores a run obtains)
-        scalar lastReportCpu_;
-        //- Threads the run uses
-        int nThreads_;
-        //- Best throughput seen (particle-steps/s), for the starvation note
-        scalar bestRate_;
 
 
     // Private Member Functions
@@ -132,9 +107,6 @@ private:
 
         //- p(rho), viscous velocity of fluid, halos
         void updateState();
-
-        //- What the pair terms read in this evaluation
-        evaluationState<D> state();
 
         //- The neighbour passes (ratePasses.H): pre-passes, and the rate
         //  loop when rates
@@ -150,18 +122,6 @@ private:
 
         //- The wall model's guard after the step (adamiWall::guard)
         void wallGuard();
-
-        //- Outside the domain bounds along a non-periodic direction
-        inline bool escaped(const vec& x) const
-        {
-            bool out = false;
-            for (int d = 0; d < D; ++d)
-            {
-                out = out
-                 || (!box_.periodic[d] && (x[d] < box_.lo[d] || x[d] > box_.hi[d]));
-            }
-            return out;
-        }
 
         scalar maxSpeed() const;
 
@@ -199,33 +159,10 @@ public:
         virtual scalar support() const { return settings_.kern().support(h_); }
         virtual scalar rho0() const { return settings_.eos().rho0(); }
         virtual vector gravity() const;
-        virtual scalar fluidMass() const;
-
-        virtual void sampleFluid
-        (
-            const UList<point>& points,
-            scalarField& gamma,
-            scalarField& p,
-            scalarField& rho,
-            vectorField& U
-        ) const;
-
-        virtual label wallForce
-        (
-            const boundBox& box,
-            const point& CofR,
-            vector& pressureForce,
-            vector& viscousForce,
-            vector& pressureMoment,
-            vector& viscousMoment
-        ) const;
-
-        virtual void fluidEnergies
-        (
-            scalar& kinetic,
-            scalar& potential,
-            scalar& internal
-        ) const;
+        virtual const particleSampling& sampling() const
+        {
+            return sampling_;
+        }
 };
 
 

@@ -1,0 +1,179 @@
+#include "runMonitor.H"
+#include <sys/resource.h>
+#include <algorithm>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- CPU time of the process, all threads [s]
+double processCpuTime()
+{
+    struct rusage ru;
+    ::getrusage(RUSAGE_SELF, &ru);
+    return
+        ru.ru_utime.tv_sec + 1e-6*ru.ru_utime.tv_usec
+      + ru.ru_stime.tv_sec + 1e-6*ru.ru_stime.tv_usec;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::runMonitor::runMonitor(const Time& runTime, const label logInterval)
+:
+    runTime_(runTime),
+    logInterval_(logInterval),
+    step_(0),
+    particleSteps_(0),
+    nRemoved_(0),
+    startTime_(runTime.value()),
+    startWall_(0),
+    lastReportWall_(0),
+    lastReportParticleSteps_(0),
+    lastReportCpu_(0),
+    nThreads_(1),
+    maxThreads_(1),
+    bestRate_(0),
+    machWarned_(0),
+    startFluidMass_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::SPH::runMonitor::setThreads
+(
+    const label nParticles,
+    const label minPerThread
+)
+{
+    #ifdef _OPENMP
+    // A thread's share of a small system's step is shorter than waking it
+    // costs, and with a busy core one descheduled thread stalls every
+    // parallel loop (a hundredfold slow-down measured on 2000 particles)
+    maxThreads_ = omp_get_max_threads();
+    nThreads_ = std::max
+    (
+        1,
+        std::min(maxThreads_, int(nParticles/minPerThread))
+    );
+    if (nThreads_ < maxThreads_)
+    {
+        omp_set_num_threads(nThreads_);
+    }
+    #endif
+}
+
+
+void Foam::SPH::runMonitor::start(const scalar fluidMass)
+{
+    startFluidMass_ = fluidMass;
+    startWall_ = clock_.elapsedTime();
+    lastReportWall_ = startWall_;
+    lastReportCpu_ = processCpuTime();
+}
+
+
+void Foam::SPH::runMonitor::stepDone(const label nFluid)
+{
+    ++step_;
+    particleSteps_ += nFluid;
+}
+
+
+void Foam::SPH::runMonitor::removed(const label n)
+{
+    nRemoved_ += n;
+    Info<< "Removed " << n << " particles that left the domain"
+        << " (total removed " << nRemoved_ << ")" << endl;
+}
+
+
+void Foam::SPH::runMonitor::checkMach(const scalar Ma)
+{
+    if (Ma > max(0.1, 1.25*machWarned_))
+    {
+        WarningInFunction
+            << "Mach number " << Ma << " exceeds 0.1 at time "
+            << runTime_.value() << ": the flow is no longer weakly"
+            << " compressible; raise c0" << endl;
+        machWarned_ = Ma;
+    }
+}
+
+
+void Foam::SPH::runMonitor::report(const snapshot& s, const bool force)
+{
+    if (!force && step_ % logInterval_ != 0) return;
+
+    const double now = clock_.elapsedTime();
+    const double dtWall = std::max(now - lastReportWall_, 1e-9);
+    const double rate = (particleSteps_ - lastReportParticleSteps_)/dtWall;
+    lastReportWall_ = now;
+    lastReportParticleSteps_ = particleSteps_;
+
+    const double t = runTime_.value();
+    const double done =
+        (t - startTime_)/max(runTime_.endTime().value() - startTime_, SMALL);
+    const double eta = done > 0 ? (now - startWall_)*(1 - done)/done : 0;
+
+    // The cores the run obtained over the interval: process CPU time over
+    // wall time.  Well below the thread count, another process holds the
+    // cores and every parallel loop waits for a descheduled thread
+    const double cpu = processCpuTime();
+    const double cores = (cpu - lastReportCpu_)/dtWall;
+    lastReportCpu_ = cpu;
+    const bool starved =
+        nThreads_ > 1 && dtWall > 0.1 && cores < 0.75*nThreads_;
+    bestRate_ = std::max(bestRate_, rate);
+
+    Info<< "Time = " << runTime_.timeName()
+        << "  deltaT = " << runTime_.deltaTValue()
+        << "  step " << runTime_.timeIndex()
+        << "  particles " << s.nParticles
+        << "  max|U| = " << s.maxSpeed
+        << "  Ma = " << s.maxSpeed/s.c0
+        << "  rho [" << s.rhoMin << ", " << s.rhoMax << "]"
+        << "  " << rate << " particle-steps/s"
+        << "  threads " << nThreads_ << " (" << cores << " cores)"
+        << "  ETA " << eta << " s";
+    if (s.wallGuard)
+    {
+        Info<< "  wall guard " << s.wallGuard;
+    }
+    Info<< endl;
+    if (starved)
+    {
+        Info<< "    Starved: " << nThreads_ << " threads obtained " << cores
+            << " cores since the last report (" << rate
+            << " particle-steps/s, best so far " << bestRate_
+            << "): another process competes for the cores; fewer threads"
+            << " (OMP_NUM_THREADS) run faster on a busy machine" << endl;
+    }
+
+    if (force)
+    {
+        const scalar m = s.fluidMass;
+        Info<< nl << "Summary: " << step_ << " steps, "
+            << particleSteps_/std::max(now - startWall_, 1e-9)
+            << " particle-steps/s on " << nThreads_ << " threads" << nl
+            << "    fluid mass " << m << " (start " << startFluidMass_
+            << ", relative change " << (m - startFluidMass_)/startFluidMass_
+            << ")" << nl
+            << "    particles removed (left the domain) " << nRemoved_ << nl
+            << "    wall guard corrections " << s.wallGuard
+            << " (fluid particles put back onto the wall surface)" << nl
+            << "    largest Mach number warned about "
+            << (machWarned_ > 0 ? Foam::name(machWarned_) : word("none"))
+            << endl;
+    }
+}
+
+
+// ************************************************************************* //
