@@ -1,0 +1,144 @@
+/*---------------------------------------------------------------------------*\
+Description
+    adamiWall::prePassTerm in the solver's pre-pass (evaluatePasses with
+    rates off; walls { type adami; } from the selector), wendlandC2: a
+    hydrostatic column on a bottom wall of five rows (periodic along x, z;
+    free surface at the top), rho = rho0 in the fluid, p_f = rho0 g.(x_f -
+    x_top), fluid velocity U0, walls at rest, g = -9.81 e_y.  The
+    extrapolation sum_f W_wf [p_f + rho_f g.(x_w - x_f)]/sum_f W_wf is then
+    rho0 g.(x_w - x_top) for every wall particle with fluid in its support:
+      - p_w = rho0 g.(x_w - x_top) within 1e-10 rho0 |g| H (H the column
+        height), rho_w = eos density(p_w) within 1e-12 rho0, V_w = m/rho_w,
+        no-slip Uw_w = 2 u_w - U0 = -U0 within 1e-12 |U0|;
+      - a wall particle with no fluid within its support: p_b, rho0 and
+        Uw = u_w;
+      - the fluid particles within the support of a wall particle, and only
+        those, are flagged for the guard (nearWall).
+    2D (h/dx 2) and 3D (h/dx 1.3).
+
+\*---------------------------------------------------------------------------*/
+
+#include "pairTermTestHelpers.H"
+
+using namespace sphTest;
+
+namespace
+{
+
+template<int D>
+std::array<int, D> columnSize();
+template<> std::array<int, 2> columnSize<2>() { return {{16, 20}}; }
+template<> std::array<int, 3> columnSize<3>() { return {{8, 14, 8}}; }
+
+
+template<int D>
+void checkAdami(const double hdx)
+{
+    const double rho0 = 1000, gravity = 9.81;
+    const int nWall = 5;
+    modelEntries e;
+    e.walls = "type adami;";
+    const caseModels models(e, rho0);
+    termLattice<D> L("wendlandC2", hdx, columnSize<D>(), 0.01, slabPeriodic<D>(), rho0, 20);
+    L.g[1] = -gravity;
+    const double yWall = nWall*L.dx;
+    const double yTop = L.length(1);
+    const double H = yTop - yWall;
+    Vec<D> U0 = Vec<D>::zero();
+    U0[0] = 0.3;
+    if (D == 3) U0[D - 1] = -0.2;
+
+    particleSet<D>& ps = L.ps;
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        const bool wall = ps.x[i][1] < yWall;
+        ps.type[i] = wall ? wallParticle : fluidParticle;
+        ps.rho[i] = rho0;
+        ps.p[i] = wall ? -1.0 : rho0*L.g[1]*(ps.x[i][1] - yTop);
+        ps.U[i] = wall ? Vec<D>::zero() : U0;
+    }
+    L.passes(models, false);
+
+    const auto& walls =
+        dynamic_cast<const wallBoundaries::adamiWall&>(models.walls());
+    const std::vector<std::uint8_t>& near = walls.nearWall();
+    ASSERT_EQ(label(near.size()), ps.nOwned);
+    const std::vector<double>& V = ps.scalarField("V");
+
+    label nWet = 0, nDry = 0;
+    double maxErr = 0;
+    limitedChecks lim;
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        // Fluid within the support of i (fluid rows start at y = yWall +
+        // dx/2; the lattice is uniform along x, z)
+        double dMin = HUGE_VAL;
+        for (label j = 0; j < ps.size(); ++j)
+        {
+            if (ps.type[j] != ps.type[i])
+            {
+                dMin = std::min(dMin, mag(ps.x[j] - ps.x[i]));
+            }
+        }
+        const bool inSupport = dMin < L.R*(1 - 1e-9);
+        lim([&]
+        {
+            if (ps.type[i] == fluidParticle)
+            {
+                EXPECT_EQ(bool(near[i]), inSupport)
+                    << D << "D nearWall flag of the fluid particle at y = "
+                    << ps.x[i][1] << " (wall within its support: "
+                    << inSupport << ")";
+                return;
+            }
+            if (inSupport)
+            {
+                ++nWet;
+                const double pw = rho0*L.g[1]*(ps.x[i][1] - yTop);
+                maxErr = std::max(maxErr, std::abs(ps.p[i] - pw)/(rho0*gravity*H));
+                EXPECT_NEAR(ps.p[i], pw, 1e-10*rho0*gravity*H)
+                    << D << "D Adami wall pressure at y = " << ps.x[i][1]
+                    << ": rho0 g.(x_w - x_top) within 1e-10 rho0 |g| H";
+                EXPECT_NEAR(ps.rho[i], models.eos->density(pw), 1e-12*rho0)
+                    << D << "D Adami wall density";
+                EXPECT_NEAR(V[i], ps.m[i]/ps.rho[i], 1e-12*V[i])
+                    << D << "D Adami wall volume";
+                EXPECT_LT(mag(ps.Uw[i] + U0), 1e-12*mag(U0))
+                    << D << "D Adami no-slip wall velocity: -U0 within 1e-12";
+            }
+            else
+            {
+                ++nDry;
+                EXPECT_EQ(ps.p[i], models.eos->backgroundPressure())
+                    << D << "D wall with no fluid in its support: p_b";
+                EXPECT_EQ(ps.rho[i], rho0) << D << "D wall with no fluid: rho0";
+                EXPECT_LT(mag(ps.Uw[i] - ps.U[i]), 1e-15)
+                    << D << "D wall with no fluid: Uw = u_w";
+            }
+        });
+    }
+    EXPECT_GT(nWet, 0);
+    EXPECT_GT(nDry, 0);
+    std::printf
+    (
+        "    [Adami %dD h/dx %.1f] %ld wall particles with fluid, %ld without;"
+        " max |p_w - p_hydrostatic|/(rho0 g H) %.2e\n",
+        D, hdx, long(nWet), long(nDry), maxErr
+    );
+}
+
+} // End anonymous namespace
+
+
+TEST(adamiWallTerm, hydrostaticWallPressure2D)
+{
+    checkAdami<2>(2.0);
+}
+
+TEST(adamiWallTerm, hydrostaticWallPressure3D)
+{
+    checkAdami<3>(1.3);
+}
+
+
+// ************************************************************************* //
