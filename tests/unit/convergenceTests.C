@@ -1,22 +1,25 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Convergence under refinement at fixed h/dx on the periodic unit square:
-    f = sin(2 pi x) sin(2 pi y), dx = 1/20, 1/40, 1/80.  The max-norm errors
-    over the particles of the smoothed value <f> against f and of the
-    difference-form gradient <grad f> against the exact gradient must fall
-    with an observed order p = log2(e(dx)/e(dx/2)) in [1, 2.5] (second
-    order: the kernel's second moment).  The table (dx, error, order) is
-    printed, also for the renormalised gradient, whose order is checked
-    for every kernel.  At fixed h/dx the lattice-sum error (Gamma - 1,
-    M - I) does not fall with dx: for the compact kernels at h/dx = 1.3
-    (wendlandC2/C4, cubicSpline: 1e-2) it is an error floor above the
-    smoothing error at these dx, so <f> and the difference-form <grad f>
-    cannot show their order there; those two orders are checked where
+    Convergence under refinement at fixed h/dx on the periodic unit square,
+    of the terms in the solver's rate loop (evaluatePasses, g = 0, rho =
+    rho0): f = sin(2 pi x) sin(2 pi y), dx = 1/20, 1/40, 1/80:
+      - pressure term of p = f: -rho0 dUdt against grad f, without and with
+        the momentum kernel correction (renormalised);
+      - laminar viscosity of u = (f, 0): dUdt_x/nu against lap f = -8 pi^2 f.
+    The max-norm errors over the particles (over |k| = 2 pi, resp. 8 pi^2)
+    must fall with an observed order p = log2(e(dx)/e(dx/2)) in [1, 2.5]
+    (second order: the kernel's second moment).  The table (dx, error,
+    order) is printed; the order of the renormalised gradient is checked
+    for every kernel.  At fixed h/dx the lattice-sum error (M - I) does not
+    fall with dx: for the compact kernels at h/dx = 1.3 (wendlandC2/C4,
+    cubicSpline: 1e-2) it is an error floor above the smoothing error at
+    these dx, so the uncorrected gradient and the Laplacian cannot show
+    their order there; those two orders are checked where
     latticeTolerance::smallLatticeError().
 
 \*---------------------------------------------------------------------------*/
 
-#include "sphTestHelpers.H"
+#include "pairTermTestHelpers.H"
 #include <tuple>
 
 using namespace sphTest;
@@ -36,7 +39,7 @@ class convergence2D : public ::testing::TestWithParam<kernelHdx> {};
 } // End anonymous namespace
 
 
-TEST_P(convergence2D, smoothedValueAndGradient)
+TEST_P(convergence2D, pressureGradientAndLaplacian)
 {
     const std::string name = std::get<0>(GetParam());
     const double hdx = std::get<1>(GetParam());
@@ -48,15 +51,41 @@ TEST_P(convergence2D, smoothedValueAndGradient)
     for (const int n : nList)
     {
         const double dx = 1.0/n;
-        latticeBlock<2> L(name, hdx, {{n, n}}, dx, {{true, true}});
-        const auto ops = L.ops();
+        const double rho0 = 1000, nu = 1e-3;
+        termLattice<2> L(name, hdx, {{n, n}}, dx, {{true, true}}, rho0);
         const std::vector<double> f = L.scalarField
         (
             [&](const Vec<2>& x) { return std::sin(k*x[0])*std::sin(k*x[1]); }
         );
-        const std::vector<double> sf = ops.smoothed(f);
-        const std::vector<Vec<2>> g = ops.gradient(f);
-        const std::vector<Vec<2>> gL = ops.renormalisedGradient(f);
+        for (label i = 0; i < L.ps.nOwned; ++i) L.ps.p[i] = f[i];
+
+        const caseModels plain(modelEntries(), rho0);
+        L.passes(plain);
+        std::vector<Vec<2>> g(L.dUdt());
+
+        modelEntries ec;
+        ec.kgcMomentum = true;
+        const caseModels corrected(ec, rho0);
+        L.passes(corrected);
+        std::vector<Vec<2>> gL(L.dUdt());
+        for (label i = 0; i < L.ps.nOwned; ++i)
+        {
+            g[i] *= -rho0;
+            gL[i] *= -rho0;
+        }
+
+        modelEntries ev;
+        ev.viscosity = "type laminar; nu 1e-3;";
+        const caseModels laminar(ev, rho0);
+        for (label i = 0; i < L.ps.nOwned; ++i)
+        {
+            L.ps.p[i] = 0;
+            L.ps.U[i] = Vec<2>::zero();
+            L.ps.U[i][0] = f[i];
+        }
+        L.passes(laminar);
+        std::vector<double> lap(L.ps.nOwned);
+        for (label i = 0; i < L.ps.nOwned; ++i) lap[i] = L.dUdt()[i][0]/nu;
 
         double ef = 0, eg = 0, egl = 0;
         for (label i = 0; i < L.ps.nOwned; ++i)
@@ -65,7 +94,7 @@ TEST_P(convergence2D, smoothedValueAndGradient)
             Vec<2> ge;
             ge[0] = k*std::cos(k*x[0])*std::sin(k*x[1]);
             ge[1] = k*std::sin(k*x[0])*std::cos(k*x[1]);
-            ef = std::max(ef, std::abs(sf[i] - f[i]));
+            ef = std::max(ef, std::abs(lap[i] + 2*k*k*f[i])/(2*k*k));
             eg = std::max(eg, mag(g[i] - ge)/k);
             egl = std::max(egl, mag(gL[i] - ge)/k);
         }
@@ -80,7 +109,7 @@ TEST_P(convergence2D, smoothedValueAndGradient)
         "    convergence, %s h/dx %.1f, f = sin(2 pi x) sin(2 pi y), periodic"
         " unit square (max errors; gradient errors over |k| = 2 pi)\n"
         "    %8s  %12s %6s  %12s %6s  %12s %6s\n",
-        name.c_str(), hdx, "dx", "err <f>", "order", "err <grad>", "order",
+        name.c_str(), hdx, "dx", "err lap", "order", "err <grad>", "order",
         "err renorm", "order"
     );
     for (size_t r = 0; r < dxs.size(); ++r)
@@ -106,17 +135,17 @@ TEST_P(convergence2D, smoothedValueAndGradient)
             EXPECT_GE(pGL, 1.0) << name << " renormalised order at dx = " << dxs[r];
             EXPECT_LE(pGL, 2.5) << name << " renormalised order at dx = " << dxs[r];
             if (!latticeTolerance(name, hdx).smallLatticeError()) continue;
-            EXPECT_GE(pF, 1.0) << name << " <f> order at dx = " << dxs[r];
-            EXPECT_LE(pF, 2.5) << name << " <f> order at dx = " << dxs[r];
-            EXPECT_GE(pG, 1.0) << name << " <grad f> order at dx = " << dxs[r];
-            EXPECT_LE(pG, 2.5) << name << " <grad f> order at dx = " << dxs[r];
+            EXPECT_GE(pF, 1.0) << name << " Laplacian order at dx = " << dxs[r];
+            EXPECT_LE(pF, 2.5) << name << " Laplacian order at dx = " << dxs[r];
+            EXPECT_GE(pG, 1.0) << name << " gradient order at dx = " << dxs[r];
+            EXPECT_LE(pG, 2.5) << name << " gradient order at dx = " << dxs[r];
         }
     }
     if (!latticeTolerance(name, hdx).smallLatticeError())
     {
         std::printf
         (
-            "    (orders of <f>, <grad f> not checked for %s at h/dx %.1f:"
+            "    (orders of the Laplacian and gradient not checked for %s at h/dx %.1f:"
             " lattice-sum error floor ~1e-2, see latticeTolerance)\n",
             name.c_str(), hdx
         );

@@ -8,29 +8,30 @@ Description
     latticeTolerance table (1e-3, or the kernel's stated bound at small
     h/dx); the table of their errors is printed.
 
-    On a slab (periodic along x, and z in 3D, free surfaces at y = 0 and
-    y = Ly, void beyond):
+    kernelSumsTerm and pressureGradientTerm in the solver's rate loop
+    (evaluatePasses; shifting { type fickian; } puts the kernel sums in the
+    list, every other model off, g = 0) on a slab (periodic along x, and z
+    in 3D, free surfaces at y = 0 and y = Ly, void beyond), uniform
+    pressure p0, rho = rho0:
       - interior (whole support inside the lattice): Gamma equals the
         reference lattice sum within 1e-12 and 1 within the table's bound
         (1e-3 where the kernel allows); grad Gamma = 0 (|grad Gamma| h <
-        1e-10);
+        1e-10); the pressure term of the uniform pressure is zero,
+        |dUdt| rho0 h/p0 < 1e-10;
       - particles within the support of a free surface: Gamma below the
         interior value, growing monotonically inwards, below 0.9 in the
-        outermost layer and below 1 everywhere near the surface (where
-        the lattice sum exceeds 1 + 1e-3, i.e. wendlandC2/C4 at h/dx 1.3,
-        the layers that miss less than that excess are above 1);
-        grad Gamma normal to the face (tangential part < 1e-10/h) and
-        pointing into the fluid, grad Gamma . n_out < 0 (Gamma grows from
-        the surface inwards: -grad Gamma is the outward normal estimate);
-      - Morris Laplacian of f = |x - c|^2: equals the lattice value 2 tr M
-        within 1e-8, and 2D within 1e-2 (or 4 D |M - I| bound where the
-        lattice error is larger);
-      - divergence of u = A x + b: equals tr(A M) within 1e-10 |A|, and
-        tr A within the table's moment bound times |A|.
+        outermost layer (and above 0.5) and below 1 everywhere near the
+        surface (where the lattice sum exceeds 1 + 1e-3, i.e.
+        wendlandC2/C4 at h/dx 1.3, the layers that miss less than that
+        excess are above 1); grad Gamma normal to the face (tangential part
+        < 1e-10/h) and pointing into the fluid, grad Gamma . n_out < 0
+        (-grad Gamma is the outward normal estimate); the pressure term of
+        the uniform pressure in the outermost layer points out of the fluid,
+        dUdt . n_out > 0.1 p0/(rho0 h), tangential part < 1e-10 p0/(rho0 h).
 
 \*---------------------------------------------------------------------------*/
 
-#include "sphTestHelpers.H"
+#include "pairTermTestHelpers.H"
 #include <tuple>
 
 using namespace sphTest;
@@ -57,15 +58,6 @@ template<>
 std::array<int, 3> slabSize<3>() { return {{14, 18, 14}}; }
 
 template<int D>
-std::array<bool, D> slabPeriodic()
-{
-    std::array<bool, D> p;
-    for (int d = 0; d < D; ++d) p[d] = (d != 1);
-    return p;
-}
-
-
-template<int D>
 void checkLatticeSums(const std::string& name, const double hdx)
 {
     const double dx = 0.01;
@@ -89,12 +81,19 @@ template<int D>
 void checkGamma(const std::string& name, const double hdx)
 {
     const double dx = 0.01;
-    latticeBlock<D> L(name, hdx, slabSize<D>(), dx, slabPeriodic<D>());
+    const double rho0 = 1000, p0 = 250;
+    termLattice<D> L(name, hdx, slabSize<D>(), dx, slabPeriodic<D>(), rho0);
     const latticeSums<D> S(L.kern(), L.h, dx);
     const latticeTolerance tol(name, hdx);
-    const auto ops = L.ops();
-    const std::vector<double> G = ops.Gamma();
-    const std::vector<Vec<D>> gG = ops.gradGamma();
+    modelEntries e;
+    e.shifting = "type fickian;";
+    const caseModels models(e, rho0);
+    for (label i = 0; i < L.ps.nOwned; ++i) L.ps.p[i] = p0;
+    L.passes(models);
+    const std::vector<double>& G = L.ps.scalarField("Gamma");
+    const std::vector<Vec<D>>& gG = L.ps.vectorField("gradGamma");
+    const std::vector<Vec<D>>& acc = L.dUdt();
+    const double aScale = p0/(rho0*L.h);
 
     // Interior
     limitedChecks lim;
@@ -114,6 +113,10 @@ void checkGamma(const std::string& name, const double hdx)
                 << L.ps.x[i][1];
             EXPECT_LT(mag(gG[i])*L.h, 1e-10 + S.ambG*L.h)
                 << name << " " << D << "D h/dx " << hdx << " interior grad Gamma";
+            EXPECT_LT(mag(acc[i])/aScale, 1e-10 + 2*S.ambG*L.h)
+                << name << " " << D << "D h/dx " << hdx
+                << " pressure term of a uniform pressure, interior"
+                << " (tolerance 1e-10 p0/(rho0 h))";
         });
     }
     ASSERT_GT(nInterior, 0);
@@ -146,6 +149,16 @@ void checkGamma(const std::string& name, const double hdx)
             if (depth < dx)
             {
                 EXPECT_LT(G[i], 0.9) << where << "Gamma at the surface";
+                EXPECT_GT(G[i], 0.5) << where << "Gamma at the surface";
+                EXPECT_GT(acc[i][1]*nOut, 0.1*aScale)
+                    << where << "pressure term of a uniform pressure at the"
+                    << " surface: outward, more than 0.1 p0/(rho0 h)";
+                for (int d = 0; d < D; ++d)
+                {
+                    if (d == 1) continue;
+                    EXPECT_LT(std::abs(acc[i][d])/aScale, 1e-10 + 2*S.ambG*L.h)
+                        << where << "tangential pressure term at the surface";
+                }
             }
             EXPECT_LT(G[i], S.Gamma - S.ambW) << where << "Gamma near the surface";
 
@@ -178,71 +191,6 @@ void checkGamma(const std::string& name, const double hdx)
 }
 
 
-template<int D>
-void checkLaplacianDivergence(const std::string& name, const double hdx)
-{
-    const double dx = 0.01;
-    latticeBlock<D> L(name, hdx, slabSize<D>(), dx, slabPeriodic<D>());
-    const latticeSums<D> S(L.kern(), L.h, dx);
-    const latticeTolerance tol(name, hdx);
-    const auto ops = L.ops();
-
-    // f = |x - c|^2, lap f = 2D; on the lattice 2 tr M
-    Vec<D> c;
-    for (int d = 0; d < D; ++d) c[d] = 0.3*L.length(d) + 0.0123;
-    const std::vector<double> f =
-        L.scalarField([&](const Vec<D>& x) { return magSqr(x - c); });
-    const std::vector<double> lap = ops.laplacian(f);
-    const double lapLattice = 2*S.M.trace();
-    const double tolLap = std::max(1e-2, 4*D*tol.moment);
-
-    // u = A x + b, div u = tr A; on the lattice tr(A M)
-    Eigen::Matrix<double, D, D> A;
-    const double Ac[3][3] = {{0.3, -1.1, 0.5}, {0.7, 0.9, -0.2}, {-0.4, 0.6, -1.7}};
-    for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) A(a, b) = Ac[a][b];
-    const double magA = A.norm();
-    const double divLattice = (A*S.M).trace();
-    const std::vector<Vec<D>> u = L.vectorField
-    (
-        [&](const Vec<D>& x)
-        {
-            Vec<D> v;
-            for (int a = 0; a < D; ++a)
-            {
-                v[a] = 0.25*(a + 1);
-                for (int b = 0; b < D; ++b) v[a] += A(a, b)*x[b];
-            }
-            return v;
-        }
-    );
-    const std::vector<double> div = ops.divergence(u);
-
-    limitedChecks lim;
-    label nInterior = 0;
-    for (label i = 0; i < L.ps.nOwned; ++i)
-    {
-        if (!L.fullSupport(i)) continue;
-        ++nInterior;
-        lim([&]
-        {
-            const double ambLap = 2*S.ambM + 4*mag(L.ps.x[i] - c)*S.ambG;
-            EXPECT_NEAR(lap[i], lapLattice, 1e-8 + ambLap)
-                << name << " " << D << "D h/dx " << hdx
-                << " Laplacian of |x|^2 against the lattice value";
-            EXPECT_NEAR(lap[i], 2.0*D, tolLap)
-                << name << " " << D << "D h/dx " << hdx << " Laplacian of |x|^2";
-            EXPECT_NEAR(div[i], divLattice, (1e-10 + S.ambM)*magA)
-                << name << " " << D << "D h/dx " << hdx
-                << " div(A x + b) against the lattice value";
-            EXPECT_NEAR(div[i], A.trace(), tol.moment*magA)
-                << name << " " << D << "D h/dx " << hdx << " div(A x + b)";
-        });
-    }
-    ASSERT_GT(nInterior, 0);
-}
-
-
 class lattice2D : public ::testing::TestWithParam<kernelHdx> {};
 class lattice3D : public ::testing::TestWithParam<kernelHdx> {};
 
@@ -259,26 +207,15 @@ TEST_P(lattice3D, latticeSums)
     checkLatticeSums<3>(std::get<0>(GetParam()), std::get<1>(GetParam()));
 }
 
-TEST_P(lattice2D, GammaAndFreeSurface)
+TEST_P(lattice2D, kernelSumsAndUniformPressure)
 {
     checkGamma<2>(std::get<0>(GetParam()), std::get<1>(GetParam()));
 }
 
-TEST_P(lattice3D, GammaAndFreeSurface)
+TEST_P(lattice3D, kernelSumsAndUniformPressure)
 {
     checkGamma<3>(std::get<0>(GetParam()), std::get<1>(GetParam()));
 }
-
-TEST_P(lattice2D, LaplacianAndDivergence)
-{
-    checkLaplacianDivergence<2>(std::get<0>(GetParam()), std::get<1>(GetParam()));
-}
-
-TEST_P(lattice3D, LaplacianAndDivergence)
-{
-    checkLaplacianDivergence<3>(std::get<0>(GetParam()), std::get<1>(GetParam()));
-}
-
 
 INSTANTIATE_TEST_SUITE_P
 (

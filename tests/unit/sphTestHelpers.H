@@ -14,8 +14,9 @@ Description
 #include "particleSet.H"
 #include "cellList.H"
 #include "periodicHalos.H"
-#include "discreteOperators.H"
 #include "dictionary.H"
+
+#include <Eigen/Dense>
 
 #include <gtest/gtest.h>
 #include <gtest/gtest-spi.h>
@@ -242,11 +243,6 @@ struct latticeBlock
         return faceDistance(i) + 0.5*dx >= R*(1 - 1e-9);
     }
 
-    discreteOperators<D> ops() const
-    {
-        return discreteOperators<D>(ps, cells, kern(), h);
-    }
-
     //- Field f(x) on every entry (owned and halo)
     template<class Fn>
     std::vector<double> scalarField(Fn&& f) const
@@ -268,7 +264,7 @@ struct latticeBlock
 
 //- Reference lattice sums of the infinite regular lattice of spacing dx
 //  (V = dx^D), summed over the integer offsets o with r = |o| dx < R with
-//  the virtual kernel functions (independent of the operators' inline
+//  the virtual kernel functions (independent of the pair loop's inline
 //  path):
 //      Gamma = sum_o W(r) V                       (o = 0 included)
 //      M     = -sum_{o != 0} F(r) x_o x_o^T V     (F = (1/r) dW/dr)

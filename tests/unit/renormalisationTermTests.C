@@ -1,15 +1,23 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Free-surface detection (Marrone et al. 2010) on lattices with known
-    surfaces: a slab with a plane free face (periodic along it), a free
-    square block (faces and corners) and a disk.  The outermost layer must
-    be flagged, particles deeper than the kernel support must not, and the
-    normals at a plane face must point out of the fluid.
+    The free-surface indicator of renormalisationTerm (nearSurface(): the
+    smallest eigenvalue lambda of M below freeSurface::matrixEigenvalue,
+    Marrone et al. 2010) and the normal -grad Gamma/|grad Gamma| of
+    kernelSumsTerm, in the solver's rate loop (detail::rateLoop over the
+    list renormalisationTerm, kernelSumsTerm and a probe term that copies
+    the accumulator's nearSurface() and lambda), wendlandC2, on lattices
+    with known surfaces: a slab with a plane free face (periodic along it,
+    2D h/dx 1.3 and 2.0, 3D h/dx 2.0), a free square block (faces and
+    corners) and a disk.  The outermost layer (within 0.75 dx of the
+    surface) must be flagged, particles deeper than the kernel support must
+    not; at the plane face lambda < freeSurface::matrixEigenvalue and the
+    normal is within 0.99 of the face normal, interior lambda = 1 within
+    0.03; the corner normal points out along the diagonal (both components
+    > 0.5); the disk's normals are radial within 30 degrees.
 
 \*---------------------------------------------------------------------------*/
 
-#include "sphTestHelpers.H"
-#include "freeSurfaceDetection.H"
+#include "pairTermTestHelpers.H"
 #include <functional>
 
 using namespace Foam;
@@ -19,11 +27,52 @@ using namespace sphTest;
 namespace
 {
 
+//- The indicator and the normals of the loop
+template<int D>
+struct surfaceResult
+{
+    std::vector<int> surface;
+    std::vector<double> lambda;
+    std::vector<Vec<D>> normal;
+};
+
+
+template<int D>
+surfaceResult<D> detect(termLattice<D>& L)
+{
+    L.update();
+    evaluationState<D> s(L.state());
+    surfaceResult<D> r;
+    const label n = L.ps.size();
+    r.surface.resize(n);
+    r.lambda.resize(n);
+    std::vector<int> formed(n);
+    L.withKernel([&](const auto& K)
+    {
+        detail::rateLoop<D>
+        (
+            K, s, L.cells,
+            renormalisationTerm<D>(s, false),
+            kernelSumsTerm<D>(s, K.W0()),
+            renormalisationProbe<D>{r.surface.data(), r.lambda.data(), formed.data()}
+        );
+    });
+    const std::vector<Vec<D>>& gG = L.ps.vectorField("gradGamma");
+    r.normal.resize(n);
+    for (label i = 0; i < L.ps.nOwned; ++i)
+    {
+        const double g = mag(gG[i]);
+        r.normal[i] = g > 0 ? (-1.0/g)*gG[i] : Vec<D>::zero();
+    }
+    return r;
+}
+
+
 template<int D>
 void checkFlags
 (
     const particleSet<D>& ps,
-    const freeSurfaceResult<D>& fs,
+    const surfaceResult<D>& fs,
     const std::function<double(const Vec<D>&)>& depth,   // distance to the surface
     const double dx,
     const double R,
@@ -54,18 +103,21 @@ void checkFlags
 } // End anonymous namespace
 
 
-TEST(freeSurface, planeFace)
+template<int D>
+void checkPlaneFace(const double hdx)
 {
-    for (const double hdx : {1.3, 2.0})
     {
-        // periodic in x, free faces at y = 0 and y = top
-        latticeBlock<2> b("wendlandC2", hdx, {40, 24}, 0.01, {true, false});
-        const auto fs = detectFreeSurface(b.ps, b.cells, b.kern(), b.h);
+        // periodic in x (z), free faces at y = 0 and y = top
+        std::array<int, D> n;
+        for (int d = 0; d < D; ++d) n[d] = (D == 2 ? 40 : 12);
+        n[1] = 24;
+        termLattice<D> b("wendlandC2", hdx, n, 0.01, slabPeriodic<D>());
+        const auto fs = detect(b);
         const double top = 24*0.01;
-        checkFlags<2>
+        checkFlags<D>
         (
             b.ps, fs,
-            [&](const Vec<2>& x) { return std::min(x[1], top - x[1]); },
+            [&](const Vec<D>& x) { return std::min(x[1], top - x[1]); },
             b.dx, b.R, "plane face"
         );
         for (label i = 0; i < b.ps.nOwned; ++i)
@@ -73,7 +125,8 @@ TEST(freeSurface, planeFace)
             if (top - b.ps.x[i][1] < 0.75*b.dx)
             {
                 EXPECT_GT(fs.normal[i][1], 0.99) << "normal at the top face";
-                EXPECT_LT(fs.lambda[i], 0.75) << "lambda at the top face";
+                EXPECT_LT(fs.lambda[i], freeSurface::matrixEigenvalue)
+                    << "lambda at the top face";
             }
             if (std::min(b.ps.x[i][1], top - b.ps.x[i][1]) > b.R)
             {
@@ -84,10 +137,22 @@ TEST(freeSurface, planeFace)
 }
 
 
-TEST(freeSurface, squareBlockWithCorners)
+TEST(renormalisationTerm, nearSurfacePlaneFace2D)
 {
-    latticeBlock<2> b("wendlandC2", 2.0, {30, 30}, 0.01);
-    const auto fs = detectFreeSurface(b.ps, b.cells, b.kern(), b.h);
+    checkPlaneFace<2>(1.3);
+    checkPlaneFace<2>(2.0);
+}
+
+TEST(renormalisationTerm, nearSurfacePlaneFace3D)
+{
+    checkPlaneFace<3>(2.0);
+}
+
+
+TEST(renormalisationTerm, nearSurfaceSquareBlockWithCorners)
+{
+    termLattice<2> b("wendlandC2", 2.0, {{30, 30}}, 0.01);
+    const auto fs = detect(b);
     const double L = 0.3;
     checkFlags<2>
     (
@@ -110,10 +175,10 @@ TEST(freeSurface, squareBlockWithCorners)
 }
 
 
-TEST(freeSurface, disk)
+TEST(renormalisationTerm, nearSurfaceDisk)
 {
     // lattice points inside a circle of radius 0.2 centred at (0.25, 0.25)
-    latticeBlock<2> b("wendlandC2", 2.0, {50, 50}, 0.01);
+    termLattice<2> b("wendlandC2", 2.0, {{50, 50}}, 0.01);
     const double rc = 0.2;
     std::vector<bool> keep(b.ps.nOwned);
     for (label i = 0; i < b.ps.nOwned; ++i)
@@ -122,7 +187,7 @@ TEST(freeSurface, disk)
     }
     b.ps.compact(keep);
     b.cells.build(b.ps.x, b.ps.size(), b.R);
-    const auto fs = detectFreeSurface(b.ps, b.cells, b.kern(), b.h);
+    const auto fs = detect(b);
 
     // the particles within dx of the circle are on the surface
     label missed = 0, wrong = 0, outer = 0;
