@@ -16,7 +16,12 @@ Description
       - laminar, u = ((y - c)^2, 0) on the slab, every kernel, h/dx 1.3
         and 2.0: a_x = 2 nu in the interior within 2 max(1e-2, 4 D m)/D nu,
         m the latticeTolerance moment bound (the Morris Laplacian test of
-        the old operator tests, on the term).
+        the old operator tests, on the term);
+      - monaghanGingold: with beta 0 the artificial term to round-off
+        (1e-12 of the compression scale); with beta > 0 zero for a rigid
+        rotation and for an expansion (separating pairs), and larger than
+        the linear term alone for a compression (the quadratic part adds to
+        the dissipation of approaching pairs).
 
 \*---------------------------------------------------------------------------*/
 
@@ -254,6 +259,107 @@ class laminarLaplacian2D : public ::testing::TestWithParam<kernelHdx> {};
 class laminarLaplacian3D : public ::testing::TestWithParam<kernelHdx> {};
 
 } // End anonymous namespace
+
+
+namespace
+{
+
+//- The viscous accelerations of the field u(x - c) with the model of
+//  'viscosity'
+template<int D, class Field>
+std::vector<Vec<D>> viscousRates
+(
+    const std::string& viscosity,
+    termLattice<D>& L,
+    const Field& u
+)
+{
+    modelEntries e;
+    e.viscosity = viscosity;
+    const caseModels models(e);
+    const Vec<D> c = centre(L);
+    for (label i = 0; i < L.ps.size(); ++i) L.ps.U[i] = u(L.ps.x[i] - c);
+    L.passes(models);
+    return std::vector<Vec<D>>(L.dUdt().begin(), L.dUdt().begin() + L.ps.nOwned);
+}
+
+
+template<int D>
+void checkMonaghanGingold()
+{
+    termLattice<D> L("wendlandC2", 2.0, blockSize<D>(), 0.01);
+    const double e = 2.5;
+    const auto compression = [&](const Vec<D>& r) { return -e*r; };
+    const auto expansion = [&](const Vec<D>& r) { return e*r; };
+
+    const auto art = viscousRates<D>("type artificial; alpha 0.1;", L, compression);
+    const auto mg0 = viscousRates<D>("type monaghanGingold; alpha 0.1;", L, compression);
+    const auto mg = viscousRates<D>
+    (
+        "type monaghanGingold; alpha 0.1; beta 2;", L, compression
+    );
+    double scale = 0, diff0 = 0;
+    label larger = 0, moving = 0;
+    for (size_t i = 0; i < art.size(); ++i)
+    {
+        scale += mag(art[i])/art.size();
+        diff0 = std::max(diff0, mag(mg0[i] - art[i]));
+        if (mag(art[i]) > 1e-12)
+        {
+            ++moving;
+            larger += (mag(mg[i]) > mag(art[i]));
+        }
+    }
+    ASSERT_GT(scale, 0.0);
+    ASSERT_GT(moving, 0);
+    EXPECT_LT(diff0, 1e-12*scale)
+        << D << "D monaghanGingold with beta 0 against artificial (tolerance"
+        << " 1e-12 of the compression scale " << scale << ")";
+    EXPECT_EQ(larger, moving)
+        << D << "D monaghanGingold beta 2: |a| above the linear term's at every"
+        << " particle the compression moves";
+
+    double maxRot = 0, maxExp = 0;
+    for (const auto& a : viscousRates<D>
+    (
+        "type monaghanGingold; alpha 0.1; beta 2;", L,
+        [](const Vec<D>& r) { return rotation<D>(r); }
+    ))
+    {
+        maxRot = std::max(maxRot, mag(a));
+    }
+    for (const auto& a : viscousRates<D>
+    (
+        "type monaghanGingold; alpha 0.1; beta 2;", L, expansion
+    ))
+    {
+        maxExp = std::max(maxExp, mag(a));
+    }
+    EXPECT_LT(maxRot, 1e-10*scale)
+        << D << "D monaghanGingold of a rigid rotation (tolerance 1e-10 of "
+        << scale << ")";
+    EXPECT_LT(maxExp, 1e-14*scale)
+        << D << "D monaghanGingold of an expansion: separating pairs only";
+    std::printf
+    (
+        "    [monaghanGingold %dD] beta 0 vs artificial %.2e, rotation %.2e,"
+        " expansion %.2e (scale %.3e)\n", D, diff0, maxRot, maxExp, scale
+    );
+}
+
+} // End anonymous namespace
+
+
+TEST(monaghanGingoldTerm, againstArtificialRotationExpansion2D)
+{
+    checkMonaghanGingold<2>();
+}
+
+
+TEST(monaghanGingoldTerm, againstArtificialRotationExpansion3D)
+{
+    checkMonaghanGingold<3>();
+}
 
 
 TEST(artificialViscosityTerm, rigidRotationAndTranslation2D)

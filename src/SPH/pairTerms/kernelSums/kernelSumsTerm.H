@@ -9,7 +9,8 @@ Description
         grad Gamma_i = sum_j grad_i W_ij V_j
 
     Gamma is about 1 inside the fluid and falls to about 1/2 on a free
-    surface; grad Gamma points into the fluid's void.  Particle shifting
+    surface; grad Gamma points into the fluid (away from a free
+    surface), so shifting moves particles down it.  Particle shifting
     (the Fickian law and delta-plus), the free-surface fade of the density
     diffusion and the tensile instability control read them; stored as the
     particle fields Gamma and gradGamma of the particles the loop computes.

@@ -17,8 +17,7 @@ Description
 #define SPH_viscosityModels_artificialViscosityTerm_H
 
 #include "artificialViscosity.H"
-#include "evaluationState.H"
-#include "pairTerm.H"
+#include "viscosityTerm.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -32,35 +31,23 @@ namespace viscosityModels
 
 template<int D>
 class artificialViscosity::term
+:
+    public viscosityTerm<D, typename artificialViscosity::template term<D>>
 {
+    typedef viscosityTerm<D, term> base;
     typedef Vec<D> vec;
+    using base::Uw_;
+    using base::rho_;
+    using base::m_;
 
-    const vec* __restrict__ U_;
-    const vec* __restrict__ Uw_;
-    const double* __restrict__ rho_;
-    const double* __restrict__ m_;
-    const std::uint8_t* __restrict__ type_;
     double alphaHc0_;
     double eta2_;
 
 public:
 
-    static constexpr bool needsW = false;
-
-    struct accumulator
-    {
-        vec ui;
-        double rhoi;
-        vec accV;
-    };
-
     term(const artificialViscosity& model, const evaluationState<D>& s)
     :
-        U_(s.ps.U.data()),
-        Uw_(s.ps.Uw.data()),
-        rho_(s.ps.rho.data()),
-        m_(s.ps.m.data()),
-        type_(s.ps.type.data()),
+        base(s),
         alphaHc0_(model.alpha()*s.h*s.c0),
         eta2_(eta2OverH2*s.h*s.h)
     {}
@@ -81,30 +68,6 @@ public:
         const double mPiF =
             m_[j]*alphaHc0_*vr*g.F/((g.r2 + eta2_)*0.5*(rhoi + rho_[j]));
         return mPiF*g.rij;
-    }
-
-    inline void begin(const label i, accumulator& acc) const
-    {
-        acc.ui = U_[i];
-        acc.rhoi = rho_[i];
-        acc.accV = vec::zero();
-    }
-
-    inline void pair(accumulator& acc, const pairGeometry<D>& g) const
-    {
-        acc.accV += pairAcceleration(acc.ui, acc.rhoi, g);
-    }
-
-    template<class Sums>
-    inline void finish
-    (
-        const label i,
-        accumulator& acc,
-        const Sums&,
-        particleRates<D>& out
-    ) const
-    {
-        if (type_[i] == fluidParticle) out.dUdt += acc.accV;
     }
 };
 

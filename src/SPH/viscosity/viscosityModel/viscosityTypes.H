@@ -14,6 +14,7 @@ Description
 #include "noViscosity.H"
 #include "artificialViscosityTerm.H"
 #include "laminarViscosityTerm.H"
+#include "monaghanGingoldTerm.H"
 
 namespace Foam
 {
@@ -24,7 +25,8 @@ typedef typeList
 <
     viscosityModels::noViscosity,
     viscosityModels::artificialViscosity,
-    viscosityModels::laminarViscosity
+    viscosityModels::laminarViscosity,
+    viscosityModels::monaghanGingold
 > viscosityTypes;
 
 } // End namespace SPH

@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::viscosityModels::monaghanGingold::term
+
+Description
+    The pair term of the Monaghan & Gingold viscosity (formula in
+    monaghanGingold.H):
+
+        a_i += - sum_j m_j Pi_ij F_ij x_ij,
+        Pi_ij = (-alpha c0 mu_ij + beta mu_ij^2)/rho_ij,
+        mu_ij = h min(u_ij.x_ij, 0)/(|x_ij|^2 + eta^2)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_viscosityModels_monaghanGingoldTerm_H
+#define SPH_viscosityModels_monaghanGingoldTerm_H
+
+#include "monaghanGingold.H"
+#include "viscosityTerm.H"
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace viscosityModels
+{
+
+template<int D>
+class monaghanGingold::term
+:
+    public viscosityTerm<D, typename monaghanGingold::template term<D>>
+{
+    typedef viscosityTerm<D, term> base;
+    typedef Vec<D> vec;
+    using base::Uw_;
+    using base::rho_;
+    using base::m_;
+
+    double alphaC0_;
+    double beta_;
+    double h_;
+    double eta2_;
+
+public:
+
+    term(const monaghanGingold& model, const evaluationState<D>& s)
+    :
+        base(s),
+        alphaC0_(model.alpha()*s.c0),
+        beta_(model.beta()),
+        h_(s.h),
+        eta2_(eta2OverH2*s.h*s.h)
+    {}
+
+    //- Acceleration of i by neighbour j (velocity ui, density rhoi)
+    inline vec pairAcceleration
+    (
+        const vec& ui,
+        const double rhoi,
+        const pairGeometry<D>& g
+    ) const
+    {
+        const label j = g.j;
+        const vec vij = ui - Uw_[j];
+        // mu_ij <= 0: approaching pairs only, branch-free
+        const double mu = h_*std::min(dot(vij, g.rij), 0.0)/(g.r2 + eta2_);
+        const double Pi =
+            (-alphaC0_*mu + beta_*mu*mu)/(0.5*(rhoi + rho_[j]));
+        return (-m_[j]*Pi*g.F)*g.rij;
+    }
+};
+
+} // End namespace viscosityModels
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,93 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::viscosityTerm
+
+Description
+    What the viscosity pair terms share (CRTP): the particle fields they
+    read, the accumulation of Derived::pairAcceleration(u_i, rho_i, pair)
+    over the neighbours and its addition to dU/dt of fluid particles.  Each
+    model's term (<model>Term.H) has only its formula.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_viscosityTerm_H
+#define SPH_viscosityTerm_H
+
+#include "evaluationState.H"
+#include "pairTerm.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+template<int D, class Derived>
+class viscosityTerm
+{
+protected:
+
+    typedef Vec<D> vec;
+
+    const vec* __restrict__ U_;
+    //- The velocity seen by the viscous term (walls: the wall model's)
+    const vec* __restrict__ Uw_;
+    const double* __restrict__ rho_;
+    const double* __restrict__ m_;
+    const std::uint8_t* __restrict__ type_;
+
+public:
+
+    static constexpr bool needsW = false;
+
+    struct accumulator
+    {
+        vec ui;
+        double rhoi;
+        vec accV;
+    };
+
+    explicit viscosityTerm(const evaluationState<D>& s)
+    :
+        U_(s.ps.U.data()),
+        Uw_(s.ps.Uw.data()),
+        rho_(s.ps.rho.data()),
+        m_(s.ps.m.data()),
+        type_(s.ps.type.data())
+    {}
+
+    inline void begin(const label i, accumulator& acc) const
+    {
+        acc.ui = U_[i];
+        acc.rhoi = rho_[i];
+        acc.accV = vec::zero();
+    }
+
+    inline void pair(accumulator& acc, const pairGeometry<D>& g) const
+    {
+        acc.accV += static_cast<const Derived&>(*this).pairAcceleration
+        (
+            acc.ui, acc.rhoi, g
+        );
+    }
+
+    template<class Sums>
+    inline void finish
+    (
+        const label i,
+        accumulator& acc,
+        const Sums&,
+        particleRates<D>& out
+    ) const
+    {
+        if (type_[i] == fluidParticle) out.dUdt += acc.accV;
+    }
+};
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
