@@ -27,14 +27,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
 from sphcase import np  # noqa: E402
 from hydrostaticTankCase import tank_case, W, H, g, rho0, tRamp  # noqa: E402
+from kernels import wendland_c2  # noqa: E402
 
 hdx = 2.0
 SHIFTING = {"none": {"type": "none"}, "fickian": {"type": "fickian"}, "deltaPlus": {"type": "deltaPlus"}}
-
-
-def wendland(r, hk):
-    q = r/hk
-    return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
 
 
 def suffix(alpha, fade):
@@ -79,7 +75,7 @@ def run(scheme, n, T, writes=50, alpha=0.02, diffusion="fourtakas", eos="tait", 
             ys = np.linspace(hk, x[:, 1].max() + dx/2 - 2*hk, 15)
             e = []
             for yy in ys:
-                w = wendland(np.hypot(x[:, 0] - W/2, x[:, 1] - yy), hk)*V
+                w = wendland_c2(np.hypot(x[:, 0] - W/2, x[:, 1] - yy), hk)*V
                 e.append(abs((w*p).sum()/w.sum() - rho0*g*(H - yy))/(rho0*g*H))
             err = max(e)
         d = (x - ref)[surf] if ref is not None else np.zeros((surf.sum(), 2))

@@ -33,6 +33,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "cases", "lib"))
 from sphcase import Case, np  # noqa: E402
+from kernels import wendland_c2  # noqa: E402
 
 L, omega, rho0 = 1.0, 1.0, 1000.0
 p0Centre = -0.14734245*rho0*omega**2*L**2
@@ -74,11 +75,6 @@ def nearest(x, dx):
     return d
 
 
-def wendland(r, hk):
-    q = r/hk
-    return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
-
-
 def run(scheme, n, tEnd, writeInterval=0.1):
     dx = L/n
     h = hdx*dx
@@ -116,7 +112,7 @@ def run(scheme, n, tEnd, writeInterval=0.1):
         dFar = nearest(x, 2*h) if far.any() else d   # exact up to 4 h
         Lz = (m*(x[:, 0]*u[:, 1] - x[:, 1]*u[:, 0])).sum()
         L0 = Lz if L0 is None else L0
-        w = wendland(np.hypot(x[:, 0], x[:, 1]), h)*m/cl["rho"]
+        w = wendland_c2(np.hypot(x[:, 0], x[:, 1]), h)*m/cl["rho"]
         pc = (w*p).sum()/w.sum() if w.sum() > 0 else np.nan
         # Voids: empty 2dx-cells inside the circle of radius 0.35 L, which
         # the patch covers at all times (its inscribed circle is 0.5 L); a

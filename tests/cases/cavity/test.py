@@ -49,6 +49,7 @@ _Re<Re> and _n<n> appended where they are not the default).
 import os, sys, time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, REFDATA, need_refdata
+from kernels import wendland_c2, SUPPORT
 
 REF_U = os.path.join(REFDATA, "cavity_ghia1982_u_vs_y_at_x0.5.csv")
 REF_V = os.path.join(REFDATA, "cavity_ghia1982_v_vs_x_at_y0.5.csv")
@@ -91,7 +92,7 @@ if not (Re > 0 and n >= 4 and hdx > 0 and tEnd > 0 and 0 < tWrite <= tEnd and 0 
 nu = U*L/Re
 dx = L/n
 h = hdx*dx
-qmax = {"wendlandC2": 2, "wendlandC4": 2, "cubicSpline": 2, "quinticSpline": 3, "gaussian": 3}.get(kernel)
+qmax = SUPPORT.get(kernel)
 if qmax is None:
     sys.exit("FAIL: SPH_CAV_KERNEL=%s: unknown kernel (wendlandC2 wendlandC4 cubicSpline quinticSpline gaussian)" % kernel)
 nl = int(np.ceil(qmax*hdx - 1e-9))   # wall layers: the kernel support
@@ -168,11 +169,6 @@ case.run("sphFoam")
 wall_s = time.time() - t_start
 
 
-def wC2(r, hh):
-    q = r/hh
-    return np.where(q < 2, (1 - 0.5*q)**4*(2*q + 1), 0.0)
-
-
 def shepard(cl, pts, ghost=False):
     """Velocity (M, 2) at the points pts (M, 2): Shepard sum of the fluid
     particles (with ghost, also of the wall particles at 2 U_w - u~_w)."""
@@ -182,12 +178,12 @@ def shepard(cl, pts, ghost=False):
     xs, us, Vs = x[fl], u[fl], V[fl]
     if ghost:
         wl = ~fl
-        W = wC2(np.sqrt(((x[wl, None, :] - x[None, fl, :])**2).sum(axis=2)), h)
+        W = wendland_c2(np.sqrt(((x[wl, None, :] - x[None, fl, :])**2).sum(axis=2)), h)
         sw = W.sum(axis=1)
         ut = (W @ u[fl])/np.maximum(sw, 1e-300)[:, None]
         ug = np.where((sw > 0)[:, None], 2*u[wl] - ut, u[wl])
         xs, us, Vs = np.vstack([xs, x[wl]]), np.vstack([us, ug]), np.concatenate([Vs, V[wl]])
-    W = wC2(np.sqrt(((pts[:, None, :] - xs[None, :, :])**2).sum(axis=2)), h)*Vs[None, :]
+    W = wendland_c2(np.sqrt(((pts[:, None, :] - xs[None, :, :])**2).sum(axis=2)), h)*Vs[None, :]
     return (W @ us)/W.sum(axis=1)[:, None]
 
 

@@ -10,6 +10,7 @@ import os, sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Checks, np
 from hydrostaticTankCase import tank_case, W, H, g, rho0
+from kernels import wendland_c2
 
 n = int(os.environ.get("SPH_TANK_NH", "25"))
 dx = H/n
@@ -30,11 +31,6 @@ def run(diffusion):
     hk = hdx*dx
 
 
-    def wendland(r):
-        q = r/hk
-        return np.where(q < 2, 7/(4*np.pi*hk**2)*(1 - q/2)**4*(2*q + 1), 0.0)
-
-
     # Shepard interpolation on the centre line, from half a support above the
     # bottom to the same below the surface
     Hs = y.max() + dx/2
@@ -42,7 +38,7 @@ def run(diffusion):
     err = []
     print("  t = %g s (t sqrt(g/H) = %.1f); surface at %.4f" % (t, t*np.sqrt(g/H), Hs))
     for yy in ys:
-        w = wendland(np.hypot(x - W/2, y - yy))*V
+        w = wendland_c2(np.hypot(x - W/2, y - yy), hk)*V
         pp = (w*p).sum()/w.sum()
         err.append(abs(pp - rho0*g*(H - yy))/(rho0*g*H))
         print("    y = %.3f  p = %9.2f  exact %9.2f  (%.2f %%)" % (yy, pp, rho0*g*(H - yy), 100*err[-1]))

@@ -7,12 +7,12 @@ improve on the cut lattice it started from (metrics.dat) at least 4 times
 in both. The
 fluid must stay inside its region, the masses be rho0 dx^D, and the
 metrics.dat of the packed state agree with the recomputed Gamma."""
-import math
 import os
 import subprocess
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, ROOT
+from kernels import wendland_c2
 
 c = Checks()
 RHO0 = 1000.0
@@ -44,13 +44,11 @@ def packing_dict(lo, hi, t, body):
 
 def gamma(x, dim, dx, V, targets):
     h = 2.0 * dx
-    sigma = 7.0 / (4 * math.pi * h * h) if dim == 2 else 21.0 / (16 * math.pi * h ** 3)
     out = np.empty(len(targets))
     for k0 in range(0, len(targets), 256):
         idx = targets[k0:k0 + 256]
-        r = np.sqrt(((x[idx, None, :] - x[None, :, :]) ** 2).sum(-1)) / h
-        q = np.clip(1 - 0.5 * r, 0, None)
-        out[k0:k0 + 256] = (sigma * q ** 4 * (2 * r + 1) * V[None, :]).sum(1)
+        r = np.sqrt(((x[idx, None, :] - x[None, :, :]) ** 2).sum(-1))
+        out[k0:k0 + 256] = (wendland_c2(r, h, dim) * V[None, :]).sum(1)
     return out
 
 
