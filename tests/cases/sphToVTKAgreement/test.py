@@ -47,6 +47,7 @@ c.check("sphFoam left no temporary files", not [f for f in runFiles if f.startsw
 
 times = [tn for t, tn in case.times() if t > 0]
 T = times[-1]
+nCloudT = len(case.cloud(T, fields=())["positions"])
 case.run("foamToVTK", "-time", T)
 case.run("sphToVTK", "-time", T, "-name", "VTKsph")
 case.run("sphToVTK", "-time", T, "-name", "VTKascii", "-ascii", log="log.sphToVTK.ascii")
@@ -68,12 +69,12 @@ def compare(name, ref, ours, tol, exact=False):
     """Compare two .vtp; ref from foamToVTK (Float32) or from us."""
     ok = True
     msgs = []
+    c.check("%s: same number of points" % name, ref.npoints == ours.npoints,
+            "(%d, reference %d)" % (ours.npoints, ref.npoints))
     if ref.npoints != ours.npoints:
-        c.check("%s: number of points" % name, False, "(%d vs %d)" % (ref.npoints, ours.npoints))
         return
     refNames = [(a.name, a.ncomp) for a in ref.point_data]
     ourNames = [(a.name, a.ncomp) for a in ours.point_data]
-    c.check("%s: %d points" % (name, ours.npoints), True)
     c.check("%s: point arrays (names, order, components)" % name, refNames == ourNames,
             "(%s)" % " ".join("%s:%d" % x for x in ourNames)
             + ("" if refNames == ourNames else " vs (%s)" % " ".join("%s:%d" % x for x in refNames)))
@@ -140,6 +141,8 @@ vtp = [f for f in sph if f.endswith(".vtp")]
 for f in vtp:
     ref = vtkxml.read_vtp(os.path.join(cdir("VTK"), f))
     ours = vtkxml.read_vtp(os.path.join(cdir("VTKsph"), f))
+    c.check("sphToVTK %s: one point per particle of the cloud at %s" % (f, T), ours.npoints == nCloudT,
+            "(%d points, %d particles)" % (ours.npoints, nCloudT))
     compare("foamToVTK vs sphToVTK %s" % f, ref, ours, 1e-6)
     c.check("sphToVTK default: zlib-compressed appended binary",
             ours.attrs.get("compressor") == "vtkZLibDataCompressor", str(ours.attrs.get("compressor")))
