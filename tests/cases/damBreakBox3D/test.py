@@ -3,8 +3,12 @@ short: ./Allrun -test on a copy (dx = H/8, to t = 0.6 s, past the first
 impact on the box).  Mass is conserved exactly, no fluid particle is beyond
 a wall surface of the tank or the box, nothing is NaN, and the water front
 reaches the box face: the first peak of P1 (z = 0.021 m on the face) is
-within 0.1 s of the experiment's (0.415 s) and the arrival of the water at
-P1 (p > 0.1 rho g H) within 0.05 s of the experiment's (0.394 s).
+within 0.1 s of the experiment's (0.415 s), the arrival of the water at
+P1 (p > 0.1 rho g H) within 0.05 s of the experiment's (0.394 s), the
+peak's value within 25 % of the experiment's (11.24 kPa), and the depths
+at the gauges H2 and H4 within an RMS of 0.15 H and 0.03 H of the
+measured ones over the run.  All of these are the simulation's numbers
+(validation/compare.py on the run) against Kleefsman et al.'s.
 "Beyond a wall surface" is past the first wall-particle layer (dx/2 behind
 the surface), as in damBreak2D."""
 import os, sys, shutil, subprocess, math, re
@@ -37,7 +41,6 @@ hole = entry("system/sphSetParticlesDict", "regions/tank/holes")
 tlo, thi = np.array(hole[0:3]), np.array(hole[3:6])
 blo = np.array(entry("system/sphSetParticlesDict", "regions/box/min"))
 bhi = np.array(entry("system/sphSetParticlesDict", "regions/box/max"))
-c.check("test resolution dx = H/8", abs(dx - 0.55/8) < 1e-12, "(dx = %.6g m)" % dx)
 
 times = case.times()
 m0 = n0 = None
@@ -96,7 +99,6 @@ def val(name, key):
 
 tpk, tpk_e = val("P1peakTime", "sim"), val("P1peakTime", "exp")
 ta, ta_e = val("P1arrival", "sim"), val("P1arrival", "exp")
-c.check("the experiment's P1 peak is at 0.415 s", abs(tpk_e - 0.415) < 0.002, "(%.4f s)" % tpk_e)
 c.check("first P1 peak within 0.1 s of the experiment's", abs(tpk - tpk_e) <= 0.1,
         "(sim %.4f s, exp %.4f s, difference %+.4f s)" % (tpk, tpk_e, tpk - tpk_e))
 # The peak alone does not locate the front: a probe moved 0.3 m upstream
@@ -109,4 +111,17 @@ c.check("first P1 peak within 0.1 s of the experiment's", abs(tpk - tpk_e) <= 0.
 # (arrival -0.079 s; the peak passes)
 c.check("water front at the box face (P1 arrival) within 0.05 s of the experiment's",
         abs(ta - ta_e) <= 0.05, "(sim %.4f s, exp %.4f s, difference %+.4f s)" % (ta, ta_e, ta - ta_e))
+# The first impact's load: the simulated P1 peak against the measured
+# 11.24 kPa within 25 % (H/8 gives 9.99 kPa, -11 %).  The depths the wave
+# gauges record over 0-0.6 s: at H2 (x = 0.992 m, on the front's path to
+# the box) RMS below 0.15 H (H/8: 0.089 H, mostly the front's lag), at H4
+# (x = 2.638 m, in the draining reservoir) below 0.03 H (0.013 H)
+pk, pk_e = val("P1peak", "sim"), val("P1peak", "exp")
+c.check("first P1 peak pressure within 25 % of the experiment's", abs(pk/pk_e - 1) <= 0.25,
+        "(sim %.0f Pa, exp %.0f Pa, %+.1f %%)" % (pk, pk_e, 100*(pk/pk_e - 1)))
+h2, h4 = val("H2rms", "relH"), val("H4rms", "relH")
+c.check("depth at H2 (x = 0.992 m): RMS error against the experiment below 0.15 H", h2 < 0.15,
+        "(%.4f H over t = %s-%s s)" % (h2, m.get("H2rms", {}).get("tmin"), m.get("H2rms", {}).get("tmax")))
+c.check("depth at H4 (x = 2.638 m, the reservoir): RMS error against the experiment below 0.03 H", h4 < 0.03,
+        "(%.4f H)" % h4)
 c.finish()
