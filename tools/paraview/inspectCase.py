@@ -6,6 +6,10 @@ ParaView sees, as JSON on the last line of stdout.
      needs a mesh in constant/polyMesh), lagrangian region of the cloud,
      'Skip Zero Time' off
 
+For each time: the number of points (and cells), the point array names
+and the range of the scalar arrays (ranges: {name: [min, max]}, as
+ParaView's vtkDataArray::GetRange gives them).
+
 usage: pvpython inspectCase.py CASE [CLOUD]
 """
 import json
@@ -19,6 +23,17 @@ case = os.path.abspath(sys.argv[1])
 cloud = sys.argv[2] if len(sys.argv) > 2 else "particles"
 out = {}
 
+
+def ranges(pd):
+    """[min, max] of each one-component point array."""
+    r = {}
+    for k in range(pd.GetNumberOfArrays()):
+        a = pd.GetArray(k)
+        if a is not None and a.GetNumberOfComponents() == 1:
+            r[a.GetName()] = list(a.GetRange(0))
+    return r
+
+
 # 1. the .vtp.series
 series = os.path.join(case, "VTK", "lagrangian", cloud, cloud + ".vtp.series")
 r = pv.OpenDataFile(series)
@@ -29,7 +44,8 @@ for t in times:
     d = sm.Fetch(r)
     pd = d.GetPointData()
     info.append({"time": t, "points": d.GetNumberOfPoints(), "cells": d.GetNumberOfCells(),
-                 "arrays": sorted(pd.GetArrayName(k) for k in range(pd.GetNumberOfArrays()))})
+                 "arrays": sorted(pd.GetArrayName(k) for k in range(pd.GetNumberOfArrays())),
+                 "ranges": ranges(pd)})
 out["series"] = info
 
 # 2. the OpenFOAM reader on case.foam
@@ -51,7 +67,7 @@ for t in ftimes:
     # find the lagrangian block
     it = mb.NewIterator()
     it.InitTraversal()
-    npts, arrays = None, []
+    npts, arrays, rng = None, [], {}
     while not it.IsDoneWithTraversal():
         name = it.GetCurrentMetaData().Get(mb.NAME())
         blk = it.GetCurrentDataObject()
@@ -59,7 +75,8 @@ for t in ftimes:
             npts = blk.GetNumberOfPoints()
             pd = blk.GetPointData()
             arrays = sorted(pd.GetArrayName(k) for k in range(pd.GetNumberOfArrays()))
+            rng = ranges(pd)
         it.GoToNextItem()
-    finfo.append({"time": t, "points": npts, "arrays": arrays})
+    finfo.append({"time": t, "points": npts, "arrays": arrays, "ranges": rng})
 out["foam"] = finfo
 print(json.dumps(out))

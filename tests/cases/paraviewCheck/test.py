@@ -2,8 +2,11 @@
 output: the cloud's .vtp.series (written by sphFoam, 'writeVTK yes') and the
 case through ParaView's built-in OpenFOAM reader (case.foam with a background
 blockMesh, Skip Zero Time off).  Particle counts, array names and the number
-of time steps must match what the solver wrote, and a PNG of the dam break at
-T = t sqrt(2g/a) = 2 coloured by pressure is rendered."""
+of time steps must match what the solver wrote, the range of the pressure
+and of the density ParaView reads must be the solver's (the time
+directories, read with tools/python/sphio; relative 1e-6 of the largest
+|value|: the OpenFOAM reader may hold single precision), and a PNG of the
+dam break at T = t sqrt(2g/a) = 2 coloured by pressure is rendered."""
 import os, sys, json, shutil, subprocess
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, ROOT
@@ -44,7 +47,24 @@ case.run("sphFoam")
 case.run("blockMesh")
 
 written = case.times()                       # (t, name), 0 included
-counts = {name: len(case.cloud(name, fields=())["positions"]) for t, name in written}
+clouds = {name: case.cloud(name, fields=("p", "rho")) for t, name in written}
+counts = {name: len(cl["positions"]) for name, cl in clouds.items()}
+RANGE_FIELDS = ("p", "rho")
+
+
+def range_error(seen, name):
+    """Largest difference between ParaView's [min, max] of p and rho and the
+    solver's at the time name, relative to the field's largest |value|
+    (inf where ParaView gave none)."""
+    worst = 0.0
+    for fld in RANGE_FIELDS:
+        v = clouds[name][fld]
+        r = (seen or {}).get(fld)
+        if r is None or len(v) == 0:
+            return np.inf
+        scale = max(np.abs(v).max(), 1e-300)
+        worst = max(worst, abs(r[0] - v.min())/scale, abs(r[1] - v.max())/scale)
+    return worst
 want = {"U", "p", "rho", "mass", "type", "origId"}
 
 r = pv_run("inspectCase.py", case.path)
@@ -66,6 +86,13 @@ c.check("series: particle (and vertex cell) counts per time", ok_counts,
         str([(s["time"], s["points"]) for s in ser]))
 c.check("series: point arrays", ser and all(want <= set(s["arrays"]) for s in ser),
         str(ser[-1]["arrays"] if ser else None))
+err = [range_error(s.get("ranges"), n) for s, (t, n) in zip(ser, later)]
+c.check("series: range of p and rho per time = the solver's (relative 1e-6)",
+        len(ser) == len(later) and max(err, default=np.inf) < 1e-6,
+        "(worst %.1e; p at %s: ParaView %s, sphFoam [%.6g, %.6g])" % (
+            max(err, default=np.inf), later[-1][1] if later else "-",
+            ser[-1].get("ranges", {}).get("p") if ser else None,
+            clouds[written[-1][1]]["p"].min(), clouds[written[-1][1]]["p"].max()))
 
 foam = info["foam"]
 c.check("case.foam: every time directory (0 included)", len(foam) == len(written),
@@ -76,6 +103,10 @@ c.check("case.foam: lagrangian particle counts per time", ok_counts,
         str([(f["time"], f["points"]) for f in foam]))
 c.check("case.foam: lagrangian arrays", foam and all(want <= set(f["arrays"]) for f in foam),
         str(foam[-1]["arrays"] if foam else None))
+err = [range_error(f.get("ranges"), n) for f, (t, n) in zip(foam, written)]
+c.check("case.foam: range of p and rho per time = the solver's (relative 1e-6)",
+        len(foam) == len(written) and max(err, default=np.inf) < 1e-6,
+        "(worst %.1e)" % max(err, default=np.inf))
 
 png = os.path.join(case.path, "damBreak_T2_p.png")
 series = os.path.join(case.path, "VTK", "lagrangian", "particles", "particles.vtp.series")
