@@ -1,6 +1,11 @@
 """Taylor-Green vortex at Re = 100 on the periodic unit square: the velocity
-amplitude decays as exp(-8 pi^2 t/Re) within 5 % up to t = 1
-(shared/refdata/taylor_green_2d.txt).  Lagrangian particles cluster along
+amplitude decays as exp(-8 pi^2 t/Re) within 5 % up to t = 1 (the analytic
+solution, at every write), and the kinetic energy KE/KE0 at the times of
+the reference table of shared/refdata/taylor_green_2d.txt (its
+exp_2bt column, Re = 100: t = 0.5 and 1 within this run) within 10 % of
+the table's values (5 % in amplitude).  The table is read, and its values
+are checked against the formula first (as the poiseuille test does with its
+series): a table that does not match exp(2 b t) fails.  Lagrangian particles cluster along
 the outflow axes of the stagnation points (strain rate 2 pi U/L), so the
 case runs with particle shifting (fickian, A = 40); without it the
 amplitude is 30 % low at t = 1 (SPH_TG_SHIFT=none shows it).
@@ -13,7 +18,23 @@ import os, sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, REFDATA, need_refdata
 
-need_refdata(os.path.join(REFDATA, "taylor_green_2d.txt"))
+REF = os.path.join(REFDATA, "taylor_green_2d.txt")
+need_refdata(REF)
+
+
+def reference_table(path):
+    """(t, exp(b t), exp(2 b t)) rows of the refdata table (Re = 100)."""
+    rows = []
+    for line in open(path):
+        w = line.strip().split(",")
+        if len(w) == 3 and not line.startswith("#"):
+            try:
+                rows.append([float(x) for x in w])
+            except ValueError:
+                pass        # the header line
+    return np.array(rows)
+
+
 Re, U, L = float(os.environ.get("SPH_TG_RE", "100")), 1.0, 1.0
 nu = U*L/Re
 n = int(os.environ.get("SPH_TG_N", "50"))
@@ -41,6 +62,11 @@ case.run("sphSetParticles")
 case.run("sphFoam")
 
 c = Checks()
+table = reference_table(REF)
+c.check("reference table read (%s)" % os.path.basename(REF), len(table) >= 3 and np.allclose(
+    table[:, 2], np.exp(2*(-8*np.pi**2/100)*table[:, 0]), rtol=1e-6),
+    "(%d rows; its exp_2bt against exp(2 b t) at Re = 100)" % len(table))
+keRatio = {}
 A0 = None
 worst = 0
 for t, name in case.times():
@@ -49,6 +75,7 @@ for t, name in case.times():
     A = np.sqrt((cl["mass"]*(u**2).sum(axis=1)).sum())
     if A0 is None:
         A0 = A
+    keRatio[name] = (t, (A/A0)**2)        # sum m |u|^2 over its start value
     ratio = (A/A0)/np.exp(b*t)
     worst = max(worst, abs(ratio - 1))
     x = cl["positions"]
@@ -67,4 +94,14 @@ for t, name in case.times():
     dmin /= dx
     print("  t = %.2f  amplitude/exact = %.4f  L1(velocity) = %.4f  min pair %.3f dx" % (t, ratio, L1, dmin))
 c.check("decay within 5 %% of exp(-8 pi^2 t/Re) up to t = %g" % t, worst < 0.05, "(worst %.2f %%)" % (100*worst))
+if Re == 100:
+    cmp = []
+    for tr, _, ke in table:
+        hit = [r for tt, r in keRatio.values() if abs(tt - tr) < 1e-9]
+        if tr > 0 and hit:
+            cmp.append((tr, hit[0], ke))
+    c.check("KE/KE0 within 10 % of taylor_green_2d.txt at its times in the run",
+            len(cmp) >= 1 and all(abs(r/ke - 1) < 0.10 for tr, r, ke in cmp),
+            "(%s)" % ", ".join("t = %g: %.4f, table %.4f (%+.1f %%)" % (tr, r, ke, 100*(r/ke - 1))
+                               for tr, r, ke in cmp))
 c.finish()
