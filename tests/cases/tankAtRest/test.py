@@ -5,10 +5,13 @@ with the density diffusion faded out at the free surface (surfaceFade
 quarter of the run below half that of the second quarter, and below the
 level left at the end of settling), the centre-line pressure stays within
 1 % of rho0 g H and the free-surface particles drift less than 0.1 dx.
-Without the fade (the same run otherwise) the energy is not decaying: the
+The same run without the fade is the baseline it is compared with: the
+fade decays the energy at least as well (a ratio last / second quarter no
+higher than the unfaded run's; now 0.05 against 1.56: without the fade the
 term keeps removing the density that the truncated supports of the outer
-rows need, so the surface creeps; a change that lost the fade fails the
-first group."""
+rows need, so the surface creeps).  Nothing is asserted about the baseline
+alone: an unfaded run that got better passes; a change that lost the fade
+fails the first group."""
 import os, sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
@@ -36,6 +39,6 @@ c.check("faded: kinetic energy at the end below the level after settling", f["KE
         "(%.2e against %.2e)" % (f["KEend"], f["settle"]))
 c.check("faded: pressure error below 1 % of rho0 g H", f["pErrEnd"] < 0.01, "(%.2f %%)" % (100*f["pErrEnd"]))
 c.check("faded: free-surface drift below 0.1 dx", f["driftEnd"] < 0.1, "(%.3f dx)" % f["driftEnd"])
-c.check("unfaded: kinetic energy not decaying (last / second quarter > 0.5)", u["KEdecay"] > 0.5,
-        "(%.3f)" % u["KEdecay"])
+c.check("faded decays the kinetic energy at least as well as unfaded (last / second quarter not higher)",
+        f["KEdecay"] <= u["KEdecay"], "(%.3f against %.3f)" % (f["KEdecay"], u["KEdecay"]))
 c.finish()
