@@ -84,6 +84,9 @@ for (T, Zr), d, d0 in zip(mm[sel], dev, raw):
 worst = np.max(np.abs(dev))
 print("largest deviation %.1f %%%s (tolerance %.0f %%); without shift %.1f %%"
       % (100*worst, " with the time shift" if args.time_shift else "", 100*args.tol, 100*np.max(np.abs(raw))))
+# the same for other scripts (tests/study/study.py): largest |Z_sph/Z_exp - 1|
+print("metric frontDeviation shifted %.6g raw %.6g tmax %g timeShift %g" % (worst, np.max(np.abs(raw)), args.tmax,
+                                                                           args.time_shift))
 
 if not args.no_plot:
     try:

@@ -249,6 +249,17 @@ else:
               % (m_d, 100*(m_s/m_d - 1), d[kd, 1], d[kd, 0]))
     ok &= pb
 
+# the numbers of (a) and (b) for other scripts (tests/study/study.py), one
+# line each: metric <name> key value ...
+m_dec = float("nan")
+if 15 in dec_by_z and m_s is not None:
+    m_dec = window_mean(dec_by_z[15][:, 0], dec_by_z[15][:, 1], a, b)
+    m_dec = float("nan") if m_dec is None else m_dec
+print("metric S2peakTime sim %.6g exp %.6g diff %.6g unit T"
+      % (pk_s[1] if pk_s is not None else float("nan"), pk_e[1], dTpk))
+print("metric S2mean sim %.6g exp %.6g deCourcy %.6g Tmin %g Tmax %g"
+      % (m_s if m_s is not None else float("nan"), m_e, m_dec, a, b))
+
 # other sensors: peaks and means for information
 print("\nOther sensors (information, no criterion):")
 for zmm, name in SENSORS:
