@@ -5,8 +5,15 @@ and the error against the reference, and writes a CSV, a markdown table and
 log-log plots of error against wall time (one curve per configuration,
 the Pareto front marked) into a results folder.
 
-Cases (each the case test of tests/cases/<name>, driven by its environment
-variables, so that the study measures exactly what the tests check):
+Each case is set up here: the set-up of the case test of tests/cases/<name>
+(or a copy of the tutorial), the configuration (kernel, h/dx, scheme,
+spacing, end time) changed in its dictionaries with foamDictionary;
+sphSetParticles and sphFoam are run here (wall time and peak RSS of
+sphFoam, one thread unless SPH_STUDY_THREADS), and the results are read
+from what they wrote: the time directories (the errors are computed here,
+as the case tests compute them), the tutorials' validation scripts'
+'metric' lines (from their postProcessing/ output), and the particle-steps/s
+of the final Summary of log.sphFoam.  Cases:
     taylorGreen   Re = 100, L1 velocity error at t = 1 (refdata
                   taylor_green_2d.txt) and the amplitude (decay) error
     poiseuille    L-infinity error of the profile over nu t/L^2 = 0.02-1
@@ -54,7 +61,7 @@ usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCH
 import argparse
 import os
 import re
-import resource
+import shutil
 import subprocess
 import sys
 import time
@@ -62,7 +69,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tests", "cases", "lib"))
-from sphcase import np  # noqa: E402
+from sphcase import Case, np, REFDATA  # noqa: E402
+from kernels import wendland_c2, SUPPORT  # noqa: E402
+from hydrostaticTankCase import tank_case, W as TANK_W, H as TANK_H, g as TANK_G, rho0 as TANK_RHO0  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--quick", action="store_true")
@@ -76,24 +85,19 @@ out = a.out or (os.path.join(ROOT, "tests", "results", "study") if a.quick
 os.makedirs(out, exist_ok=True)
 
 CASES = {
-    # name: (test directory, resolution variable, resolutions quick, full)
-    "taylorGreen": ("taylorGreen", "SPH_TG_N", [30, 45, 68], [20, 30, 45, 68]),
-    "poiseuille": ("poiseuille", "SPH_POIS_N", [10, 20, 40], [10, 20, 40, 80]),
-    "hydrostatic": ("hydrostaticTank", "SPH_TANK_NH", [], [12, 25, 50]),
-    "cavity": ("cavity", "SPH_CAV_N", [], [20, 30, 40]),
-    "damBreak": ("damBreak2D", None, [], [40, 60, 80]),
-    "cavity1000": ("cavity", "SPH_CAV_N", [], [40, 60, 80]),
-    "lobovsky": ("damBreakLobovsky", None, [], [30, 40, 50]),
-    "sphericTest2": ("damBreakBox3D", None, [], [8, 10]),
+    # name: (resolutions quick, full)
+    "taylorGreen": ([30, 45, 68], [20, 30, 45, 68]),
+    "poiseuille": ([10, 20, 40], [10, 20, 40, 80]),
+    "hydrostatic": ([], [12, 25, 50]),
+    "cavity": ([], [20, 30, 40]),
+    "damBreak": ([], [40, 60, 80]),
+    "cavity1000": ([], [40, 60, 80]),
+    "lobovsky": ([], [30, 40, 50]),
+    "sphericTest2": ([], [8, 10]),
 }
-KERNEL_VAR = {"taylorGreen": "SPH_TG_KERNEL", "poiseuille": "SPH_POIS_KERNEL", "hydrostatic": None,
-              "cavity": "SPH_CAV_KERNEL", "damBreak": None,
-              "cavity1000": "SPH_CAV_KERNEL", "lobovsky": None, "sphericTest2": None}
-HDX_VAR = {"taylorGreen": "SPH_TG_HDX", "poiseuille": "SPH_POIS_HDX", "hydrostatic": "SPH_TANK_HDX",
-           "cavity": "SPH_CAV_HDX", "damBreak": None,
-           "cavity1000": "SPH_CAV_HDX", "lobovsky": None, "sphericTest2": None}
-RUN_DIR = {"taylorGreen": "taylorGreen", "poiseuille": "poiseuille",
-           "hydrostatic": "hydrostaticTank_fourtakas", "cavity": "cavity_study",
+# The study's own case folders, tests/results/run/<name> (not the tests')
+RUN_DIR = {"taylorGreen": "taylorGreen_study", "poiseuille": "poiseuille_study",
+           "hydrostatic": "hydrostatic_study", "cavity": "cavity_study",
            "damBreak": "damBreak_study", "cavity1000": "cavity1000_study_n%d",
            "lobovsky": "lobovsky_study", "sphericTest2": "sphericTest2_study"}
 ERROR_NAME = {"taylorGreen": "L1 velocity error at t = 1", "poiseuille": "max profile error over u_max",
@@ -112,23 +116,28 @@ EXTRA2_NAME = {"cavity1000": "max change between the means over t 40-45 and 45-5
                "lobovsky": "first peak T_sim - T_exp",
                "sphericTest2": "P1 first peak t_sim - t_exp [s]"}
 KERNELS = ["wendlandC2", "wendlandC4", "quinticSpline", "cubicSpline"]
-# Scheme variants of the Taylor-Green test (its environment variables);
-# "reference" is the test's own: kick-drift-kick, fickian shifting
+# Scheme variants of Taylor-Green: the foamDictionary changes of
+# constant/sphProperties (entry path, value) from the reference set-up
+# (kick-drift-kick, fickian shifting A = 40, background pressure 1, no
+# density diffusion, no kernel correction)
 TG_SCHEMES = {
-    "reference": {},
-    "predictorCorrector": {"SPH_TG_SCHEME": "predictorCorrector"},
-    "deltaPlusShifting": {"SPH_TG_SHIFT": "deltaPlus"},
-    "kernelCorrection": {"SPH_TG_KC": "1", "SPH_TG_KM": "1"},
-    "deltaSPH": {"SPH_TG_DIFF": "molteniColagrossi"},
-    "noShifting": {"SPH_TG_SHIFT": "none"},
+    "reference": [],
+    "predictorCorrector": [("timeScheme/type", "predictorCorrector")],
+    "deltaPlusShifting": [("shifting/type", "deltaPlus")],
+    "kernelCorrection": [("kernelCorrection/continuity", "yes"), ("kernelCorrection/momentum", "yes")],
+    "deltaSPH": [("densityDiffusion/type", "molteniColagrossi")],
+    "noShifting": [("shifting/type", "none")],
     # Tensile instability control with delta-plus shifting (as the notes pair
-    # them): with the test's background pressure (p > 0 everywhere, so TIC
-    # does nothing but cost), and without one (p < 0 over half the domain),
-    # next to delta-plus alone without one
-    "deltaPlusTIC": {"SPH_TG_SHIFT": "deltaPlus", "SPH_TG_TIC": "1"},
-    "deltaPlusTIC_pb0": {"SPH_TG_SHIFT": "deltaPlus", "SPH_TG_TIC": "1", "SPH_TG_PB": "0"},
-    "deltaPlus_pb0": {"SPH_TG_SHIFT": "deltaPlus", "SPH_TG_PB": "0"},
+    # them): with the background pressure (p > 0 everywhere, so TIC does
+    # nothing but cost), and without one (p < 0 over half the domain), next
+    # to delta-plus alone without one
+    "deltaPlusTIC": [("shifting/type", "deltaPlus"), ("tensileInstabilityControl", "yes")],
+    "deltaPlusTIC_pb0": [("shifting/type", "deltaPlus"), ("tensileInstabilityControl", "yes"),
+                         ("fluid/equationOfState/backgroundPressure", "0")],
+    "deltaPlus_pb0": [("shifting/type", "deltaPlus"), ("fluid/equationOfState/backgroundPressure", "0")],
 }
+# damBreak schemes: the tutorial's (Antuono diffusion) and Fourtakas'
+DB_SCHEMES = {"reference": [], "fourtakas": [("densityDiffusion/type", "fourtakas")]}
 
 
 def configs(case):
@@ -138,8 +147,7 @@ def configs(case):
     if case in ("hydrostatic", "cavity"):
         return [("wendlandC2", hdx, "reference") for hdx in (1.5, 2.0)]
     if case == "damBreak":
-        # the tutorial's scheme (Antuono diffusion), and Fourtakas'
-        return [("wendlandC2", 2.0, "reference"), ("wendlandC2", 2.0, "fourtakas")]
+        return [("wendlandC2", 2.0, s) for s in DB_SCHEMES]
     if case in ("cavity1000", "lobovsky", "sphericTest2"):
         return [("wendlandC2", 2.0, "reference")]
     out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.2, 1.3, 1.5, 2.0)]
@@ -148,32 +156,46 @@ def configs(case):
     return out
 
 
+# ---------------------------------------------------------------------------
+# Running a case: dictionaries changed with foamDictionary, the applications
+# run here, the results read from what they wrote
+
+def study_env():
+    # One thread by default: comparable wall times, and small cases are not
+    # held up by a busy second core (SPH_STUDY_THREADS to change it)
+    return dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
+
+
+def foam_set(path, dict_rel, changes):
+    """foamDictionary -entry KEY -set VALUE on the case's dict_rel for each
+    (KEY, VALUE) of changes (an absent entry is added).  foamDictionary
+    writes the whole dictionary back, at its default precision of 6 digits
+    unless told: -precision 17 keeps the other entries' values (dx = 1/30)."""
+    for key, value in changes:
+        subprocess.run(["foamDictionary", "-precision", "17", os.path.join(path, dict_rel), "-entry", key,
+                        "-set", str(value)],
+                       env=study_env(), check=True, stdout=subprocess.DEVNULL)
+
+
 def copy_tutorial(tutorial, case, ignore):
     """A fresh copy of tutorials/<tutorial> in tests/results/run/RUN_DIR[case]
-    (never run in the tutorial itself): (source, path, environment with
-    the study's thread count, foamDictionary runner in the copy)."""
-    import shutil
+    (never run in the tutorial itself): (source, path)."""
     src = os.path.join(ROOT, "tutorials", tutorial)
     path = os.path.join(ROOT, "tests", "results", "run", RUN_DIR[case])
     if os.path.isdir(path):
         shutil.rmtree(path)
     shutil.copytree(src, path, ignore=shutil.ignore_patterns(*ignore))
-    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("SPH_STUDY_THREADS", "1"))
-
-    def fd(*args):
-        subprocess.run(["foamDictionary"] + list(args), cwd=path, env=env, check=True,
-                       stdout=subprocess.DEVNULL)
-    return src, path, env, fd
+    return src, path
 
 
-def run_apps(path, env, apps=("sphSetParticles", "sphFoam")):
+def run_apps(path, apps=("sphSetParticles", "sphFoam")):
     """Run the applications in turn, each with its log.<app>: (all exited 0,
     wall time and peak RSS in bytes of the last one run)."""
     wall, rss = np.nan, np.nan
     for app in apps:
         with open(os.path.join(path, "log." + app), "w") as f:
             t0 = time.time()
-            p = subprocess.Popen([app, "-case", path], env=env, stdout=f, stderr=subprocess.STDOUT)
+            p = subprocess.Popen([app, "-case", path], env=study_env(), stdout=f, stderr=subprocess.STDOUT)
             _, status, ru = os.wait4(p.pid, 0)     # this child's own rusage (peak RSS)
             wall = time.time() - t0
         rss = ru.ru_maxrss*1024
@@ -182,196 +204,330 @@ def run_apps(path, env, apps=("sphSetParticles", "sphFoam")):
     return True, wall, rss
 
 
-def validation_output(script, path, *args):
-    """stdout of a tutorial's validation script run on the copy (the
-    reference data from SPH_REFDATA where set), also kept in log.<name>."""
+def summary_rate(path):
+    """particle-steps/s of sphFoam's final Summary in log.sphFoam ('Summary:
+    N steps, R particle-steps/s on T threads'; nan without one)."""
+    try:
+        log = open(os.path.join(path, "log.sphFoam")).read()
+    except OSError:
+        return np.nan
+    m = re.findall(r"^Summary: (\d+) steps, ([0-9.eE+-]+) particle-steps/s on (\d+) threads", log, re.M)
+    return float(m[-1][1]) if m else np.nan
+
+
+def validation_metrics(script, path, *args):
+    """The 'metric NAME key value ...' lines of a tutorial's validation script
+    run on the copy (its whole output kept in log.<script>): {NAME: {key:
+    value}}; the reference data from SPH_REFDATA where set."""
     r = subprocess.run(["/usr/bin/python3", script, path] + list(args)
                        + (["--refdata", os.environ["SPH_REFDATA"]] if os.environ.get("SPH_REFDATA") else []),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    name = os.path.splitext(os.path.basename(script))[0]
-    with open(os.path.join(path, "log." + name), "w") as f:
+    with open(os.path.join(path, "log." + os.path.splitext(os.path.basename(script))[0]), "w") as f:
         f.write(r.stdout)
-    return r.stdout
+    met = {}
+    for line in r.stdout.splitlines():
+        w = line.split()
+        if len(w) >= 2 and w[0] == "metric":
+            met[w[1]] = dict(zip(w[2::2], w[3::2]))
+    return met
 
+
+def num(met, name, key):
+    try:
+        return float(met[name][key])
+    except (KeyError, ValueError):
+        return np.nan
+
+
+def writes(case):
+    return [(t, n) for t, n in case.times() if t > 0]
+
+
+# -- Taylor-Green -------------------------------------------------------------
+# The set-up of tests/cases/taylorGreen at its defaults (Re = 100, c0 = 10 U,
+# background pressure 1, laminar viscosity, kick-drift-kick, fickian
+# shifting A = 40); the error: L1 of the speed against the analytic solution
+# at the last write, t = 1 (the metric of taylor_green_2d.txt), extra: the
+# amplitude sqrt(sum m |u|^2) over its start value against exp(b t)
+
+def run_taylor_green(kernel, hdx, scheme, n):
+    Re, U, L = 100.0, 1.0, 1.0
+    b = -8*np.pi**2/Re
+    case = Case(RUN_DIR["taylorGreen"])
+    case.setup(
+        {"endTime": 1.0, "writeInterval": 0.1, "maxCo": 0.25},
+        {"dimension": 2, "dx": L/n, "logInterval": 1000,
+         "kernel": {"type": "wendlandC2", "hdx": 2.0},
+         "fluid": {"rho0": 1.0, "equationOfState": {"type": "linear", "c0": 10.0, "Uref": U, "backgroundPressure": 1.0},
+                   "viscosity": {"type": "laminar", "nu": U*L/Re}},
+         "timeScheme": {"type": "kickDriftKick"},
+         "densityDiffusion": {"type": "none", "delta": 0.1},
+         "shifting": {"type": "fickian", "A": 40.0},
+         "kernelCorrection": {"continuity": False, "momentum": False},
+         "domain": {"min": (0, 0, 0), "max": (L, L, 0), "periodic": ["x", "y"]}},
+        {"regions": {"fluid": {"type": "fluid", "min": (0, 0, 0), "max": (L, L, 0),
+                               "velocity": {"type": "taylorGreen", "U": U, "L": L}}}})
+    foam_set(case.path, "constant/sphProperties",
+             [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)] + TG_SCHEMES[scheme])
+    ok, wall, rss = run_apps(case.path)
+    err = extra = np.nan
+    ws = case.times()
+    if ok and ws and abs(ws[-1][0] - 1.0) < 1e-9:
+        amp = lambda cl: np.sqrt((cl["mass"]*(cl["U"][:, :2]**2).sum(axis=1)).sum())
+        A0 = amp(case.cloud(ws[0][1], fields=("U", "mass")))
+        t, name = ws[-1]
+        cl = case.cloud(name, fields=("U", "mass"))
+        x, u = cl["positions"], cl["U"][:, :2]
+        ue = -U*np.exp(b*t)*np.cos(2*np.pi*x[:, 0])*np.sin(2*np.pi*x[:, 1])
+        ve = U*np.exp(b*t)*np.sin(2*np.pi*x[:, 0])*np.cos(2*np.pi*x[:, 1])
+        se = np.sqrt(ue**2 + ve**2)
+        err = np.abs(np.sqrt((u**2).sum(axis=1)) - se).mean()/se.mean()
+        extra = abs((amp(cl)/A0)/np.exp(b*t) - 1)
+    return err, extra, np.nan, wall, rss, case.path
+
+
+# -- Poiseuille ---------------------------------------------------------------
+# tests/cases/poiseuille: start-up plane Poiseuille flow; the error: the
+# largest |u - series| over u_max at nu t/L^2 = 0.02, 0.1, 0.2 and 1
+
+def poiseuille_series(y, t, F, nu, L):
+    u = F/(2*nu)*y*(L - y)
+    for k in range(200):
+        m = 2*k + 1
+        u -= 4*F*L**2/(nu*np.pi**3*m**3)*np.sin(np.pi*y*m/L)*np.exp(-m**2*np.pi**2*nu*t/L**2)
+    return u
+
+
+def run_poiseuille(kernel, hdx, scheme, n):
+    L, nu, umax, c0 = 1.0, 0.1, 1.0, 10.0
+    F = 8*nu*umax/L**2
+    dx = L/n
+    q = SUPPORT[kernel]
+    Lx = max(10, int(np.ceil(2*q*hdx)) + 2)*dx      # periodic length > 2 supports
+    nl = int(np.ceil(q*hdx - 1e-9))                  # wall layers: the support
+    taus = [0.02, 0.1, 0.2, 1.0]
+    case = Case(RUN_DIR["poiseuille"])
+    case.setup(
+        {"endTime": taus[-1]*L**2/nu, "writeControl": "adjustableRunTime", "writeInterval": 0.02*L**2/nu,
+         "maxCo": 0.25},
+        {"dimension": 2, "dx": dx, "logInterval": 2000,
+         "kernel": {"type": "wendlandC2", "hdx": 2.0},
+         "fluid": {"rho0": 1.0, "equationOfState": {"type": "linear", "c0": c0, "Uref": umax,
+                                                    "backgroundPressure": 0.1*c0**2},
+                   "viscosity": {"type": "laminar", "nu": nu}},
+         "walls": {"type": "adami", "slip": "noSlip"},
+         "timeScheme": {"type": "kickDriftKick"},
+         "domain": {"min": (0, -0.5, 0), "max": (Lx, L + 0.5, 0), "periodic": ["x"]}},
+        {"regions": {"plates": {"type": "wall", "min": (0, -nl*dx, 0), "max": (Lx, L + nl*dx, 0),
+                                "holes": [{"min": (-1, 0, 0), "max": (Lx + 1, L, 0)}]},
+                     "fluid": {"type": "fluid", "min": (0, 0, 0), "max": (Lx, L, 0)}}},
+        g=(F, 0, 0))
+    foam_set(case.path, "constant/sphProperties", [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)])
+    ok, wall, rss = run_apps(case.path)
+    err = np.nan
+    if ok:
+        avail = dict((round(t*nu/L**2, 6), name) for t, name in case.times())
+        errs = []
+        for tau in taus:
+            if round(tau, 6) not in avail:
+                errs = []
+                break
+            cl = case.cloud(avail[round(tau, 6)], fields=("U", "type"))
+            fl = cl["type"] == 0
+            errs.append(np.abs(cl["U"][fl, 0] - poiseuille_series(cl["positions"][fl, 1], tau*L**2/nu, F, nu, L)).max()
+                        / umax)
+        err = max(errs) if errs else np.nan
+    return err, np.nan, np.nan, wall, rss, case.path
+
+
+# -- Hydrostatic tank ---------------------------------------------------------
+# tests/cases/hydrostaticTank's Fourtakas run (lib/hydrostaticTankCase.py) to
+# t = 2 s; the error: the largest Shepard-interpolated (Wendland C2, fluid
+# particles) centre-line pressure error over rho0 g H at the last write, 15
+# points from one support above the floor to two below the surface
+
+def run_hydrostatic(kernel, hdx, scheme, n):
+    # the geometry (walls of max(3, ceil(2 h/dx)) layers) for the h/dx
+    case = tank_case(RUN_DIR["hydrostatic"], n, 2.0, 0.5, hdx=hdx, diffusion="fourtakas")
+    foam_set(case.path, "constant/sphProperties", [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)])
+    ok, wall, rss = run_apps(case.path)
+    err = np.nan
+    if ok:
+        dx = TANK_H/n
+        hk = hdx*dx
+        cl = case.cloud(case.times()[-1][1], fields=("p", "rho", "mass", "type"))
+        fl = cl["type"] == 0
+        x, y, p = cl["positions"][fl, 0], cl["positions"][fl, 1], cl["p"][fl]
+        V = cl["mass"][fl]/cl["rho"][fl]
+        ys = np.linspace(hk, y.max() + dx/2 - 2*hk, 15)
+        e = []
+        for yy in ys:
+            w = wendland_c2(np.hypot(x - TANK_W/2, y - yy), hk)*V
+            e.append(abs((w*p).sum()/w.sum() - TANK_RHO0*TANK_G*(TANK_H - yy))/(TANK_RHO0*TANK_G*TANK_H))
+        err = max(e)
+    return err, np.nan, np.nan, wall, rss, case.path
+
+
+# -- Lid-driven cavity --------------------------------------------------------
+# tests/cases/cavity (Adami no-slip walls of the support's thickness, lid =
+# the top wall layers at U = (1 0 0), c0 = 10 U, background pressure
+# 0.1 c0^2, laminar viscosity, kick-drift-kick, fickian shifting); the
+# velocity at Ghia's interior points is the fluid-only Shepard sum
+# (Wendland C2 weights, V = m/rho), averaged over the writes of the last
+# tAvg
+
+def ghia(path, coord, Re):
+    rows = [l.strip() for l in open(path) if l.strip() and not l.startswith("#")]
+    head = rows[0].split(",")
+    data = np.array([[float(x) for x in r.split(",")] for r in rows[1:]])
+    return data[:, head.index(coord)], data[:, head.index("Re%g" % Re)]
+
+
+def run_cavity(kernel, hdx, n, Re, tEnd, tWrite, tAvg, name):
+    L, U, c0 = 1.0, 1.0, 10.0
+    dx = L/n
+    h = hdx*dx
+    nl = int(np.ceil(SUPPORT[kernel]*hdx - 1e-9))
+    wall = nl*dx
+    case = Case(name)
+    case.setup(
+        {"endTime": tEnd, "writeControl": "adjustableRunTime", "writeInterval": tWrite, "maxCo": 0.25},
+        {"dimension": 2, "dx": dx, "logInterval": 2000,
+         "kernel": {"type": "wendlandC2", "hdx": 2.0},
+         "fluid": {"rho0": 1.0, "equationOfState": {"type": "linear", "c0": c0, "Uref": U,
+                                                    "backgroundPressure": 0.1*c0**2},
+                   "viscosity": {"type": "laminar", "nu": U*L/Re}},
+         "walls": {"type": "adami", "slip": "noSlip"},
+         "timeScheme": {"type": "kickDriftKick"},
+         "densityDiffusion": {"type": "none", "delta": 0.1},
+         "shifting": {"type": "fickian"}},
+        {"regions": {
+            "box": {"type": "wall", "min": (-wall, -wall, 0), "max": (L + wall, L, 0),
+                    "holes": [{"min": (0, 0, 0), "max": (L, 2*L, 0)}]},
+            "lid": {"type": "wall", "min": (-wall, L, 0), "max": (L + wall, L + wall, 0),
+                    "velocity": {"type": "uniform", "U": (U, 0, 0)}},
+            "fluid": {"type": "fluid", "min": (0, 0, 0), "max": (L, L, 0)}}})
+    foam_set(case.path, "constant/sphProperties", [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)])
+    ok, wall_s, rss = run_apps(case.path)
+    nan3 = (np.nan, np.nan, np.nan)
+    ws = writes(case)
+    if not ok or not ws or abs(ws[-1][0] - tEnd) > 1e-6*tEnd:
+        return nan3 + (wall_s, rss, case.path)
+    yG, uG = ghia(os.path.join(REFDATA, "cavity_ghia1982_u_vs_y_at_x0.5.csv"), "y", Re)
+    xG, vG = ghia(os.path.join(REFDATA, "cavity_ghia1982_v_vs_x_at_y0.5.csv"), "x", Re)
+    useU, useV = (yG > 0) & (yG < L), (xG > 0) & (xG < L)
+    pts = np.vstack([np.column_stack([np.full(useU.sum(), 0.5*L), yG[useU]]),
+                     np.column_stack([xG[useV], np.full(useV.sum(), 0.5*L)])])
+    nU = useU.sum()
+    P = []
+    for t, tn in [w for w in ws if w[0] >= tEnd - tAvg - 1e-9*tEnd]:
+        cl = case.cloud(tn, fields=("U", "rho", "mass", "type"))
+        fl = cl["type"] == 0
+        xs, us = cl["positions"][fl, :2], cl["U"][fl, :2]
+        W = wendland_c2(np.sqrt(((pts[:, None, :] - xs[None, :, :])**2).sum(axis=2)), h)*(cl["mass"]/cl["rho"])[fl][None, :]
+        s = (W @ us)/W.sum(axis=1)[:, None]
+        P.append(np.concatenate([s[:nU, 0], s[nU:, 1]])/U)
+    P = np.array(P)
+    ref = np.concatenate([uG[useU], vG[useV]])
+    e = P.mean(axis=0) - ref
+    rmsU, rmsV, rmsBoth = np.sqrt(np.mean(e[:nU]**2)), np.sqrt(np.mean(e[nU:]**2)), np.sqrt(np.mean(e**2))
+    half = len(P)//2
+    dSteady = np.abs(P[:half].mean(axis=0) - P[-half:].mean(axis=0)).max() if half else np.nan
+    dLast = np.abs(P[-1] - P[-2]).max() if len(P) > 1 else np.nan
+    if Re == 100:
+        return rmsU, rmsV, np.nan, wall_s, rss, case.path
+    return rmsBoth, dLast, dSteady, wall_s, rss, case.path
+
+
+# -- Tutorials: a copy, changed with foamDictionary, and the tutorial's own
+#    validation script's 'metric' lines
 
 def run_dam_break(scheme, n):
     """The damBreak2D tutorial at a/dx = n to T = 2.5 (walls as in the
-    tutorial: 4 layers at a/dx 40, more at finer spacing)."""
+    tutorial: 4 layers at a/dx 40, more at finer spacing); validation/front.py:
+    (largest front deviation, the same with the gate delay)."""
     a0 = 0.05715
-    src, path, env, fd = copy_tutorial("damBreak2D", "damBreak", ("0", "[0-9].*", "log.*", "postProcessing"))
-    fd("constant/sphProperties", "-entry", "dx", "-set", "%.17g" % (a0/n))
-    if scheme == "fourtakas":
-        fd("constant/sphProperties", "-entry", "densityDiffusion/type", "-set", "fourtakas")
-    fd("system/controlDict", "-entry", "endTime", "-set", "%.6g" % (2.55/np.sqrt(2*9.81/a0)))
-    ok, wall, _ = run_apps(path, env)
+    src, path = copy_tutorial("damBreak2D", "damBreak", ("0", "[0-9].*", "log.*", "postProcessing"))
+    foam_set(path, "constant/sphProperties", [("dx", "%.17g" % (a0/n))] + DB_SCHEMES[scheme])
+    foam_set(path, "system/controlDict", [("endTime", "%.6g" % (2.55/np.sqrt(2*9.81/a0)))])
+    ok, wall, rss = run_apps(path)
     if not ok:
-        return np.nan, np.nan, wall, ""
-    out = validation_output(os.path.join(path, "validation", "front.py"), path,
-                            "--tmax", "2.5", "--time-shift", "0.175", "--no-plot")
-    m = re.findall(r"largest deviation ([0-9.]+) %.*without shift ([0-9.]+) %", out)
-    log = open(os.path.join(path, "log.sphFoam")).read()
-    return (float(m[-1][1])/100, float(m[-1][0])/100, wall, log) if m else (np.nan, np.nan, wall, log)
+        return np.nan, np.nan, np.nan, wall, rss, path
+    met = validation_metrics(os.path.join(path, "validation", "front.py"), path,
+                             "--tmax", "2.5", "--time-shift", "0.175", "--no-plot")
+    return num(met, "frontDeviation", "raw"), num(met, "frontDeviation", "shifted"), np.nan, wall, rss, path
 
 
 def run_lobovsky(n):
     """The damBreakLobovsky tutorial at H/dx = n to T = 5.6 (the end of the
     mean-pressure window 5.5, and a little), walls of 4 layers as in the
-    tutorial (the tank box = interior + 4 dx); the tutorial's
-    validation/pressure.py evaluates it: (mean P at 15 mm over T in
-    [3.5, 5.5] / the experimental median - 1, the same against De Courcy's
-    2D SPH, the first peak's T_sim - T_exp, wall time, log)."""
+    tutorial (the tank box = interior + 4 dx); validation/pressure.py:
+    (mean P at 15 mm over T in [3.5, 5.5] / the experimental median - 1, the
+    same against De Courcy's 2D SPH, the first peak's T_sim - T_exp)."""
     H, g = 0.3, 9.81
     dx = H/n
-    src, path, env, fd = copy_tutorial("damBreakLobovsky", "lobovsky",
-                                       ("0", "[0-9]*", "log.*", "postProcessing", "*.orig"))
-    fd("constant/sphProperties", "-entry", "dx", "-set", "%.17g" % dx)
-    fd("system/sphSetParticlesDict", "-entry", "regions/tank/min", "-set", "(%.17g %.17g 0)" % (-4*dx, -4*dx))
-    fd("system/sphSetParticlesDict", "-entry", "regions/tank/max", "-set", "(%.17g 0.6 0)" % (1.61 + 4*dx))
-    fd("system/controlDict", "-entry", "endTime", "-set", "%.6g" % (5.6/np.sqrt(g/H)))
-    nan = (np.nan, np.nan, np.nan)
-    ok, wall, _ = run_apps(path, env)
+    src, path = copy_tutorial("damBreakLobovsky", "lobovsky", ("0", "[0-9]*", "log.*", "postProcessing", "*.orig"))
+    foam_set(path, "constant/sphProperties", [("dx", "%.17g" % dx)])
+    foam_set(path, "system/sphSetParticlesDict", [("regions/tank/min", "(%.17g %.17g 0)" % (-4*dx, -4*dx)),
+                                                  ("regions/tank/max", "(%.17g 0.6 0)" % (1.61 + 4*dx))])
+    foam_set(path, "system/controlDict", [("endTime", "%.6g" % (5.6/np.sqrt(g/H)))])
+    ok, wall, rss = run_apps(path)
     if not ok:
-        return nan + (wall, "")
-    out = validation_output(os.path.join(src, "validation", "pressure.py"), path, "--no-plot")
-    log = open(os.path.join(path, "log.sphFoam")).read()
-    mb = re.findall(r"\(b\) mean P over T in \[[0-9.]+, [0-9.]+\]: sphFoam ([0-9.eE+-]+), experiment median "
-                    r"([0-9.eE+-]+)", out)
-    md = re.findall(r"De Courcy et al\. 2024 at 0\.05 H: mean ([0-9.eE+-]+)", out)
-    ma = re.findall(r"\(a\) peak time T_sim - T_exp = ([0-9.eE+-]+)", out)
-    if not mb:
-        return nan + (wall, log)
-    m_s, m_e = float(mb[-1][0]), float(mb[-1][1])
-    return (abs(m_s/m_e - 1), abs(m_s/float(md[-1]) - 1) if md else np.nan,
-            float(ma[-1]) if ma else np.nan, wall, log)
+        return np.nan, np.nan, np.nan, wall, rss, path
+    met = validation_metrics(os.path.join(src, "validation", "pressure.py"), path, "--no-plot")
+    m_s, m_e, m_d = num(met, "S2mean", "sim"), num(met, "S2mean", "exp"), num(met, "S2mean", "deCourcy")
+    return abs(m_s/m_e - 1), abs(m_s/m_d - 1), num(met, "S2peakTime", "diff"), wall, rss, path
 
 
 def run_spheric_test2(n):
     """The damBreakBox3D tutorial (SPHERIC Test 2) at dx = H/n to t = 6 s,
-    in a copy (tests/results/run/sphericTest2_study): the geometry for the
-    spacing is set by the tutorial's own setResolution (the function of its
-    Allrun, the code of `Allrun -res n`), sphSetParticles and sphFoam are
-    run here (wall time and peak memory of sphFoam), the tutorial's
-    validation/compare.py evaluates it: (abs(mean P1 over t in [0.8, 1.2] s
-    / experiment - 1), H2 RMS depth error over 0-6 s / H, P1 first peak
-    t_sim - t_exp, wall time, peak RSS of sphFoam in bytes, log)."""
-    H = 0.55
-    src, path, env, fd = copy_tutorial("damBreakBox3D", "sphericTest2",
-                                       ("[0-9]*", "log.*", "postProcessing", "VTK", "*.orig"))
-    nan = (np.nan, np.nan, np.nan)
+    in a copy: the geometry for the spacing is set by the tutorial's own
+    setResolution (the function of its Allrun, the code of `Allrun -res
+    n`); validation/compare.py: (abs(mean P1 over t in [0.8, 1.2] s /
+    experiment - 1), H2 RMS depth error over 0-6 s / H, P1 first peak
+    t_sim - t_exp)."""
+    src, path = copy_tutorial("damBreakBox3D", "sphericTest2", ("[0-9]*", "log.*", "postProcessing", "VTK", "*.orig"))
     allrun = open(os.path.join(path, "Allrun")).read()
     fn = re.search(r"^setResolution\(\)\n\{\n.*?^\}\n", allrun, re.M | re.S)
     if not fn:
         sys.exit("sphericTest2: no setResolution() in %s/Allrun" % src)
     r = subprocess.run(["bash", "-c", fn.group(0) + 'setResolution "$1"', "setResolution", str(n)], cwd=path,
-                       env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                       env=study_env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     with open(os.path.join(path, "log.setResolution"), "w") as f:
         f.write(r.stdout)
     if r.returncode != 0:
-        return nan + (np.nan, np.nan, "")
-    ok, wall, rss = run_apps(path, env)
+        return np.nan, np.nan, np.nan, np.nan, np.nan, path
+    ok, wall, rss = run_apps(path)
     if not ok:
-        return nan + (wall, rss, "")
-    out = validation_output(os.path.join(src, "validation", "compare.py"), path, "--no-plot")
-    log = open(os.path.join(path, "log.sphFoam")).read()
-    met = {}
-    for l in out.splitlines():
-        w = l.split()
-        if len(w) >= 2 and w[0] == "metric":
-            met[w[1]] = dict(zip(w[2::2], w[3::2]))
-
-    def num(name, key):
-        try:
-            return float(met[name][key])
-        except (KeyError, ValueError):
-            return np.nan
-    err = abs(num("P1mean", "sim")/num("P1mean", "exp") - 1)
-    return (err, num("H2rms", "m")/H, num("P1peakTime", "sim") - num("P1peakTime", "exp"), wall, rss, log)
+        return np.nan, np.nan, np.nan, wall, rss, path
+    met = validation_metrics(os.path.join(src, "validation", "compare.py"), path, "--no-plot")
+    return (abs(num(met, "P1mean", "sim")/num(met, "P1mean", "exp") - 1), num(met, "H2rms", "relH"),
+            num(met, "P1peakTime", "sim") - num(met, "P1peakTime", "exp"), wall, rss, path)
 
 
 def run_one(case, kernel, hdx, scheme, n):
-    tdir, nvar, _, _ = CASES[case]
-    if case == "sphericTest2":
-        err, extra, extra2, wall, rss, log = run_spheric_test2(n)
-        rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
-        return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
-                "error": err, "extra": extra, "extra2": extra2, "wall_s": wall,
-                "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else np.nan,
-                "peak_rss_MB": rss/1e6}
-    if case == "lobovsky":
-        err, extra, extra2, wall, log = run_lobovsky(n)
-        rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
-        return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
-                "error": err, "extra": extra, "extra2": extra2, "wall_s": wall,
-                "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else np.nan,
-                "peak_rss_MB": np.nan}
-    if case == "damBreak":
-        err, extra, wall, log = run_dam_break(scheme, n)
-        rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
-        return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
-                "error": err, "extra": extra, "extra2": np.nan, "wall_s": wall,
-                "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else np.nan,
-                "peak_rss_MB": np.nan}
-    env = dict(os.environ)
-    # One thread by default: comparable wall times, and small cases are not
-    # held up by a busy second core (SPH_STUDY_THREADS to change it)
-    env["OMP_NUM_THREADS"] = os.environ.get("SPH_STUDY_THREADS", "1")
-    env[nvar] = str(n)
-    env[HDX_VAR[case]] = str(hdx)
-    if KERNEL_VAR[case]:
-        env[KERNEL_VAR[case]] = kernel
     if case == "taylorGreen":
-        env.update(TG_SCHEMES[scheme])
-    if case == "cavity":
-        env["SPH_CAV_NAME"] = "cavity_study"
-    run_dir = RUN_DIR[case]
-    if case == "cavity1000":
-        # Re 1000 spins up slowly: to t U/L = 50, the mean over 40-50 (20
-        # writes); a folder per resolution (the logs stay to be read)
-        run_dir = RUN_DIR[case] % n
-        env.update({"SPH_CAV_RE": "1000", "SPH_CAV_TEND": "50", "SPH_CAV_TAVG": "10", "SPH_CAV_WRITE": "0.5",
-                    "SPH_CAV_NAME": run_dir})
-    logFile = os.path.join(ROOT, "tests", "results", "run", run_dir, "log.sphFoam")
-    if os.path.exists(logFile):
-        os.remove(logFile)      # never read a previous run's log
-    t0 = time.time()
-    r = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tests", "cases", tdir, "test.py")],
-                       env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - t0
-    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss*1024
-    text = r.stdout
-    log = open(logFile).read() if os.path.exists(logFile) else ""
-    rates = [float(x) for x in re.findall(r"  ([0-9.e+]+) particle-steps/s", log)]
-    solver = [float(x) for x in re.findall(r"sphFoam: exit 0, ([0-9.]+) s", text)]
-    extra2 = np.nan
-    if case == "taylorGreen":
-        rows = re.findall(r"t = ([0-9.]+)  amplitude/exact = ([0-9.]+)  L1\(velocity\) = ([0-9.]+)", text)
-        err = float(rows[-1][2]) if rows else np.nan
-        extra = abs(float(rows[-1][1]) - 1) if rows else np.nan
+        r = run_taylor_green(kernel, hdx, scheme, n)
     elif case == "poiseuille":
-        errs = [float(x) for x in re.findall(r"max error ([0-9.]+) %", text)]
-        err = max(errs)/100 if errs else np.nan
-        extra = np.nan
+        r = run_poiseuille(kernel, hdx, scheme, n)
+    elif case == "hydrostatic":
+        r = run_hydrostatic(kernel, hdx, scheme, n)
     elif case == "cavity":
-        m = re.findall(r"RMS\(u on x=0.5\)/U = ([0-9.]+)  RMS\(v on y=0.5\)/U = ([0-9.]+)", text)
-        err = float(m[-1][0]) if m else np.nan
-        extra = float(m[-1][1]) if m else np.nan
+        r = run_cavity(kernel, hdx, n, 100.0, 15.0, 0.25, 5.0, RUN_DIR["cavity"])
     elif case == "cavity1000":
-        with open(os.path.join(ROOT, "tests", "results", "run", run_dir, "log.test"), "w") as f:
-            f.write(text)
-        m = re.findall(r"both centrelines: RMS/U = ([0-9.]+)", text)
-        st = re.findall(r"steady: mean profiles over .* differ by ([0-9.e+-]+) U at most;"
-                        r" last two writes \(t = [^)]*\) by ([0-9.e+-]+) U", text)
-        err = float(m[-1]) if m else np.nan
-        extra = float(st[-1][1]) if st else np.nan
-        extra2 = float(st[-1][0]) if st else np.nan
+        # Re 1000 spins up slowly: to t U/L = 50, the mean over 40-50 (20
+        # writes); a folder per resolution
+        r = run_cavity(kernel, hdx, n, 1000.0, 50.0, 0.5, 10.0, RUN_DIR["cavity1000"] % n)
+    elif case == "damBreak":
+        r = run_dam_break(scheme, n)
+    elif case == "lobovsky":
+        r = run_lobovsky(n)
     else:
-        m = re.findall(r"fourtakas: pressure within 2 % of rho0 g H \(max ([0-9.]+) %\)", text)
-        err = float(m[0])/100 if m else np.nan
-        extra = np.nan
+        r = run_spheric_test2(n)
+    err, extra, extra2, wall, rss, path = r
     return {"case": case, "kernel": kernel, "hdx": hdx, "scheme": scheme, "n": n,
-            "error": err, "extra": extra, "extra2": extra2, "wall_s": solver[-1] if solver else wall,
-            "particle_steps_per_s": np.mean(rates[1:]) if len(rates) > 1 else (rates[0] if rates else np.nan),
-            "peak_rss_MB": rss/1e6}
+            "error": err, "extra": extra, "extra2": extra2, "wall_s": wall,
+            "particle_steps_per_s": summary_rate(path), "peak_rss_MB": rss/1e6}
 
 
 KEYS = ["case", "kernel", "hdx", "scheme", "n", "error", "extra", "extra2", "wall_s", "particle_steps_per_s",
@@ -408,7 +564,7 @@ if only:
             continue
         rows.append({k: (v[k] if k in ("case", "kernel", "scheme") else
                          int(v[k]) if k == "n" else float(v.get(k, "nan"))) for k in KEYS})
-for case, (tdir, nvar, quick, full) in CASES.items():
+for case, (quick, full) in CASES.items():
     ns = quick if a.quick else full
     for (kernel, hdx, scheme) in configs(case):
         if not selected(case, kernel, hdx, scheme):
@@ -499,7 +655,7 @@ for case in CASES:
         for r in on) + "\n")
     failed = [r for r in rs if not np.isfinite(r["error"])]
     if failed:
-        md.append("Runs without a result (refused at set-up or blown up; see the case test): " + "; ".join(
+        md.append("Runs without a result (refused at set-up or blown up; see the logs in tests/results/run/): " + "; ".join(
             "%s h/dx %.1f %s n %d" % (r["kernel"], r["hdx"], r["scheme"], r["n"]) for r in failed) + "\n")
     md.append("![%s](%s.png)\n" % (case, case))
 with open(os.path.join(out, "study.md"), "w") as f:

@@ -6,7 +6,7 @@ src/SPH/kernels are the solver's; these follow the same definitions.
                               (7/(4 pi h^2)) or 3D (21/(16 pi h^3))
 
 Used by tests/cases/{hydrostaticTank,cavity,packing} and
-tests/stability/{hydrostaticLong,rotatingPatch}.py.
+tests/stability/{hydrostaticLong,rotatingPatch}.py and tests/study/study.py.
 """
 import numpy as np
 
