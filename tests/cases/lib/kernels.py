@@ -25,8 +25,16 @@ def wendland_c2_sigma(h, dim=2):
 def wendland_c2(r, h, dim=2):
     """Wendland C2 W(r, h) = sigma (1 - q/2)^4 (2q + 1) for q = r/h < 2, else 0
     (r: distances, any shape)."""
-    q = np.asarray(r, float)/h
-    return np.where(q < 2.0, wendland_c2_sigma(h, dim)*np.clip(1.0 - 0.5*q, 0.0, None)**4*(2.0*q + 1.0), 0.0)
+    q = np.array(r, dtype=float, ndmin=1)/h     # a new array: the steps below work in place
+    w = 1.0 - 0.5*q
+    np.maximum(w, 0.0, out=w)                   # 0 for q >= 2
+    w *= w
+    w *= w                                      # (1 - q/2)^4
+    q *= 2.0
+    q += 1.0
+    w *= q
+    w *= wendland_c2_sigma(h, dim)
+    return w.reshape(np.shape(r))
 
 
 if __name__ == "__main__":
