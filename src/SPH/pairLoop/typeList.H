@@ -25,6 +25,7 @@ Description
 
 #include "error.H"
 #include "wordList.H"
+#include "FlatOutput.H"
 #include <type_traits>
 #include <typeinfo>
 #include <utility>
@@ -108,7 +109,7 @@ inline void visitType(const Base& model, Visitor&& visitor)
         FatalErrorInFunction
             << "Model '" << model.type() << "' (" << Base::typeName
             << ") has no pair-loop instantiation: its class is not in the"
-            << " type list " << List::names() << nl
+            << " type list " << flatOutput(List::names()) << nl
             << "    Add it to the type list of its model family (see"
             << " doc/architecture.md, 'Adding a model')"
             << exit(FatalError);
