@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Throughput and memory benchmark of sphFoam (issue: fast neighbour loops).
 
 The configuration of the DualSPHysics reference run: a 2D dam break, Wendland

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Wall-clock benchmark of sphPacking (issue 6: 100,000 particles in 2D in
 under 5 minutes on 2 cores).  Not a timed test: run it by hand.
 

@@ -19,6 +19,9 @@ Description
     FatalError and FatalIOError throw here (see main), so the tests catch
     them.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "shape.H"

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Dam break in the Lobovsky et al. (2014) geometry (H = 0.3 m water column
 2H long in a 1.61 m tank) run to T = t sqrt(g/H) = 8, past the overturning
 wave and the second impact on the downstream wall (closed tank 3H high):

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Hydrostatic tank held for t sqrt(g/H) = 100 (the set-up of
 tests/cases/hydrostaticTank: W = 1, H = 0.5, c0 = 35, gravity ramped over
 1 s, Adami no-slip walls, artificial viscosity 0.02, Fourtakas density

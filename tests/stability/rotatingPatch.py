@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Rotating square patch (Colagrossi 2005; Sun et al. 2017): side L = 1,
 rigid rotation omega = 1, no gravity, free surface all round, the
 incompressible initial pressure (shared/refdata/rotating_square_patch.txt),

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The stability suite, full versions (the short ones are case tests in
 ./Alltest: rotatingPatch, damBreakLong, hydrostaticTank, tankAtRest, taylorGreen;
 the tank is run with and without the density diffusion's surfaceFade).

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Speed against error: runs benchmark cases at several resolutions and
 configurations, records wall time, particle-steps per second, peak memory
 and the error against the reference, and writes a CSV, a markdown table and

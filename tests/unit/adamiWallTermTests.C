@@ -16,6 +16,9 @@ Description
         those, are flagged for the guard (nearWall).
     2D (h/dx 2) and 3D (h/dx 1.3).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

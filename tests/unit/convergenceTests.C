@@ -17,6 +17,9 @@ Description
     their order there; those two orders are checked where
     latticeTolerance::smallLatticeError().
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

@@ -22,6 +22,9 @@ Description
         jittered block, 2D: antuono < 1e-10 S in the interior, fourtakas
         not (> 1e-3 S somewhere).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

@@ -11,6 +11,9 @@ Description
       - an unknown type names linear and tait; neither c0 nor Ma is an
         error.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "sphTestHelpers.H"

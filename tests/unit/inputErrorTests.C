@@ -10,6 +10,9 @@ Description
         the line;
       - a dimension other than 2 or 3 is an error; no type means wendlandC2.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "sphTestHelpers.H"

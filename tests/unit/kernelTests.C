@@ -13,6 +13,9 @@ Description
       - inline and virtual evaluations agree to 1e-13 (relative to W(0),
         max |dW/dr|), K.R = support(h), K.W0() = W(0).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "sphTestHelpers.H"

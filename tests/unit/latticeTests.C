@@ -29,6 +29,9 @@ Description
         the uniform pressure in the outermost layer points out of the fluid,
         dUdt . n_out > 0.1 p0/(rho0 h), tangential part < 1e-10 p0/(rho0 h).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

@@ -25,6 +25,9 @@ Description
     amb: the change that lattice sites at exactly r = R (to rounding) can
     make (the truncated gaussian's dW/dr jumps at R; zero otherwise).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

@@ -9,6 +9,9 @@ Description
     clustered cloud (the cell list coarsens its cells) and the error for a
     periodic length not above 2R.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "sphTestHelpers.H"

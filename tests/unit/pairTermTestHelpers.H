@@ -14,6 +14,9 @@ Description
         list, for sums only the accumulators hold (renormalisationTerm's
         nearSurface()).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef pairTermTestHelpers_H

@@ -15,6 +15,9 @@ Description
     0.03; the corner normal points out along the diagonal (both components
     > 0.5); the disk's normals are radial within 30 degrees.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

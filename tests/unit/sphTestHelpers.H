@@ -5,6 +5,9 @@ Description
     directions) with their cell list, field helpers, and the dimension
     dispatch of the inline kernel evaluators.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef sphTestHelpers_H

@@ -14,6 +14,9 @@ Description
 Usage
     sphUnitTests [--gtest_filter=...] [--gtest_brief=1]
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "error.H"

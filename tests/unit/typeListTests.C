@@ -12,6 +12,9 @@ Description
     and inTypeList is false for a model left out of a list (so that the
     check can fail).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

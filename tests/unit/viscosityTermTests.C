@@ -23,6 +23,9 @@ Description
         the linear term alone for a compression (the quadratic part adds to
         the dissipation of approaching pairs).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "pairTermTestHelpers.H"

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """pvpython script: open an sphFoam case in ParaView two ways and print what
 ParaView sees, as JSON on the last line of stdout.
 

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """pvpython script: render the particles of a .vtp.series at the written time
 closest to TIME, coloured by FIELD, into PNG.
 

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Read the particle clouds that sphFoam writes (OpenFOAM lagrangian layout),
 and the sample files of its probe and wave-gauge function objects.
 

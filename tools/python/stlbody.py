@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Closed triangulated bodies written as ASCII STL, for the packing tests
 and tutorials (sphPacking's triSurface shape).
 

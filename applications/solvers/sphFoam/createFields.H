@@ -1,3 +1,4 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 // The SPH model of the case: constant/sphProperties, constant/g and the
 // particles of the start time, checked before the first step
 autoPtr<SPH::sphSystem> sph(SPH::sphSystem::New(runTime));

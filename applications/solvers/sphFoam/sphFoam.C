@@ -35,6 +35,9 @@ Usage
       - \par -case \<dir\>    Case directory
       - \par -noFunctionObjects  Do not execute function objects
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"

@@ -28,6 +28,9 @@ Usage
 
     Exit status: 0 without WARNING, 1 with one or more.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"

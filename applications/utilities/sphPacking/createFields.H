@@ -1,3 +1,4 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 // Case dictionaries of sphPacking: constant/sphProperties (dimension, dx,
 // kernel, fluid equation of state, cloudName), constant/g (optional) and
 // the packing dictionary (system/sphPackingDict or -dict), read with the

@@ -56,6 +56,9 @@ Usage
     and a lattice of more than maxParticles points (estimated from the
     regions' bounding box over dx^D before anything is allocated).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"

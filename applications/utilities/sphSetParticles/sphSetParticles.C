@@ -90,6 +90,9 @@ Usage
     type goes to the first of them in the dictionary (reported), so no two
     particles share a position.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"

@@ -50,6 +50,9 @@ Usage
         Cloud name (default: cloudName of constant/sphProperties, else
         particles)
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"

@@ -11,6 +11,9 @@ Description
 SourceFiles
     (header only)
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_sphVector_H

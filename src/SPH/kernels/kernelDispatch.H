@@ -5,6 +5,9 @@ Description
     in kernelTypes), so that the loop inside the visitor is instantiated
     with the kernel inlined.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_kernelDispatch_H

@@ -7,6 +7,9 @@ Description
     The terms take raw pointers to the fields they use when they are built
     from it, and register (addScalar/addVector) the fields they produce.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_evaluationState_H

@@ -17,6 +17,9 @@ Description
     instantiation has no virtual calls and no branches on options: a term
     that is off is not in the list.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_fusedLoop_H

@@ -48,6 +48,9 @@ Description
     (the kernel correction reads the renormalisation matrix) comes after it.
     grad_i W_ij = F_ij x_ij, x_ij = x_i - x_j, V_j = m_j/rho_j.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_pairTerm_H

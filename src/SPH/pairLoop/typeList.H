@@ -18,6 +18,9 @@ Description
     visitIndex<N>(k, visitor) calls visitor(std::integral_constant<int, k>)
     for a run-time 0 <= k < N (option levels of the loops).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_typeList_H

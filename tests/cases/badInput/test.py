@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Bad input stops with a clear error before anything is written: a missing
 or mistyped entry (FatalIOError naming entry and file), non-positive dx or
 h, an unknown model, no fluid particles, fluid inside the wall, a speed of

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """A sweep of bad inputs to sphFoam: dictionaries (constant/sphProperties,
 constant/g, system/controlDict) and the particle files of the start time.
 

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The throughput benchmark (tests/benchmark/benchmark.py) runs: a tiny
 version (2,000 particles, 20 steps, 1 and 2 threads) reports a positive
 particle-step rate for each run and writes its CSV and markdown table.

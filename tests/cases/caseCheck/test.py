@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """sphCheckCase, the pre-run check of a case (Foam::SPH::sphCaseCheck):
 
 - the damBreak2D tutorial with its old c0 = 22 m/s is flagged for its Mach

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Lid-driven cavity at Re = U L/nu = 100 (unit square, lid y = L moving at
 U = 1 in +x): the velocity along the vertical centreline (u at x = 0.5) and
 the horizontal centreline (v at y = 0.5), averaged over the writes of the

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The damBreak2D tutorial, short (to T = t sqrt(2g/a) = 1.5): mass is
 conserved exactly, no fluid particle crosses a wall or becomes NaN, and the
 surge front is within 8 % of Martin & Moyce (1952) once the experiment's

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The damBreakBox3D tutorial (SPHERIC Test 2, Kleefsman et al. 2005),
 short: ./Allrun -test on a copy (dx = H/8, to t = 0.6 s, past the first
 impact on the box).  Mass is conserved exactly, no fluid particle is beyond

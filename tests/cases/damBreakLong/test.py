@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Dam break to T = t sqrt(g/H) = 8 (tests/stability/damBreakLong.py), short
 version at H/dx = 15: past the overturning wave and the second impact the
 run ends normally (no NaN), no fluid particle is beyond a wall surface

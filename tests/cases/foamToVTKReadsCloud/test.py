@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """OpenFOAM's own foamToVTK (Debian's binary) reads the cloud that sphFoam
 writes: with a background blockMesh of the tank, it finds every particle,
 at the written positions (float32), with every field as point data."""

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """SPH function objects (sphProbes, sphWaveGauges, sphForces, sphEnergy) run
 by sphFoam through Time's functionObjectList, checked on properties:
 

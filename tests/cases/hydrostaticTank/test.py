@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Hydrostatic tank (Adami et al. 2012 wall condition and set-up: fluid at
 rest, gravity ramped up over tRamp): after settling, the pressure along the
 vertical centre line (Shepard-interpolated from the particles) is within

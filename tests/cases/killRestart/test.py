@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Kill-and-restart robustness of the time-directory writing.
 
 A small dam break (n = 40, writeInterval 5e-4, so that writes are frequent

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The hydrostatic tank of Adami et al. 2012 as set up by the tests: water
 W x H at rest (W = 1, H = 0.5), Adami walls of at least the kernel support
 on three sides (open top), gravity ramped up over tRamp, c0 = 35, Wendland

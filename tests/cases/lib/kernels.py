@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """SPH kernels for the Python side of the tests (post-processing: Shepard
 interpolation, packing criteria), one definition each.  The C++ kernels in
 src/SPH/kernels are the solver's; these follow the same definitions.

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """A small 2D dam break (column a x 2a in a 4a tank) shared by the restart
 and bad-input tests."""
 from sphcase import Case

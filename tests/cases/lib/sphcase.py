@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Helpers for the solver test cases: write an sphFoam case from Python
 values, run the applications, read the results.
 

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """A free rotating and translating patch (no walls, no gravity): the
 symmetric pressure term and the artificial viscosity act along x_ij, so
 linear momentum is conserved to round-off and angular momentum to 1e-6

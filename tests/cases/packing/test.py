@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """sphPacking packs a small 2D cylinder in a box, a small 3D sphere in a box
 and a small 3D STL ellipsoid in a box.  For each, Gamma_i = sum_j W_ij V_j
 of the fluid particles is recomputed here from the written start time

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Bad geometry for sphPacking stops with a FatalIOError that names the
 problem and the file, before anything is written: an STL that is not closed
 (one triangle left out), a region that holds no particle (a cylinder

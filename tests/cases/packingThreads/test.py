@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """sphPacking of STL bodies is repeatable on 2 threads.
 
 OpenFOAM builds a triSurface's demand-driven data (pointEdges, edgeFaces,

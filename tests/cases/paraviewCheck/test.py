@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The real ParaView (Debian's pvpython, under xvfb-run) reads sphFoam's
 output: the cloud's .vtp.series (written by sphFoam, 'writeVTK yes') and the
 case through ParaView's built-in OpenFOAM reader (case.foam with a background

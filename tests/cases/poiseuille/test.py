@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Start-up plane Poiseuille flow between no-slip walls (Adami et al. 2012),
 periodic in x, driven by a body force, laminar (Morris) viscosity: the
 velocity profile stays within 2 % of u_max of the series solution of

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Restart equivalence: a dam break run 0 -> T and one stopped at T/2 and
 continued with startFrom latestTime give the same fields at T (binary
 output, 17 digits: the difference is round-off)."""

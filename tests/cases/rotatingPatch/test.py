@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Rotating square patch (tests/stability/rotatingPatch.py), short version:
 30 particles per side to t = 2.5.  With tensile instability control +
 delta-plus shifting (R 0.4, close-pair repulsion) every pair of the patch

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """A run never damages a case:
   - one run per case: a second sphFoam in a case that is running stops at
     once naming the process that holds it, and the first run ends normally

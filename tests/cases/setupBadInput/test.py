@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Bad input of the set-up utilities (sphSetParticles, sphPacking) is refused
 clearly: for each of the bad dictionaries, STL files and command lines
 below the utility must exit non-zero (not killed by a signal, no stack

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The VTK output of sphFoam (writeVTK yes) and of sphToVTK agrees with
 OpenFOAM's own foamToVTK (Debian's binary) on a small dam break: the same
 layout (VTK/lagrangian/<cloud>/<cloud>_<timeIndex>.vtp and

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Read VTK XML PolyData (.vtp) and .series files with plain Python (xml,
 base64, zlib, numpy): no VTK module needed.
 

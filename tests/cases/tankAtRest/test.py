@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Hydrostatic tank held at rest for t sqrt(g/H) = 100 with delta-plus
 shifting (tests/stability/hydrostaticLong.py, short version at H/dx = N):
 with the density diffusion faded out at the free surface (surfaceFade

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Taylor-Green vortex at Re = 100 on the periodic unit square: the velocity
 amplitude decays as exp(-8 pi^2 t/Re) within 5 % up to t = 1 (the analytic
 solution, at every write), and the kinetic energy KE/KE0 at the times of

@@ -1,3 +1,4 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """The cases of tests/regression/compareBuilds: short sphFoam runs (a few tens
 of steps, a few hundred to a couple of thousand particles) that together
 select every model the solver offers.

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Pressure noise of water at rest around a fixed cylinder, started from the
 packed distribution (sphPacking) and from the cut lattice (sphPacking
 -lattice), over the first T seconds (default 0.5 s).

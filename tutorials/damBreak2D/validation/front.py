@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Surge front of the 2D dam break against Martin & Moyce (1952).
 
 Reads every time directory of the case, takes the front as the largest x of

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Histories of the damBreak2D function objects (postProcessing/): energy
 budget, wave gauges and the force on the downstream wall, against
 T = t sqrt(2g/a); writes validation/histories.png.  The reference data has

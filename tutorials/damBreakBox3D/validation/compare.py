@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """SPHERIC Test 2 (3D dam break against a box) against Kleefsman et al. (2005).
 
 Reads what sphFoam's function objects wrote in a case:

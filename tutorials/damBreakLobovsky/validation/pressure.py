@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 """Downstream-wall pressure of the 2D dam break against Lobovsky et al. (2014).
 
 Reads the probe file(s) postProcessing/probes/<startTime>/p that sphFoam

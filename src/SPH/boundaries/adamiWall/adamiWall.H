@@ -42,6 +42,9 @@ Usage
 SourceFiles
     adamiWall.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_wallBoundaries_adamiWall_H

@@ -17,6 +17,9 @@ Description
 
     guard: see adamiWall::guard.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_wallBoundaries_adamiWallTerm_H

@@ -15,6 +15,9 @@ Usage
 SourceFiles
     dynamicWall.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_wallBoundaries_dynamicWall_H

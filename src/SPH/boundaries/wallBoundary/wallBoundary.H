@@ -22,6 +22,9 @@ SourceFiles
     wallBoundary.C
     wallBoundaryNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_wallBoundary_H

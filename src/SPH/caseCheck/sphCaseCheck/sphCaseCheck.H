@@ -97,6 +97,9 @@ SourceFiles
     sphCaseCheck.C
     sphCaseCheckScene.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_sphCaseCheck_H

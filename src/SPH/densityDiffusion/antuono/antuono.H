@@ -17,6 +17,9 @@ Usage
 SourceFiles
     antuono.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusions_antuono_H

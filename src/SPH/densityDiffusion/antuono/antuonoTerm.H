@@ -18,6 +18,9 @@ Description
     where |det M_i| > 1e-3 (interior); the plain gradient near a free
     surface.  Stored as the particle field gradRho.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusions_antuonoTerm_H

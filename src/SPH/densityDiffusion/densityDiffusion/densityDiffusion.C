@@ -1,3 +1,4 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 #include "densityDiffusion.H"
 #include "error.H"
 #include "FixedList.H"

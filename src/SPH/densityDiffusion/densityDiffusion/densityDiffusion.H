@@ -45,6 +45,9 @@ SourceFiles
     densityDiffusion.C
     densityDiffusionNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusion_H

@@ -16,6 +16,9 @@ Description
     fade (1 without surfaceFade; it reads Gamma_i of kernelSumsTerm, which
     the dispatch puts in the list when the fade is on).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusionTerm_H

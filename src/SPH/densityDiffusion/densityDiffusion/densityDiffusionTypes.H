@@ -3,6 +3,9 @@ Description
     The density diffusion models the pair loops are instantiated for (see
     viscosityTypes.H for what a missing entry does).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusionTypes_H

@@ -30,6 +30,9 @@ Usage
 SourceFiles
     fourtakas.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusions_fourtakas_H

@@ -11,6 +11,9 @@ Description
     with g at the current time (ramped), so that the term vanishes for the
     hydrostatic state.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusions_fourtakasTerm_H

@@ -17,6 +17,9 @@ Usage
 SourceFiles
     molteniColagrossi.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusions_molteniColagrossi_H

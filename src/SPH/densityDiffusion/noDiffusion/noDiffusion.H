@@ -11,6 +11,9 @@ Usage
 SourceFiles
     noDiffusion.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_densityDiffusions_noDiffusion_H

@@ -32,6 +32,9 @@ SourceFiles
     equationOfState.C
     equationOfStateNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_equationOfState_H

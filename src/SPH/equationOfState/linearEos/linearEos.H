@@ -11,6 +11,9 @@ Usage
 SourceFiles
     linearEos.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_equationsOfState_linearEos_H

@@ -16,6 +16,9 @@ Usage
 SourceFiles
     taitEos.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_equationsOfState_taitEos_H

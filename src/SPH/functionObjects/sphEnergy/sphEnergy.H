@@ -62,6 +62,9 @@ See also
 SourceFiles
     sphEnergy.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef functionObjects_sphEnergy_H

@@ -66,6 +66,9 @@ See also
 SourceFiles
     sphForces.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef functionObjects_sphForces_H

@@ -33,6 +33,9 @@ Usage
 SourceFiles
     sphFunctionObject.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef functionObjects_sphFunctionObject_H

@@ -60,6 +60,9 @@ See also
 SourceFiles
     sphProbes.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef functionObjects_sphProbes_H

@@ -65,6 +65,9 @@ See also
 SourceFiles
     sphWaveGauges.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef functionObjects_sphWaveGauges_H

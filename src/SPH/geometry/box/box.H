@@ -34,6 +34,9 @@ Usage
 SourceFiles
     box.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shapes_box_H

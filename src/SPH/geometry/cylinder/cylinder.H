@@ -29,6 +29,9 @@ Usage
 SourceFiles
     cylinder.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shapes_cylinder_H

@@ -32,6 +32,9 @@ Usage
 SourceFiles
     differenceShape.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shapes_differenceShape_H

@@ -1,3 +1,4 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 #include "shape.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //

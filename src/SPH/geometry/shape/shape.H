@@ -54,6 +54,9 @@ SourceFiles
     shape.C
     shapeNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shape_H

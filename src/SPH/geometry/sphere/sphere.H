@@ -19,6 +19,9 @@ Usage
 SourceFiles
     sphere.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shapes_sphere_H

@@ -43,6 +43,9 @@ Usage
 SourceFiles
     triSurfaceShape.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shapes_triSurfaceShape_H

@@ -27,6 +27,9 @@ Usage
 SourceFiles
     unionShape.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shapes_unionShape_H

@@ -22,6 +22,9 @@ Usage
 SourceFiles
     caseLock.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_caseLock_H

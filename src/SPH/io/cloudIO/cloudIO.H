@@ -25,6 +25,9 @@ Description
 SourceFiles
     cloudIO.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_cloudIO_H

@@ -20,6 +20,9 @@ Description
 SourceFiles
     dictionaryCheck.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_dictionaryCheck_H

@@ -40,6 +40,9 @@ Usage
 SourceFiles
     setupChecks.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_setupChecks_H

@@ -1,3 +1,4 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 // VTK first: its headers must not see OpenFOAM's macros
 #include <vtkSmartPointer.h>
 #include <vtkPolyData.h>

@@ -69,6 +69,9 @@ Usage
 SourceFiles
     vtkCloudWriter.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_vtkCloudWriter_H

@@ -21,6 +21,9 @@ Usage
 SourceFiles
     gaussian.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_kernels_gaussian_H

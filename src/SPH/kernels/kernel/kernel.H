@@ -39,6 +39,9 @@ SourceFiles
     kernel.C
     kernelNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_kernel_H

@@ -16,6 +16,9 @@ Description
 SourceFiles
     runMonitor.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_runMonitor_H

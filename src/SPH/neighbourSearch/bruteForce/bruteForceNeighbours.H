@@ -4,6 +4,9 @@ Description
     convention in periodic directions.  Used by the tests to check the cell
     list; never by the solver.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_bruteForceNeighbours_H

@@ -6,6 +6,9 @@ Description
     images too), a copy shifted by +-L of every entry within R of a periodic
     face.  Pair loops then need no minimum-image test.  Requires L > 2R.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_periodicHalos_H

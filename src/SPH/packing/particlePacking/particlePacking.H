@@ -127,6 +127,9 @@ Usage
 SourceFiles
     particlePacking.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_particlePacking_H

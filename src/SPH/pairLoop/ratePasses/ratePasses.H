@@ -23,6 +23,9 @@ Description
 
       wallGuardPass: the wall model's guard after the step (if it has one).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_ratePasses_H

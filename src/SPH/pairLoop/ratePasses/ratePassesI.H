@@ -3,6 +3,9 @@ Description
     Definitions of ratePasses.H, included by the per-kernel translation
     units only.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_ratePassesI_H
@@ -185,13 +188,16 @@ void evaluatePasses
 
     // Shared sums, compiled in only where an option needs them: the kernel
     // sums for shifting, the diffusion's surface fade and TIC; the
-    // renormalisation matrix for the kernel corrections and TIC
+    // renormalisation matrix for the kernel corrections and TIC.  The
+    // matrix comes with the kernel sums (TIC needs both; the kernel
+    // corrections alone pay for the sums rather than the build for one
+    // more instantiation per combination)
+    const bool matrix =
+        models.kgcContinuity || models.kgcMomentum || models.tic;
     const bool kernelSums =
         models.shifting.needsKernelSums()
      || models.diffusion.surfaceFade()
-     || models.tic;
-    const bool matrix =
-        models.kgcContinuity || models.kgcMomentum || models.tic;
+     || matrix;
 
     const continuityTerm<D> continuity(s, models.kgcContinuity);
     const pressureGradientTerm<D> pressure(s, models.tic, models.kgcMomentum);
@@ -212,8 +218,12 @@ void evaluatePasses
         constexpr bool S = decltype(withSums)::value;
         constexpr bool M = decltype(withMatrix)::value;
 
-        // A shifting term reads the kernel sums: never selected without
-        if constexpr (S || std::is_same<sTerm, emptyTerm<D>>::value)
+        // A shifting term reads the kernel sums, the matrix comes with
+        // them: never selected without
+        if constexpr
+        (
+            (S || std::is_same<sTerm, emptyTerm<D>>::value) && (S || !M)
+        )
         {
             const vTerm viscous(vm, s);
             const dTerm diffusion(dm, s);
@@ -225,15 +235,6 @@ void evaluatePasses
                     kern, s, cells,
                     renormalisationTerm<D>(s, models.kgcContinuity || models.kgcMomentum),
                     kernelSumsTerm<D>(s, kern.W0()),
-                    shifting, continuity, viscous, diffusion, pressure
-                );
-            }
-            else if constexpr (M)
-            {
-                detail::rateLoop<D>
-                (
-                    kern, s, cells,
-                    renormalisationTerm<D>(s, models.kgcContinuity || models.kgcMomentum),
                     shifting, continuity, viscous, diffusion, pressure
                 );
             }

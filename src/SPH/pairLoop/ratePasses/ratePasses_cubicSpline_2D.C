@@ -1,3 +1,4 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 // The passes for the cubicSpline kernel in 2D (one translation unit per kernel
 // and dimension: they compile in parallel)
 #include "ratePassesI.H"

@@ -14,6 +14,9 @@ Description
     particle velocity of wall neighbours too (the walls are at rest or move
     with it).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_continuityTerm_H

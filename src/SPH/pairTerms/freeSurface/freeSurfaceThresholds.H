@@ -19,6 +19,9 @@ Description
     (p_i + p_j) form below it.  The density diffusion's surfaceFade and
     shifting's gammaInterior/gammaSurface entries override them per case.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_freeSurfaceThresholds_H

@@ -15,6 +15,9 @@ Description
     diffusion and the tensile instability control read them; stored as the
     particle fields Gamma and gradGamma of the particles the loop computes.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_kernelSumsTerm_H

@@ -26,6 +26,9 @@ Description
     the sum is multiplied by L_i where L_i is formed (momentum is then not
     exactly conserved).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_pressureGradientTerm_H

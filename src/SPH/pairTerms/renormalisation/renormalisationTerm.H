@@ -18,6 +18,9 @@ Description
     support of a free surface.  The kernel correction of the continuity and
     momentum terms and the tensile instability control read this term.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_renormalisationTerm_H

@@ -19,6 +19,9 @@ Description
 SourceFiles
     fluidSampling.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_fluidSampling_H

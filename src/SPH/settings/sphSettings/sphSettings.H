@@ -122,6 +122,9 @@ Usage
 SourceFiles
     sphSettings.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_sphSettings_H

@@ -51,6 +51,9 @@ Usage
 SourceFiles
     deltaPlusShifting.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shiftingModels_deltaPlusShifting_H

@@ -12,6 +12,9 @@ Description
     stored as shiftGradient = grad Gamma_i + R G_i and shiftCloseGradient
     = R G_c,i (only with closePairRadius > 0).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shiftingModels_deltaPlusShiftingTerm_H

@@ -23,6 +23,9 @@ Usage
 SourceFiles
     fickianShifting.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shiftingModels_fickianShifting_H

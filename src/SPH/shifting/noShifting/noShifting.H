@@ -11,6 +11,9 @@ Usage
 SourceFiles
     noShifting.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_shiftingModels_noShifting_H

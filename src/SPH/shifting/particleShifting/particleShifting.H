@@ -37,6 +37,9 @@ SourceFiles
     particleShifting.C
     particleShiftingNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_particleShifting_H

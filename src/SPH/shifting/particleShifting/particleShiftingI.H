@@ -9,6 +9,9 @@ Description
     grad Gamma_i) and the normal part of the close-pair repulsion; |dr_i|
     at most maxShift dx.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_particleShiftingI_H

@@ -29,6 +29,9 @@ SourceFiles
     sphSystem.C
     sphSystemD.H
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_sphSystem_H

@@ -18,6 +18,9 @@ Description
 SourceFiles
     sphSystemD.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_sphSystemD_H

@@ -21,6 +21,9 @@ Usage
 SourceFiles
     kickDriftKick.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_timeSchemes_kickDriftKick_H
@@ -39,11 +42,11 @@ namespace timeSchemes
 
 class kickDriftKick
 :
-    public timeScheme
+    public timeSchemeOf<kickDriftKick>
 {
+public:
 
-
-    //- One step for dimension D
+    //- One step for dimension D (timeSchemeOf's step calls it)
     template<int D>
     static void advance
     (
@@ -53,28 +56,10 @@ class kickDriftKick
         const bool wallDensity
     );
 
-public:
-
     //- Runtime type information
     TypeName("kickDriftKick");
 
     explicit kickDriftKick(const dictionary& dict);
-
-    virtual void step
-    (
-        particleSet<2>& ps,
-        const std::function<void()>& evaluate,
-        const scalar dt,
-        const bool wallDensity
-    ) const;
-
-    virtual void step
-    (
-        particleSet<3>& ps,
-        const std::function<void()>& evaluate,
-        const scalar dt,
-        const bool wallDensity
-    ) const;
 
     //- The closing kick's rates start the next step
     virtual bool ratesInState() const { return true; }

@@ -1,3 +1,4 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 #include "predictorCorrector.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -19,11 +20,11 @@ namespace timeSchemes
 
 Foam::SPH::timeSchemes::predictorCorrector::predictorCorrector(const dictionary& dict)
 :
-    timeScheme(dict)
+    timeSchemeOf<predictorCorrector>(dict)
 {}
 
 
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<int D>
 void Foam::SPH::timeSchemes::predictorCorrector::advance
@@ -89,27 +90,7 @@ void Foam::SPH::timeSchemes::predictorCorrector::advance
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * Explicit Instantiation  * * * * * * * * * * //
 
-void Foam::SPH::timeSchemes::predictorCorrector::step
-(
-    particleSet<2>& ps,
-    const std::function<void()>& evaluate,
-    const scalar dt,
-    const bool wallDensity
-) const
-{
-    advance(ps, evaluate, dt, wallDensity);
-}
+template class Foam::SPH::timeSchemeOf<Foam::SPH::timeSchemes::predictorCorrector>;
 
-
-void Foam::SPH::timeSchemes::predictorCorrector::step
-(
-    particleSet<3>& ps,
-    const std::function<void()>& evaluate,
-    const scalar dt,
-    const bool wallDensity
-) const
-{
-    advance(ps, evaluate, dt, wallDensity);
-}

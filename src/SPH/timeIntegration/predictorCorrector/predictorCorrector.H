@@ -16,6 +16,9 @@ Usage
 SourceFiles
     predictorCorrector.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_timeSchemes_predictorCorrector_H
@@ -34,11 +37,11 @@ namespace timeSchemes
 
 class predictorCorrector
 :
-    public timeScheme
+    public timeSchemeOf<predictorCorrector>
 {
+public:
 
-
-    //- One step for dimension D
+    //- One step for dimension D (timeSchemeOf's step calls it)
     template<int D>
     static void advance
     (
@@ -48,28 +51,10 @@ class predictorCorrector
         const bool wallDensity
     );
 
-public:
-
     //- Runtime type information
     TypeName("predictorCorrector");
 
     explicit predictorCorrector(const dictionary& dict);
-
-    virtual void step
-    (
-        particleSet<2>& ps,
-        const std::function<void()>& evaluate,
-        const scalar dt,
-        const bool wallDensity
-    ) const;
-
-    virtual void step
-    (
-        particleSet<3>& ps,
-        const std::function<void()>& evaluate,
-        const scalar dt,
-        const bool wallDensity
-    ) const;
 
     virtual label nEvaluations() const { return 2; }
 };

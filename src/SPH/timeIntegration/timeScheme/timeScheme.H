@@ -19,6 +19,9 @@ SourceFiles
     timeScheme.C
     timeSchemeNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_timeScheme_H
@@ -115,6 +118,45 @@ public:
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- The step() of both dimensions for a Scheme with a static template
+//  advance<D>(ps, evaluate, dt, wallDensity) (explicitly instantiated in
+//  the scheme's .C file, after advance)
+template<class Scheme>
+class timeSchemeOf
+:
+    public timeScheme
+{
+public:
+
+    explicit timeSchemeOf(const dictionary& dict)
+    :
+        timeScheme(dict)
+    {}
+
+    virtual void step
+    (
+        particleSet<2>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    ) const
+    {
+        Scheme::template advance<2>(ps, evaluate, dt, wallDensity);
+    }
+
+    virtual void step
+    (
+        particleSet<3>& ps,
+        const std::function<void()>& evaluate,
+        const scalar dt,
+        const bool wallDensity
+    ) const
+    {
+        Scheme::template advance<3>(ps, evaluate, dt, wallDensity);
+    }
+};
+
 
 } // End namespace SPH
 } // End namespace Foam

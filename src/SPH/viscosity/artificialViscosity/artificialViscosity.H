@@ -22,6 +22,9 @@ Usage
 SourceFiles
     artificialViscosity.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityModels_artificialViscosity_H

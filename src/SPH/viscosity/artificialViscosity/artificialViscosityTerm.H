@@ -11,6 +11,9 @@ Description
 
     u_ij uses the wall velocity Uw_j of wall neighbours.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityModels_artificialViscosityTerm_H

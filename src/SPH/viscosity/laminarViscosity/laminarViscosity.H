@@ -26,6 +26,9 @@ Usage
 SourceFiles
     laminarViscosity.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityModels_laminarViscosity_H

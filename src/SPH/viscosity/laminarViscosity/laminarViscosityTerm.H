@@ -12,6 +12,9 @@ Description
     (x_ij.grad_i W_ij = F_ij |x_ij|^2); u_j is the wall velocity Uw_j of a
     wall neighbour.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityModels_laminarViscosityTerm_H

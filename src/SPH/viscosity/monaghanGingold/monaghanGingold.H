@@ -31,6 +31,9 @@ SourceFiles
     monaghanGingold.C
     monaghanGingoldTerm.H
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityModels_monaghanGingold_H

@@ -10,6 +10,9 @@ Description
         Pi_ij = (-alpha c0 mu_ij + beta mu_ij^2)/rho_ij,
         mu_ij = h min(u_ij.x_ij, 0)/(|x_ij|^2 + eta^2)
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityModels_monaghanGingoldTerm_H

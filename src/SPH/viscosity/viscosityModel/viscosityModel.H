@@ -28,6 +28,9 @@ SourceFiles
     viscosityModel.C
     viscosityModelNew.C
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityModel_H

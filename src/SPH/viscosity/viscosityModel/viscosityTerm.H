@@ -8,6 +8,9 @@ Description
     over the neighbours and its addition to dU/dt of fluid particles.  Each
     model's term (<model>Term.H) has only its formula.
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityTerm_H

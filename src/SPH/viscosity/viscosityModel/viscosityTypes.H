@@ -5,6 +5,9 @@ Description
     selectable but missing here stops the run with an error naming this
     list (and fails the unit test that checks every selectable model).
 
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef SPH_viscosityTypes_H
