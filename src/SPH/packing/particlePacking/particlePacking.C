@@ -84,8 +84,8 @@ void Foam::SPH::particlePacking<D>::computeGamma(const bool all)
     gradGamma_.resize(n);
     const std::vector<vec>& x = ps_.x;
     const std::vector<double>& V = ps_.m;   // rho = 1 while packing
-    const std::vector<double>& role = ps_.scalars.at("role");
-    const std::vector<double>& mobile = ps_.extraScalar("mobile");
+    const std::vector<double>& role = ps_.scalarField("role");
+    const std::vector<double>& mobile = ps_.scalarField("mobile");
 
     visitKernel<D>
     (
@@ -132,15 +132,15 @@ void Foam::SPH::particlePacking<D>::computeGamma(const bool all)
 template<int D>
 void Foam::SPH::particlePacking<D>::constrain(const label i)
 {
-    std::vector<double>& role = ps_.scalars.at("role");
-    std::vector<double>& moved = ps_.scalars.at("moved");
-    std::vector<double>& clearance = ps_.scalars.at("clearance");
+    std::vector<double>& role = ps_.scalarField("role");
+    std::vector<double>& moved = ps_.scalarField("moved");
+    std::vector<double>& clearance = ps_.scalarField("clearance");
 
     const packingRole r = packingRole(role[i]);
     if (r == packFrozen) return;
     if (moved[i] < clearance[i]) return;
 
-    const shape& s = shapes_[label(ps_.scalars.at("region")[i])];
+    const shape& s = shapes_[label(ps_.scalarField("region")[i])];
     point p = toPoint(ps_.x[i]);
     vector n;
     const scalar d = s.distance(p, n);
@@ -164,10 +164,10 @@ void Foam::SPH::particlePacking<D>::constrain(const label i)
     else
     {
         // Back onto the layer surface of a wall particle
-        const scalar depth = ps_.scalars.at("depth")[i];
+        const scalar depth = ps_.scalarField("depth")[i];
         p -= (d + depth)*n;
         ps_.x[i] = toVec(p);
-        ps_.vectors.at("n")[i] = toVec(n);
+        ps_.vectorField("n")[i] = toVec(n);
         clearance[i] = 0.02*dx_;
     }
     moved[i] = 0;
@@ -404,13 +404,15 @@ void Foam::SPH::particlePacking<D>::fillParticles
     ps_ = particleSet<D>();
     ps_.resize(n);
     ps_.nOwned = n;
-    std::vector<double>& role = ps_.extraScalar("role");
-    std::vector<double>& region = ps_.extraScalar("region");
-    std::vector<double>& dep = ps_.extraScalar("depth");
-    std::vector<double>& clearance = ps_.extraScalar("clearance");
-    std::vector<double>& moved = ps_.extraScalar("moved");
-    std::vector<vec>& nrm = ps_.extraVector("n");
-    std::vector<double>& snap = ps_.extraScalar("snap");
+    // The packing's fields, registered once (looked up by name after)
+    std::vector<double>& role = ps_.addScalar("role");
+    std::vector<double>& region = ps_.addScalar("region");
+    std::vector<double>& dep = ps_.addScalar("depth");
+    std::vector<double>& clearance = ps_.addScalar("clearance");
+    std::vector<double>& moved = ps_.addScalar("moved");
+    std::vector<vec>& nrm = ps_.addVector("n");
+    std::vector<double>& snap = ps_.addScalar("snap");
+    ps_.addScalar("mobile");
 
     labelList count(shapes_.size(), Zero);
     label nFrozen = 0;
@@ -646,10 +648,10 @@ void Foam::SPH::particlePacking<D>::generate()
 template<int D>
 void Foam::SPH::particlePacking<D>::snapWalls()
 {
-    std::vector<double>& role = ps_.scalars.at("role");
-    std::vector<double>& snap = ps_.scalars.at("snap");
-    std::vector<double>& mobile = ps_.extraScalar("mobile");
-    const std::vector<vec>& nrm = ps_.vectors.at("n");
+    std::vector<double>& role = ps_.scalarField("role");
+    std::vector<double>& snap = ps_.scalarField("snap");
+    std::vector<double>& mobile = ps_.scalarField("mobile");
+    const std::vector<vec>& nrm = ps_.vectorField("n");
     label nMoved = 0;
     scalar maxMove = 0;
     for (label i = 0; i < ps_.size(); ++i)
@@ -713,7 +715,7 @@ Foam::label Foam::SPH::particlePacking<D>::pack()
         buildCells(it % sortInterval_ == 0);
         computeGamma(false);
 
-        const std::vector<double>& role = ps_.scalars.at("role");
+        const std::vector<double>& role = ps_.scalarField("role");
         double maxDev = 0, maxG = 0, Ek = 0;
         label nF = 0;
         #pragma omp parallel for reduction(max:maxDev, maxG) reduction(+:Ek, nF)
@@ -747,9 +749,9 @@ Foam::label Foam::SPH::particlePacking<D>::pack()
         }
 
         // Damped pseudo-dynamics
-        std::vector<double>& moved = ps_.scalars.at("moved");
-        const std::vector<double>& mobile = ps_.extraScalar("mobile");
-        const std::vector<vec>& nrm = ps_.vectors.at("n");
+        std::vector<double>& moved = ps_.scalarField("moved");
+        const std::vector<double>& mobile = ps_.scalarField("mobile");
+        const std::vector<vec>& nrm = ps_.vectorField("n");
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
@@ -794,8 +796,8 @@ Foam::SPH::packingMetrics Foam::SPH::particlePacking<D>::metrics()
     computeGamma(true);
 
     const label n = ps_.size();
-    const std::vector<double>& role = ps_.scalars.at("role");
-    const std::vector<double>& region = ps_.scalars.at("region");
+    const std::vector<double>& role = ps_.scalarField("role");
+    const std::vector<double>& region = ps_.scalarField("region");
     const std::vector<vec>& x = ps_.x;
     const scalar R2 = R_*R_;
 
@@ -867,14 +869,14 @@ Foam::SPH::packingMetrics Foam::SPH::particlePacking<D>::metrics()
 template<int D>
 Foam::SPH::packingRole Foam::SPH::particlePacking<D>::role(const label i) const
 {
-    return packingRole(ps_.scalars.at("role")[i]);
+    return packingRole(ps_.scalarField("role")[i]);
 }
 
 
 template<int D>
 Foam::label Foam::SPH::particlePacking<D>::region(const label i) const
 {
-    return label(ps_.scalars.at("region")[i]);
+    return label(ps_.scalarField("region")[i]);
 }
 
 

@@ -129,10 +129,6 @@ public:
             return const_cast<particleSet&>(*this).vectorField(name);
         }
 
-        //- TEMPORARY (packing): registration under the old name
-        std::vector<double>& extraScalar(const word& n) { return addScalar(n); }
-        std::vector<vec>& extraVector(const word& n) { return addVector(n); }
-
         //- Whether the extra field 'name' is registered
         bool hasScalar(const word& name) const { return scalars.count(name); }
         bool hasVector(const word& name) const { return vectors.count(name); }
