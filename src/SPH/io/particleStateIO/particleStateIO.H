@@ -11,7 +11,7 @@ Description
     case's not; a time directory written by sphFoam (it has uniform/time)
     must hold every field it wrote.  Writing goes to a temporary directory
     committed at the end (never half-written; a failed write removes it and
-    names the cause).  The table of the fields: Foam::SPH::sphSystem.
+    names the cause).  The table of the fields: Foam::SPH::sphSettings.
 
 SourceFiles
     particleStateIO.C

@@ -74,9 +74,8 @@ Usage
 
     For them the system is registered in the Time registry under the name
     sphSystem::typeName ("sphSystem"), as a regIOobject that writes nothing
-    itself; the dimension-independent accessors below (sampleFluid,
-    wallForce, fluidEnergies, ...) serve the function objects.  2D cases
-    use the x and y components of points, and return z = 0.
+    itself; sphSystem::sampling() (Foam::SPH::particleSampling) serves the
+    function objects.
 
     Gravity is read from constant/g (OpenFOAM's uniformDimensionedVectorField
     format), which every case needs: value (0 0 0) for a scene without
@@ -90,10 +89,11 @@ Usage
     spacing (median nearest-neighbour distance within 25 % of dx), two
     particles at one position, a fluid density farther from rho0 than
     maxDensityVariation, a particle outside the domain are errors naming the
-    entry and the file.  The log lists the optional entries that were left
+    entry and the file (the particle checks: Foam::SPH::startChecks).  The log lists the optional entries that were left
     out with the default used.
 
-    Particle fields of the start time, <time>/lagrangian/<cloudName>/:
+    Particle fields of the start time, <time>/lagrangian/<cloudName>/
+    (read and written by Foam::SPH::particleStateIO):
     \table
         Field     | Description                            | Required | Default
         positions | OpenFOAM legacy Cloud positions         | yes |
