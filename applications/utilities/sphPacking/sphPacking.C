@@ -14,9 +14,11 @@ Description
 
       - the start time of an sphFoam case (<startTime>/lagrangian/<cloud>/:
         positions, U, rho, p, mass, type, origId) as sphSetParticles does:
-        masses rho_i dx^D, density uniform rho0 (plus the background
-        pressure of the equation of state) or hydrostatic
-        (p = rho0 |g| (H - s), s the height against g, H the free surface);
+        U of the region's velocity (zero without one), p the background
+        pressure of the equation of state, plus the hydrostatic pressure
+        (hydrostatic yes: p = rho0 |g| (H - s), s the height against g, H
+        the free surface), plus the region's pressure; rho_i =
+        equationOfState::density(p_i), masses rho_i dx^D;
       - VTK/sphPacking/lagrangian/<cloud>/<cloud>_<iteration>.vtp (+ .series):
         the lattice (iteration 0) and the packed state, with role (0 fluid,
         1 wall, 2 frozen), region, Gamma and grad Gamma h;
@@ -40,7 +42,24 @@ Usage
         hydrostatic | hydrostatic initial density               | no  | no
         freeSurface | free-surface height along -g [m]          | no  | fluid top + dx/2
         maxParticles | refuse a lattice of more points than this | no  | 5e7
+        velocity    | (in a region) initial velocity; wall region: wall velocity | no | zero
+        pressure    | (in a fluid region) initial pressure added to the background and hydrostatic ones | no | none
     \endtable
+    A region's velocity and pressure are those of sphSetParticles
+    (Foam::SPH::regionInitialConditions), e.g.
+    \verbatim
+    water
+    {
+        type     fluid;
+        shape    { type box; min (0 0 0); max (1 1 0); }
+        velocity { type expression; U "vector(-100*x, 100*y, 0)"; }
+        pressure { type expression; p "5000*(1 - x*x - y*y)"; }
+    }
+    \endverbatim
+    (velocity: uniform, rotation, taylorGreen, expression; pressure:
+    rotatingSquarePatch, expression; expressions of the position x, y, z
+    with + - * / ^, sin cos tan exp log sqrt sqr mag atan2 abs pow ...,
+    pi and vector(a, b, c): Foam::SPH::positionExpression).
     Any other entry is refused (FatalIOError listing the valid ones).
     constant/sphProperties: dimension, dx, kernel, cloudName and
     fluid/equationOfState (as for sphFoam).
@@ -53,8 +72,16 @@ Usage
     in any of the dictionaries), a word where a dictionary is expected
     (kernel, fluid, a region, a shape), dx not finite and positive (read
     with the floating-point trap paused: 1e999 is an error, not a SIGFPE),
-    and a lattice of more than maxParticles points (estimated from the
-    regions' bounding box over dx^D before anything is allocated).
+    a lattice of more than maxParticles points (estimated from the
+    regions' bounding box over dx^D before anything is allocated), and the
+    errors of a velocity or pressure: unknown type or entry, an expression
+    with a syntax error (a caret under the column), an unknown variable or
+    function, a scalar where a vector is needed or the reverse (these when
+    the dictionary is read), a value that is not finite at a particle or a
+    density through the inverse equation of state that is not positive
+    (the particle named; these after the packing, which moves the
+    particles, and before anything is written: the VTK frame of the cut
+    lattice is kept until every check has passed).
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -75,6 +102,7 @@ License
 #include "OSspecific.H"
 #include "DynamicField.H"
 #include "setupChecks.H"
+#include "initialState.H"
 
 using namespace Foam;
 
@@ -108,36 +136,55 @@ void writeMetrics
 }
 
 
+//- What the VTK output shows of a state of the packing
+struct vtkFrame
+{
+    vectorField positions;
+    labelField role, region;
+    scalarField Gamma;
+    vectorField gradGammaH;
+};
+
+
 template<int D>
+vtkFrame frameOf(const SPH::particlePacking<D>& packer)
+{
+    const label n = packer.particles().size();
+    vtkFrame f;
+    f.positions = packer.positions();
+    f.role.setSize(n);
+    f.region.setSize(n);
+    f.Gamma.setSize(n);
+    f.gradGammaH.setSize(n, Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        f.role[i] = packer.role(i);
+        f.region[i] = packer.region(i);
+        f.Gamma[i] = packer.Gamma()[i];
+        for (int d = 0; d < D; ++d)
+        {
+            f.gradGammaH[i][d] = packer.gradGamma()[i][d]*packer.h();
+        }
+    }
+    return f;
+}
+
+
 void writeVTK
 (
     SPH::vtkCloudWriter& writer,
-    const SPH::particlePacking<D>& packer,
+    const vtkFrame& f,
     const label index
 )
 {
-    const label n = packer.particles().size();
-    labelField role(n), region(n);
-    scalarField Gamma(n);
-    vectorField gradGammaH(n, Zero);
-    for (label i = 0; i < n; ++i)
-    {
-        role[i] = packer.role(i);
-        region[i] = packer.region(i);
-        Gamma[i] = packer.Gamma()[i];
-        for (int d = 0; d < D; ++d)
-        {
-            gradGammaH[i][d] = packer.gradGamma()[i][d]*packer.h();
-        }
-    }
     writer.clear();
-    writer.setPositions(packer.positions());
-    writer.addField("role", role);
-    writer.addField("region", region);
-    writer.addField("Gamma", Gamma);
-    writer.addField("gradGammaH", gradGammaH);
-    const fileName f = writer.write(scalar(index), index);
-    Info<< "Wrote " << f << endl;
+    writer.setPositions(f.positions);
+    writer.addField("role", f.role);
+    writer.addField("region", f.region);
+    writer.addField("Gamma", f.Gamma);
+    writer.addField("gradGammaH", f.gradGammaH);
+    const fileName file = writer.write(scalar(index), index);
+    Info<< "Wrote " << file << endl;
 }
 
 
@@ -170,58 +217,6 @@ void writeMetricsFile
 }
 
 
-//- Density, pressure and mass of the particles of the start time: the
-//  background pressure, plus the hydrostatic pressure below the free
-//  surface if asked; c0 resolved with the fluid's height
-template<int D>
-void startState
-(
-    const dictionary& packingDict,
-    SPH::equationOfState& eos,
-    const scalar dx,
-    const vector& g,
-    const bool hydrostatic,
-    const UList<point>& pos,
-    const UList<label>& type,
-    scalarField& rho,
-    scalarField& p,
-    scalarField& mass
-)
-{
-    const scalar gMag = mag(g);
-    const vector up = gMag > 0 ? -g/gMag : vector(Zero);
-    scalar sTop = -GREAT, sBottom = GREAT;
-    forAll(pos, i)
-    {
-        if (type[i] == 0)
-        {
-            sTop = max(sTop, pos[i] & up);
-            sBottom = min(sBottom, pos[i] & up);
-        }
-    }
-    const scalar H =
-        packingDict.getOrDefault<scalar>("freeSurface", sTop + 0.5*dx);
-    eos.resolveSoundSpeed(gMag, gMag > 0 ? sTop - sBottom + dx : 0, 0);
-
-    const label n = pos.size();
-    rho.setSize(n);
-    p.setSize(n);
-    mass.setSize(n);
-    const scalar V = std::pow(dx, D);
-    forAll(pos, i)
-    {
-        scalar pi = eos.backgroundPressure();
-        if (hydrostatic && gMag > 0)
-        {
-            pi += eos.rho0()*gMag*max(H - (pos[i] & up), 0.0);
-        }
-        p[i] = pi;
-        rho[i] = eos.density(pi);
-        mass[i] = rho[i]*V;
-    }
-}
-
-
 //- Write the cloud as the start time, keeping anything else there (e.g. a
 //  mesh or fields)
 void writeStartTime
@@ -230,6 +225,7 @@ void writeStartTime
     const word& cloudName,
     const vectorField& pos,
     const labelUList& type,
+    const vectorField& U,
     const scalarField& rho,
     const scalarField& p,
     const scalarField& mass
@@ -242,7 +238,7 @@ void writeStartTime
     SPH::cloudIO::writeCloud
     (
         runTime, tmp, timeName, cloudName,
-        pos, vectorField(n, Zero), rho, p, mass, labelField(type),
+        pos, U, rho, p, mass, labelField(type),
         labelField(identity(n))
     );
     // Keep anything else of the start time (e.g. a mesh or fields)
@@ -302,14 +298,11 @@ void run
     packer.generate();
     packer.snapWalls();
 
-    SPH::vtkCloudWriter writer
-    (
-        runTime.path()/"VTK"/"sphPacking", cloudName
-    );
-
+    // Nothing is written before every check has passed: the VTK frame of
+    // the cut lattice is kept until then
     const SPH::packingMetrics before = packer.metrics();
     packer.printMetrics(Info, "cut lattice", before);
-    writeVTK(writer, packer, 0);
+    const vtkFrame latticeFrame(frameOf(packer));
 
     SPH::packingMetrics after = before;
     if (!latticeOnly)
@@ -317,14 +310,7 @@ void run
         packer.pack();
         after = packer.metrics();
         packer.printMetrics(Info, "packed", after);
-        writeVTK(writer, packer, max(packer.iterations(), 1));
     }
-
-    writeMetricsFile
-    (
-        runTime, dx, packer.h(), before, after, packer.iterations(),
-        latticeOnly
-    );
 
     // No two particles at the same position (overlapping wall layers of
     // two regions snapped onto one another, ...)
@@ -343,25 +329,49 @@ void run
     const vectorField allPos(packer.positions());
     DynamicField<point> pos;
     DynamicList<label> type;
+    DynamicList<label> region;
     for (label i = 0; i < ps.size(); ++i)
     {
         const SPH::packingRole r = packer.role(i);
         if (r == SPH::packFrozen) continue;
         pos.append(allPos[i]);
         type.append(r == SPH::packFluid ? 0 : 1);
+        region.append(packer.region(i));
     }
 
-    const bool hydrostatic =
-        packingDict.getOrDefault<bool>("hydrostatic", false);
-    scalarField rho, p, mass;
-    startState<D>
+    // Velocity, sound speed, pressure, density and mass of the regions
+    // (FatalIOError for a value that is not finite or a density that is
+    // not positive)
+    const SPH::initialState state
     (
-        packingDict, eos, dx, g, hydrostatic, pos, type, rho, p, mass
+        packingDict, packer.initialConditions(), pos, type, region, eos,
+        g, dx, D
+    );
+
+    // Everything checked: write
+    SPH::vtkCloudWriter writer
+    (
+        runTime.path()/"VTK"/"sphPacking", cloudName
+    );
+    writeVTK(writer, latticeFrame, 0);
+    if (!latticeOnly)
+    {
+        writeVTK(writer, frameOf(packer), max(packer.iterations(), 1));
+    }
+
+    writeMetricsFile
+    (
+        runTime, dx, packer.h(), before, after, packer.iterations(),
+        latticeOnly
     );
 
     const label n = pos.size();
     const word timeName(runTime.timeName());
-    writeStartTime(runTime, cloudName, pos, type, rho, p, mass);
+    writeStartTime
+    (
+        runTime, cloudName, pos, type, state.U(), state.rho(), state.p(),
+        state.mass()
+    );
 
     label nFluid = 0;
     for (const label t : type) nFluid += (t == 0);
@@ -369,7 +379,7 @@ void run
         << n - nFluid << " wall) to "
         << runTime.path()/timeName/"lagrangian"/cloudName << nl
         << "    dx = " << dx << ", c0 = " << eos.c0()
-        << (hydrostatic ? ", hydrostatic density" : "")
+        << (state.hydrostatic() ? ", hydrostatic density" : "")
         << (latticeOnly ? ", cut lattice (not packed)" : "") << nl << endl;
 }
 

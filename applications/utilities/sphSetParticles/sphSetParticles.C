@@ -43,8 +43,12 @@ Usage
             // or { type rotation; omega 1; centre (0.5 0.5 0); U (0 0 0); }
             //    (solid-body rotation about centre, plus a uniform U)
             // or { type taylorGreen; U 1; L 1; }   (sets p as well)
+            // or { type expression; U "vector(-100*x, 100*y, 0)"; }
+            //    (a vector function of the position x, y, z)
             // pressure { type rotatingSquarePatch; L 1; omega 1; centre (0 0 0); }
             //    (incompressible pressure of a rotating square patch)
+            // or pressure { type expression; p "5000*(1 - x*x - y*y)"; }
+            //    (a scalar function of x, y, z [Pa])
         }
         lid
         {
@@ -68,14 +72,24 @@ Usage
         type       | fluid or wall                                | yes |
         min, max   | box corners [m]                              | yes |
         holes      | list of { min; max; } boxes left out         | no  | ()
-        velocity   | initial velocity of a fluid region           | no  | zero
-        pressure   | initial pressure of a fluid region           | no  | hydrostatic/none
+        velocity   | initial velocity (wall region: wall velocity) | no  | zero
+        pressure   | initial pressure of a fluid region, added to the background and hydrostatic ones | no | none
         maxParticles | refuse more particles than this            | no  | 5e7
     \endtable
 
-    velocity: uniform (U), rotation (omega, centre; U, default zero) or
-    taylorGreen (U, L); pressure: rotatingSquarePatch (L, omega; centre,
-    default (0 0 0); terms, default 100).
+    velocity: uniform (U), rotation (omega, centre; U, default zero),
+    taylorGreen (U, L) or expression (U, a quoted vector expression);
+    pressure: rotatingSquarePatch (L, omega; centre, default (0 0 0);
+    terms, default 100) or expression (p, a quoted scalar expression [Pa]).
+    See Foam::SPH::regionInitialConditions.  An expression is a function of
+    the particle's position x, y, z [m] with + - * / ^ (or pow), the
+    functions sin cos tan asin acos atan sinh cosh tanh exp log log10 sqrt
+    sqr abs sign floor ceil mag pow atan2 min max hypot, the constant pi and
+    vector(a, b, c) (Foam::SPH::positionExpression).  The pressure p_i of a
+    particle is the background pressure of the equation of state, plus the
+    hydrostatic one (hydrostatic yes), plus its region's (a Taylor-Green
+    velocity's, the 'pressure' dictionary's); rho_i =
+    equationOfState::density(p_i), m_i = rho_i dx^D.
 
     Errors (FatalIOError naming the entry and the file), before anything is
     written: an entry not listed here (a misspelled keyword, at the top or
@@ -84,6 +98,11 @@ Usage
     dictionary, an empty region, a fluid particle inside a wall region,
     dx not finite and positive (constant/sphProperties; read with the
     floating-point trap paused, so that 1e999 is an error, not a SIGFPE),
+    an expression with a syntax error (shown with a caret at the column),
+    an unknown variable or function, a scalar where a vector is needed or
+    the reverse, or a value that is not finite at a particle (its position
+    named), a pressure on a wall region, a pressure whose density through
+    the inverse equation of state is not positive (the particle named),
     more than maxParticles particles (estimated from the region volumes
     over dx^D before anything is allocated) or a lattice of more than 100
     maxParticles points.  A lattice point inside two regions of the same
@@ -106,8 +125,8 @@ License
 #include "OSspecific.H"
 #include "DynamicField.H"
 #include "labelVector.H"
-#include "mathematicalConstants.H"
 #include "setupChecks.H"
+#include "initialState.H"
 
 using namespace Foam;
 
@@ -142,107 +161,6 @@ struct region
         return true;
     }
 };
-
-//- Check a region's velocity dictionary (type and entries)
-void checkVelocity(const dictionary& vd, const word& regionName)
-{
-    const word vt(vd.get<word>("type"));
-    const string what("the velocity of region " + regionName);
-    if (vt == "uniform")
-    {
-        SPH::setupChecks::checkEntries(vd, {"type", "U"}, what);
-        (void)vd.get<vector>("U");
-    }
-    else if (vt == "rotation")
-    {
-        SPH::setupChecks::checkEntries
-        (
-            vd, {"type", "omega", "centre", "U"}, what
-        );
-        (void)vd.get<scalar>("omega");
-        (void)vd.get<point>("centre");
-    }
-    else if (vt == "taylorGreen")
-    {
-        SPH::setupChecks::checkEntries(vd, {"type", "U", "L"}, what);
-        (void)vd.get<scalar>("U");
-        if (!(vd.get<scalar>("L") > 0))
-        {
-            FatalIOErrorInFunction(vd)
-                << "Entry 'L' of " << what.c_str() << " must be positive"
-                << exit(FatalIOError);
-        }
-    }
-    else
-    {
-        FatalIOErrorInFunction(vd)
-            << "Unknown velocity type " << vt
-            << " (valid: uniform rotation taylorGreen)"
-            << exit(FatalIOError);
-    }
-}
-
-
-//- Check a region's pressure dictionary (type and entries)
-void checkPressure(const dictionary& pd, const word& regionName)
-{
-    const word pt(pd.get<word>("type"));
-    if (pt != "rotatingSquarePatch")
-    {
-        FatalIOErrorInFunction(pd)
-            << "Unknown pressure type " << pt
-            << " (valid: rotatingSquarePatch)" << exit(FatalIOError);
-    }
-    SPH::setupChecks::checkEntries
-    (
-        pd, {"type", "L", "omega", "centre", "terms"},
-        "the pressure of region " + regionName
-    );
-    if (!(pd.get<scalar>("L") > 0))
-    {
-        FatalIOErrorInFunction(pd)
-            << "Entry 'L' of the pressure of region " << regionName
-            << " must be positive" << exit(FatalIOError);
-    }
-    (void)pd.get<scalar>("omega");
-}
-
-
-//- Initial pressure of a region's 'pressure' dictionary
-scalar initialPressure(const dictionary& pd, const point& x, const scalar rho0)
-{
-    const word pt(pd.get<word>("type"));
-    if (pt == "rotatingSquarePatch")
-    {
-        // Incompressible pressure of a square patch of side L in rigid
-        // rotation omega, p = 0 on its free boundary (Colagrossi 2005):
-        // p = sum_{m,n odd} -32 rho omega^2
-        //       / (m n pi^2 ((m pi/L)^2 + (n pi/L)^2)) sin(m pi x*/L) sin(n pi y*/L)
-        const scalar L = pd.get<scalar>("L");
-        const scalar omega = pd.get<scalar>("omega");
-        const point c(pd.getOrDefault<point>("centre", Zero));
-        const label terms = pd.getOrDefault<label>("terms", 100);
-        const scalar pi = constant::mathematical::pi;
-        const scalar xs = x.x() - c.x() + 0.5*L, ys = x.y() - c.y() + 0.5*L;
-        scalar p = 0;
-        for (label m = 1; m < terms; m += 2)
-        {
-            const scalar sm = std::sin(m*pi*xs/L);
-            for (label n = 1; n < terms; n += 2)
-            {
-                p += -32*rho0*omega*omega
-                   /(m*n*pi*pi*(sqr(m*pi/L) + sqr(n*pi/L)))
-                   *sm*std::sin(n*pi*ys/L);
-            }
-        }
-        return p;
-    }
-    FatalIOErrorInFunction(pd)
-        << "Unknown pressure type " << pt << " (valid: rotatingSquarePatch)"
-        << exit(FatalIOError);
-    return 0;
-}
-
 
 //- The note and the options of the utility
 void addOptions()
@@ -373,21 +291,18 @@ region readRegion(const entry& e, const label dim)
                 boundBox(hl[k].get<point>("min"), hl[k].get<point>("max"));
         }
     }
-    if (const dictionary* vd = SPH::setupChecks::optionalSubDict(rd, "velocity"))
-    {
-        checkVelocity(*vd, r.name);
-    }
-    if (const dictionary* pd = SPH::setupChecks::optionalSubDict(rd, "pressure"))
-    {
-        checkPressure(*pd, r.name);
-    }
-
     return r;
 }
 
 
-//- The regions of the dictionary, checked; FatalIOError for none
-DynamicList<region> readRegions(const dictionary& setDict, const label dim)
+//- The regions of the dictionary and their initial velocity and
+//  pressure, checked; FatalIOError for none
+DynamicList<region> readRegions
+(
+    const dictionary& setDict,
+    const label dim,
+    PtrList<SPH::regionInitialConditions>& initialConditions
+)
 {
     const dictionary& regionsDict =
         SPH::setupChecks::subDict(setDict, "regions");
@@ -397,6 +312,13 @@ DynamicList<region> readRegions(const dictionary& setDict, const label dim)
     for (const entry& e : regionsDict)
     {
         regions.append(readRegion(e, dim));
+        initialConditions.append
+        (
+            new SPH::regionInitialConditions
+            (
+                e.dict(), e.keyword(), regions.last().fluid
+            )
+        );
     }
     if (regions.empty())
     {
@@ -511,53 +433,8 @@ label ownerOf
 }
 
 
-//- Initial velocity at p of a region's 'velocity' dictionary (none: zero)
-vector initialVelocity(const dictionary* vd, const point& p)
-{
-    vector u(Zero);
-    // On a wall region the velocity is the wall's for the
-    // no-slip condition: the particles stay where they are
-    // (a lid, a belt, a spinning cylinder)
-    if (vd)
-    {
-        const word vt(vd->get<word>("type"));
-        if (vt == "uniform")
-        {
-            u = vd->get<vector>("U");
-        }
-        else if (vt == "rotation")
-        {
-            const scalar omega = vd->get<scalar>("omega");
-            const point c(vd->get<point>("centre"));
-            u = vd->getOrDefault<vector>("U", Zero)
-              + vector(-omega*(p.y() - c.y()), omega*(p.x() - c.x()), 0);
-        }
-        else if (vt == "taylorGreen")
-        {
-            const scalar U0 = vd->get<scalar>("U");
-            const scalar L = vd->get<scalar>("L");
-            const scalar k2 = constant::mathematical::twoPi/L;
-            u = vector
-            (
-                -U0*std::cos(k2*p.x())*std::sin(k2*p.y()),
-                 U0*std::sin(k2*p.x())*std::cos(k2*p.y()),
-                 0
-            );
-        }
-        else
-        {
-            FatalIOErrorInFunction(*vd)
-                << "Unknown velocity type " << vt
-                << " (valid: uniform rotation taylorGreen)"
-                << exit(FatalIOError);
-        }
-    }
-    return u;
-}
-
-
 //- Fill the regions on the lattice origin + (i + 1/2) dx: the positions,
-//  velocities, types and regions of the particles.  Reports the points
+//  types and regions of the particles.  Reports the points
 //  inside two regions of the same type and the particles per region;
 //  FatalIOError for a region without a lattice point
 void fillLattice
@@ -568,7 +445,6 @@ void fillLattice
     const scalar dx,
     const label dim,
     DynamicField<point>& pos,
-    DynamicField<vector>& U,
     DynamicList<label>& type,
     DynamicList<label>& owner
 )
@@ -604,10 +480,6 @@ void fillLattice
                 type.append(regions[ri].fluid ? 0 : 1);
                 owner.append(ri);
                 ++count[ri];
-                U.append
-                (
-                    initialVelocity(regions[ri].dict->findDict("velocity"), p)
-                );
             }
         }
     }
@@ -633,105 +505,6 @@ void fillLattice
         }
         Info<< "Region " << regions[ri].name << ": " << count[ri] << " "
             << (regions[ri].fluid ? "fluid" : "wall") << " particles" << endl;
-    }
-}
-
-
-//- Highest and lowest fluid particle along up (-GREAT, GREAT without
-//  fluid) and the largest fluid speed
-void fluidExtent
-(
-    const UList<point>& pos,
-    const UList<vector>& U,
-    const labelUList& type,
-    const vector& up,
-    scalar& sTop,
-    scalar& sBottom,
-    scalar& U0
-)
-{
-    sTop = -GREAT;
-    sBottom = GREAT;
-    U0 = 0;
-    forAll(pos, i)
-    {
-        if (type[i] == 0)
-        {
-            sTop = max(sTop, pos[i] & up);
-            sBottom = min(sBottom, pos[i] & up);
-            U0 = max(U0, mag(U[i]));
-        }
-    }
-}
-
-
-//- Add to pi the initial pressure of a fluid particle at x of region r
-//  beyond the background and hydrostatic pressures: that of a Taylor-Green
-//  velocity, and that of the region's 'pressure' dictionary
-void addRegionPressure
-(
-    scalar& pi,
-    const region& r,
-    const point& x,
-    const scalar rho0
-)
-{
-    const dictionary* vd = r.dict->findDict("velocity");
-    if (vd && vd->get<word>("type") == "taylorGreen")
-    {
-        const scalar Ut = vd->get<scalar>("U");
-        const scalar k4 = 2*constant::mathematical::twoPi/vd->get<scalar>("L");
-        pi += -rho0*Ut*Ut/4*(std::cos(k4*x.x()) + std::cos(k4*x.y()));
-    }
-    const dictionary* pd = r.dict->findDict("pressure");
-    if (pd)
-    {
-        pi += initialPressure(*pd, x, rho0);
-    }
-}
-
-
-//- Pressure, density and mass of the particles: the background
-//  pressure, the hydrostatic pressure below the free surface H if asked,
-//  and the pressure of the fluid regions
-void initialState
-(
-    const UList<region>& regions,
-    const labelUList& owner,
-    const labelUList& type,
-    const UList<point>& pos,
-    const SPH::equationOfState& eos,
-    const scalar rho0,
-    const bool hydrostatic,
-    const scalar gMag,
-    const vector& up,
-    const scalar H,
-    const scalar dx,
-    const label dim,
-    scalarField& rho,
-    scalarField& p,
-    scalarField& mass
-)
-{
-    const label n = pos.size();
-    rho.setSize(n, rho0);
-    p.setSize(n, Zero);
-    mass.setSize(n);
-    const scalar pb = eos.backgroundPressure();
-    forAll(pos, i)
-    {
-        scalar pi = pb;
-        if (hydrostatic && gMag > 0)
-        {
-            pi += rho0*gMag*max(H - (pos[i] & up), 0.0);
-        }
-        if (type[i] == 0)
-        {
-            addRegionPressure(pi, regions[owner[i]], pos[i], rho0);
-        }
-        p[i] = pi;
-        rho[i] = eos.density(pi);
-        mass[i] = rho[i]*std::pow(dx, dim);
     }
 }
 
@@ -843,17 +616,19 @@ int main(int argc, char *argv[])
             SPH::setupChecks::subDict(fluidDict, "equationOfState")
         )
     );
-    const scalar rho0 = eos->rho0();
 
     const vector g(readGravity(runTime));
     fpePause.clear();
-    const scalar gMag = mag(g);
-    const vector up = gMag > 0 ? -g/gMag : vector(Zero);
 
     const point origin(setDict.getOrDefault<point>("origin", Zero));
-    const bool hydrostatic = setDict.getOrDefault<bool>("hydrostatic", false);
 
-    const DynamicList<region> regions(readRegions(setDict, dim));
+    // The regions, with their initial velocity and pressure (expressions
+    // parsed and checked here, before any particle is made)
+    PtrList<SPH::regionInitialConditions> initialConditions;
+    const DynamicList<region> regions
+    (
+        readRegions(setDict, dim, initialConditions)
+    );
 
     // Lattice over the union of the boxes
     boundBox all(boundBox::invertedBox);
@@ -862,42 +637,35 @@ int main(int argc, char *argv[])
     checkLatticeSize(regions, all, origin, dx, dim, sphProperties, setDict);
 
     DynamicField<point> pos;
-    DynamicField<vector> U;
     DynamicList<label> type;
     DynamicList<label> owner;
-    fillLattice(regions, all, origin, dx, dim, pos, U, type, owner);
+    fillLattice(regions, all, origin, dx, dim, pos, type, owner);
 
-    // Free surface and sound speed
-    scalar sTop, sBottom, U0;
-    fluidExtent(pos, U, type, up, sTop, sBottom, U0);
-    const bool anyFluid = (sTop > -GREAT);
-    const scalar H =
-        setDict.getOrDefault<scalar>("freeSurface", anyFluid ? sTop + 0.5*dx : 0);
-    if (!anyFluid)
+    if (findIndex(type, 0) < 0)
     {
         WarningInFunction
             << "No fluid particles: sphFoam will refuse this case" << endl;
     }
-    eos->resolveSoundSpeed
-    (
-        gMag, (gMag > 0 && anyFluid) ? sTop - sBottom + dx : 0, U0
-    );
 
-    scalarField rho, p, mass;
-    initialState
+    // Velocity, sound speed, pressure, density and mass (every check done
+    // before anything is written)
+    const SPH::initialState state
     (
-        regions, owner, type, pos, *eos, rho0, hydrostatic, gMag, up, H,
-        dx, dim, rho, p, mass
+        setDict, initialConditions, pos, type, owner, *eos, g, dx, dim
     );
     const label n = pos.size();
 
     const word timeName(runTime.timeName());
-    writeStartTime(runTime, cloudName, pos, U, rho, p, mass, type);
+    writeStartTime
+    (
+        runTime, cloudName, pos, state.U(), state.rho(), state.p(),
+        state.mass(), type
+    );
 
     Info<< nl << "Wrote " << n << " particles (" << findIndices(type, 0).size()
         << " fluid) to " << runTime.path()/timeName/"lagrangian"/cloudName
         << nl << "    dx = " << dx << ", c0 = " << eos->c0()
-        << (hydrostatic ? ", hydrostatic density" : "") << nl << endl;
+        << (state.hydrostatic() ? ", hydrostatic density" : "") << nl << endl;
 
     Info<< "End\n" << endl;
 

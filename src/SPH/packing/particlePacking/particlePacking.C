@@ -516,7 +516,8 @@ Foam::SPH::particlePacking<D>::particlePacking
         const dictionary& rd = e.dict();
         setupChecks::checkEntries
         (
-            rd, {"type", "shape", "layers"}, "region " + e.keyword()
+            rd, {"type", "shape", "layers", "velocity", "pressure"},
+            "region " + e.keyword()
         );
         const word type(rd.get<word>("type"));
         if (type != "fluid" && type != "wall")
@@ -542,6 +543,12 @@ Foam::SPH::particlePacking<D>::particlePacking
         shapes_.append
         (
             shape::New(e.keyword(), shapeDict, D, caseDir).ptr()
+        );
+        // Initial velocity and pressure: checked (expressions parsed) now,
+        // before any particle is made
+        initialConditions_.append
+        (
+            new regionInitialConditions(rd, e.keyword(), type == "fluid")
         );
     }
     if (regionNames_.empty())

@@ -72,6 +72,7 @@ Usage
             type    wall;           // fluid | wall
             shape   { type cylinder; centre (0.5 0.3 0); radius 0.1; }
             // layers 4;            // wall layers (default ceil(R/dx))
+            // velocity { type uniform; U (0 0 0); }   // wall velocity
         }
         water
         {
@@ -82,6 +83,8 @@ Usage
                 from        { type box; min (0 0 0); max (1 0.6 0); }
                 subtract    { body { type cylinder; centre (0.5 0.3 0); radius 0.1; } }
             }
+            velocity { type expression; U "vector(-(y - 0.3), x - 0.5, 0)"; }
+            pressure { type expression; p "500*(1 - sqr(x - 0.5))"; }
         }
     }
     packing
@@ -106,6 +109,8 @@ Usage
         type         | fluid or wall                                  | yes |
         shape        | the region's shape (see Foam::SPH::shape)      | yes |
         layers       | wall particle layers                           | no  | ceil(R/dx)
+        velocity     | initial velocity (wall: the wall's velocity)   | no  | zero
+        pressure     | initial pressure of a fluid region, on top of the background and hydrostatic ones | no | none
         maxIter      | iteration limit                                | no  | 3000
         tolGamma     | stop: max fluid abs(Gamma - 1) below this      | no  | 0.005
         tolGradGamma | stop: max fluid abs(grad Gamma) h below this   | no  | 0.001
@@ -118,6 +123,12 @@ Usage
         sortInterval | iterations between cell-order sorts            | no  | 20
         maxParticles | refuse a lattice of more points than this      | no  | 5e7
     \endtable
+    velocity and pressure as in sphSetParticles (see
+    Foam::SPH::regionInitialConditions): velocity uniform, rotation,
+    taylorGreen or expression (U "vector(...)" of x, y, z); pressure
+    rotatingSquarePatch or expression (p "..." of x, y, z), checked when
+    the dictionary is read.
+
     An entry that is not in this table (in the regions or the packing
     controls) is refused with a FatalIOError listing the valid ones, as is
     a region given as a word; a point inside two regions of the same type
@@ -136,6 +147,7 @@ License
 #define SPH_particlePacking_H
 
 #include "shape.H"
+#include "regionInitialConditions.H"
 #include "kernel.H"
 #include "particleSet.H"
 #include "cellList.H"
@@ -205,6 +217,9 @@ private:
         boolList isFluid_;
         labelList layers_;
         List<const dictionary*> regionDicts_;
+
+        //- Their initial velocity and pressure
+        PtrList<regionInitialConditions> initialConditions_;
 
 
     // Controls
@@ -369,6 +384,12 @@ public:
         label region(const label i) const;
 
         const List<word>& regionNames() const { return regionNames_; }
+
+        //- The initial velocity and pressure of the regions
+        const PtrList<regionInitialConditions>& initialConditions() const
+        {
+            return initialConditions_;
+        }
 
         //- Positions as 3D points (z = origin z in 2D)
         vectorField positions() const;
