@@ -246,6 +246,74 @@ bad("packing: STL file missing", "sphPacking3D",
 bad("packing: unknown command-line option", "sphPacking", [r"Invalid option: -fast", r"sphPacking -help"],
     args=("-fast",))
 
+# --- initial conditions from expressions (velocity / pressure { type
+# expression; }): each error names the entry, the region and the file ----
+UNI = "velocity { type uniform; U (0 0 0); }"
+
+
+def expr_cases(app, region_edit, file_re):
+    """The expression errors for app; region_edit(text, ics) puts the
+    velocity/pressure dictionaries ics into the fluid region (and removes
+    any there before)"""
+    rel = SD if app == "sphSetParticles" else PD
+    fluid = "column" if app == "sphSetParticles" else "water"
+    wall = "tank" if app == "sphSetParticles" else "body"
+
+    def vel(e):
+        return {rel: lambda t: region_edit(t, 'velocity { type expression; U "%s"; }' % e)}
+
+    def prs(e):
+        return {rel: lambda t: region_edit(t, UNI + ' pressure { type expression; p "%s"; }' % e)}
+
+    where = r"of region %s in .*%s" % (fluid, file_re)
+    tag = "setParticles" if app == "sphSetParticles" else "packing"
+    bad("%s: expression syntax error (unclosed parenthesis)" % tag, app,
+        [r"Entry 'p' of the pressure " + where, r"expected '\)' to close the '\(' at column 6",
+         r"at column 14:", r"5000\*\(1 - x\*x\n +\^"], prs("5000*(1 - x*x"))
+    bad("%s: expression syntax error (two commas)" % tag, app,
+        [r"Entry 'U' of the velocity " + where, r"found ','", r"at column 15:",
+         r"vector\(-100\*x,, 100\*y, 0\)\n {18}\^"], vel("vector(-100*x,, 100*y, 0)"))
+    bad("%s: expression with an unknown variable" % tag, app,
+        [r"Entry 'p' of the pressure " + where, r"unknown variable 'r' \(valid: x y z pi\)"],
+        prs("5000*(1 - r*r)"))
+    bad("%s: expression with an unknown function" % tag, app,
+        [r"Entry 'p' of the pressure " + where, r"unknown function 'cosine' \(valid: .*\batan2\b"],
+        prs("5000*cosine(x)"))
+    bad("%s: vector expression for a pressure" % tag, app,
+        [r"Entry 'p' of the pressure " + where, r"is a vector, a scalar is needed"],
+        prs("vector(x, y, 0)"))
+    bad("%s: scalar expression for a velocity" % tag, app,
+        [r"Entry 'U' of the velocity " + where, r"is a scalar, a vector is needed"], vel("100*x"))
+    bad("%s: vector plus scalar in an expression" % tag, app,
+        [r"Entry 'U' of the velocity " + where, r"'\+' of a vector and a scalar"],
+        vel("vector(x, y, 0) + 1"))
+    bad("%s: pressure expression not finite at a particle" % tag, app,
+        [r"Entry 'p' of the pressure " + where, r"is not finite \(-?nan\) at the particle at \(0\.0",
+         r"particles of the region get a value that is not finite"], prs("5000*sqrt(x - 0.05)"))
+    bad("%s: velocity expression not finite at a particle" % tag, app,
+        [r"Entry 'U' of the velocity " + where, r"is not finite \(\(-?inf 0 0\)\) at the particle at \("],
+        vel("vector(1/(x - 0.005)^2, 0, 0)") if app == "sphSetParticles"
+        else vel("vector(exp(1e5*(0.2 - y)), 0, 0)"))
+    bad("%s: expression not a quoted string" % tag, app,
+        [r"Entry 'p' of the pressure " + where, r"must be one quoted string"],
+        {rel: lambda t: region_edit(t, UNI + " pressure { type expression; p 5000; }")})
+    bad("%s: pressure whose density is not positive" % tag, app,
+        [r"Entry 'pressure' of region %s in .*%s" % (fluid, file_re), r"gives no positive density",
+         r"inverse equation of state \(tait, rho0 1000, c0 20"], prs("-1e5"))
+    bad("%s: misspelled velocity type" % tag, app,
+        [r"Unknown velocity type expresion of region %s" % fluid, r"valid: .*\bexpression\b", file_re],
+        {rel: lambda t: region_edit(t, 'velocity { type expresion; U "vector(x, y, 0)"; }')})
+    bad("%s: pressure on a wall region" % tag, app,
+        [r"Entry 'pressure' of wall region %s" % wall, r"only a fluid region takes a pressure", file_re],
+        {rel: lambda t: sub(t, "type wall;", 'type wall; pressure { type expression; p "1"; }')})
+    bad("%s: scalar expression for a wall velocity" % tag, app,
+        [r"Entry 'U' of the velocity of region %s" % wall, r"is a scalar, a vector is needed", file_re],
+        {rel: lambda t: sub(t, "type wall;", 'type wall; velocity { type expression; U "7"; }')})
+
+
+expr_cases("sphSetParticles", lambda t, ics: sub(t, UNI, ics), FILE_SD)
+expr_cases("sphPacking", lambda t, ics: sub(t, "water { type fluid;", "water { type fluid; " + ics), FILE_PD)
+
 # --- overlapping regions of the same type: one particle per lattice point,
 # reported (not two particles at the same position) --------------------------
 def overlap(name, app, rel, text, pattern, n_fluid):
@@ -285,5 +353,5 @@ if counts["unclear"]:
     print("(%d refused without a clear message or after writing)" % counts["unclear"])
 c.check("every bad input refused clearly (none accepted silently, none crashed)",
         counts["accepted"] == 0 and counts["crashed"] == 0 and counts["unclear"] == 0
-        and counts["refused"] >= 15)
+        and counts["refused"] >= 40)
 c.finish()
