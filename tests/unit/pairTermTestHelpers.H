@@ -124,7 +124,7 @@ public:
         return schemeModels
         {
             eos(), viscosity(), diffusion(), walls(), shifting(),
-            entries.kgcContinuity, entries.kgcMomentum, entries.tic
+            entries.kgcContinuity, entries.kgcMomentum, entries.tic, false
         };
     }
 };

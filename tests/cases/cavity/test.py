@@ -82,6 +82,8 @@ if os.environ.get("SPH_CAV_A"):
     shift["A"] = env("SPH_CAV_A", 2.0)
 if os.environ.get("SPH_CAV_SHIFT_VELOCITY"):
     shift["velocity"] = os.environ["SPH_CAV_SHIFT_VELOCITY"]
+if os.environ.get("SPH_CAV_SHIFT_CONSISTENT"):
+    shift["consistent"] = os.environ["SPH_CAV_SHIFT_CONSISTENT"]
 c0 = 10*U
 pb = env("SPH_CAV_PB", 0.1*c0**2)
 tolU = env("SPH_CAV_TOL_U", 0.06)
@@ -140,7 +142,8 @@ case.setup(
      "walls": {"type": "adami", "slip": "noSlip"},
      "timeScheme": {"type": "kickDriftKick"},
      "densityDiffusion": {"type": os.environ.get("SPH_CAV_DIFF") or "none", "delta": 0.1},
-     "shifting": shift},
+     "shifting": shift,
+     "densityEquation": os.environ.get("SPH_CAV_DENSITY") or "continuity"},
     {"regions": {
         # bottom and side walls up to y = L (an open box), the lid above
         "box": {"type": "wall", "min": (-wall, -wall, 0), "max": (L + wall, L, 0),

@@ -418,7 +418,7 @@ void Foam::SPH::sphCaseCheck::runTimeEstimate()
     {
         dt_ = maxCo_*h_/(c0_ + Umax_);
         if (g > 0) dt_ = std::min(dt_, 0.25*std::sqrt(h_/g));
-        if (viscosityType_ == "laminar" && nu_ > 0)
+        if ((viscosityType_ == "laminar" || viscosityType_ == "monaghanCleary") && nu_ > 0)
         {
             dt_ = std::min(dt_, 0.125*h_*h_/nu_);
         }
@@ -442,7 +442,7 @@ void Foam::SPH::sphCaseCheck::runTimeEstimate()
     if (diffusionType_ == "molteniColagrossi") use("molteniColagrossi", nsMolteni);
     if (diffusionType_ == "antuono") use("antuono", nsAntuono);
     if (surfaceFade_ && shiftingType_ == "none") use("surfaceFade", nsFade);
-    if (viscosityType_ == "laminar") use("laminar viscosity", nsLaminar);
+    if ((viscosityType_ == "laminar" || viscosityType_ == "monaghanCleary")) use("laminar viscosity", nsLaminar);
     if (shiftingType_ == "fickian") use("fickian shifting", nsFickian);
     if (shiftingType_ == "deltaPlus" && tic_)
     {
@@ -767,7 +767,7 @@ void Foam::SPH::sphCaseCheck::switchesNegativePressure(const bool moving)
 void Foam::SPH::sphCaseCheck::switchesWalls()
 {
     const bool walls = nWall_ > 0;
-    if (viscosityType_ == "laminar" && walls && wallSlip_ != "noSlip")
+    if ((viscosityType_ == "laminar" || viscosityType_ == "monaghanCleary") && walls && wallSlip_ != "noSlip")
     {
         add
         (

@@ -6,6 +6,8 @@ Description
     in parallel):
 
       evaluatePasses:
+        0. with densityEquation summation, the fluid density from the
+           kernel sum (densitySummationTerm) and its pressure and volume;
         1. the models' pre-passes (the Adami wall extrapolation, the
            renormalised density gradient of the antuono diffusion), each a
            fusedLoop over the particles it selects; halos refreshed;
@@ -61,6 +63,9 @@ struct schemeModels
 
     //- Tensile instability control
     bool tic;
+    //- Density from the kernel sum (densitySummationTerm) before the
+    //  other passes, instead of the continuity equation
+    bool summationDensity;
 };
 
 

@@ -21,6 +21,8 @@ License
 #include "viscosityTypes.H"
 #include "densityDiffusionTypes.H"
 #include "particleShiftingTypes.H"
+#include "shiftCorrectionTerm.H"
+#include "densitySummationTerm.H"
 #include "wallBoundaryTypes.H"
 #include <type_traits>
 
@@ -165,6 +167,37 @@ bool prePasses
     return ran;
 }
 
+
+//- Density by summation of the fluid particles, with their pressure and
+//  volume (densityEquation summation)
+template<int D, class Kernel>
+void densitySummation
+(
+    const Kernel& kern,
+    const schemeModels& models,
+    const evaluationState<D>& s,
+    const cellList<D>& cells
+)
+{
+    particleSet<D>& ps = s.ps;
+    const densitySummationTerm<D> term(s, kern.W0());
+    prePassLoop<D>(kern, s, cells, term, everyParticle());
+
+    // Set after the pass: the pass reads the volumes
+    const std::vector<double>& rhoSum = ps.scalarField("rhoSum");
+    std::vector<double>& V = ps.scalarField("V");
+    const label n = ps.nOwned;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (ps.type[i] != fluidParticle) continue;
+        ps.rho[i] = rhoSum[i];
+        ps.p[i] = models.eos.pressure(rhoSum[i]);
+        V[i] = ps.m[i]/rhoSum[i];
+    }
+    if (ps.size() > ps.nOwned) ps.updateHalos();
+}
+
 } // End namespace detail
 
 
@@ -180,6 +213,10 @@ void evaluatePasses
 {
     particleSet<D>& ps = s.ps;
 
+    if (models.summationDensity)
+    {
+        detail::densitySummation<D>(kern, models, s, cells);
+    }
     if (detail::prePasses<D>(kern, models, s, cells) && ps.size() > ps.nOwned)
     {
         ps.updateHalos();
@@ -199,6 +236,10 @@ void evaluatePasses
      || models.diffusion.surfaceFade()
      || matrix;
 
+    // The gradients of a consistent shift (shiftCorrectionTerm)
+    const bool correct =
+        models.shifting.consistent() && models.shifting.needsKernelSums();
+
     const continuityTerm<D> continuity(s, models.kgcContinuity);
     const pressureGradientTerm<D> pressure(s, models.tic, models.kgcMomentum);
 
@@ -212,22 +253,35 @@ void evaluatePasses
     {
     visitIndex<2>(matrix, [&](auto withMatrix)
     {
+    visitIndex<2>(correct, [&](auto withCorrection)
+    {
         typedef typename std::decay_t<decltype(vm)>::template term<D> vTerm;
         typedef typename std::decay_t<decltype(dm)>::template term<D> dTerm;
         typedef typename std::decay_t<decltype(sm)>::template term<D> sTerm;
         constexpr bool S = decltype(withSums)::value;
         constexpr bool M = decltype(withMatrix)::value;
+        constexpr bool C = decltype(withCorrection)::value;
+        constexpr bool noShift = std::is_same<sTerm, emptyTerm<D>>::value
+            && std::is_same<std::decay_t<decltype(sm)>,
+                   shiftingModels::noShifting>::value;
+        // The gradients of a consistent shift, only where it shifts
+        typedef std::conditional_t
+        <
+            C && !noShift, shiftCorrectionTerm<D>, emptyTerm<D>
+        > cTerm;
 
         // A shifting term reads the kernel sums, the matrix comes with
-        // them: never selected without
+        // them: never selected without; a correction with a shift only
         if constexpr
         (
             (S || std::is_same<sTerm, emptyTerm<D>>::value) && (S || !M)
+         && (!C || (S && !noShift))
         )
         {
             const vTerm viscous(vm, s);
             const dTerm diffusion(dm, s);
             const sTerm shifting(sm, s, kern);
+            const cTerm correction(sm, s, kern);
             if constexpr (S && M)
             {
                 detail::rateLoop<D>
@@ -235,7 +289,8 @@ void evaluatePasses
                     kern, s, cells,
                     renormalisationTerm<D>(s, models.kgcContinuity || models.kgcMomentum),
                     kernelSumsTerm<D>(s, kern.W0()),
-                    shifting, continuity, viscous, diffusion, pressure
+                    shifting, correction, continuity, viscous, diffusion,
+                    pressure
                 );
             }
             else if constexpr (S)
@@ -244,7 +299,8 @@ void evaluatePasses
                 (
                     kern, s, cells,
                     kernelSumsTerm<D>(s, kern.W0()),
-                    shifting, continuity, viscous, diffusion, pressure
+                    shifting, correction, continuity, viscous, diffusion,
+                    pressure
                 );
             }
             else
@@ -255,7 +311,16 @@ void evaluatePasses
                     shifting, continuity, viscous, diffusion, pressure
                 );
             }
+            if (models.summationDensity)
+            {
+                // The density is the kernel sum's, not integrated
+                std::vector<double>& dr = ps.scalarField("dRhodt");
+                const label n = ps.nOwned;
+                #pragma omp parallel for schedule(static)
+                for (label i = 0; i < n; ++i) dr[i] = 0;
+            }
         }
+    });
     });
     });
     });

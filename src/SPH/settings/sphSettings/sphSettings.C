@@ -85,7 +85,7 @@ void Foam::SPH::sphSettings::checkEntries() const
             "minParticlesPerThread", "maxDensityVariation", "kernel", "fluid",
             "densityDiffusion", "walls", "timeScheme", "shifting",
             "kernelCorrection", "tensileInstabilityControl",
-            "gravityRampTime", "domain", "caseCheck"
+            "densityEquation", "gravityRampTime", "domain", "caseCheck"
         }
     );
     for
@@ -195,6 +195,33 @@ void Foam::SPH::sphSettings::readModels()
         kgcMomentum_ = kc.getOrDefault<bool>("momentum", false);
     }
     tic_ = dict.getOrDefault<bool>("tensileInstabilityControl", false);
+
+    const word densityEquation
+    (
+        dict.getOrDefault<word>("densityEquation", "continuity")
+    );
+    if (densityEquation != "continuity" && densityEquation != "summation")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'densityEquation' must be continuity or summation,"
+            << " found " << densityEquation << exit(FatalIOError);
+    }
+    summationDensity_ = (densityEquation == "summation");
+    if (summationDensity_ && diffusion_->type() != "none")
+    {
+        FatalIOErrorInFunction(dict)
+            << "densityEquation summation sets the density from the kernel"
+            << " sum every evaluation: a density diffusion ("
+            << diffusion_->type() << ") has nothing to act on; set"
+            << " densityDiffusion { type none; }" << exit(FatalIOError);
+    }
+    if (summationDensity_ && walls_->evolvesDensity())
+    {
+        FatalIOErrorInFunction(dict)
+            << "densityEquation summation needs walls that set their own"
+            << " density (adami), not " << walls_->type()
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -348,6 +375,7 @@ Foam::SPH::sphSettings::sphSettings
     kgcContinuity_(false),
     kgcMomentum_(false),
     tic_(false),
+    summationDensity_(false),
     g_(Zero),
     gravityRampTime_(0),
     userDomain_(false),
@@ -419,7 +447,9 @@ void Foam::SPH::sphSettings::describe
         << ", shifting " << shifting_->type()
         << ", kernel correction (continuity " << kgcContinuity_
         << ", momentum " << kgcMomentum_ << ")"
-        << ", tensile instability control " << tic_ << nl
+        << ", tensile instability control " << tic_
+        << ", density " << (summationDensity_ ? "summation" : "continuity")
+        << nl
         << "    gravity (";
     for (label d = 0; d < dim_; ++d) Info<< (d ? " " : "") << g_[d];
     Info<< ")" << nl
@@ -438,7 +468,7 @@ Foam::SPH::schemeModels Foam::SPH::sphSettings::models() const
     return schemeModels
     {
         eos_(), viscosity_(), diffusion_(), walls_(), shifting_(),
-        kgcContinuity_, kgcMomentum_, tic_
+        kgcContinuity_, kgcMomentum_, tic_, summationDensity_
     };
 }
 

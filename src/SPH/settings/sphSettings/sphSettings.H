@@ -32,6 +32,7 @@ Usage
     timeScheme      { type kickDriftKick; }
     shifting        { type none; }  // fickian or deltaPlus
     tensileInstabilityControl no;   // (p_j - p_i) in the tensile interior
+    densityEquation continuity;     // or summation (internal flows)
     kernelCorrection                // renormalised grad W (Bonet & Lok 1999)
     {
         continuity  no;             // exact divergence of linear velocity
@@ -64,6 +65,10 @@ Usage
         shifting   | see Foam::SPH::particleShifting           | no  | none
         kernelCorrection | continuity, momentum (switches)     | no  | no, no
         tensileInstabilityControl | Sun et al. 2018 pressure term | no | no
+        densityEquation | continuity (drho/dt of the scheme) or
+                     summation (rho_i = sum_j m_j W_ij, every
+                     evaluation: no drift of the mean density in a
+                     closed or periodic flow; no free surface)   | no  | continuity
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
     \endtable
 
@@ -178,6 +183,9 @@ class sphSettings
 
         bool kgcContinuity_;
         bool kgcMomentum_;
+
+        //- Density by summation instead of the continuity equation
+        bool summationDensity_;
         bool tic_;
 
         vector g_;
@@ -256,6 +264,8 @@ public:
 
         bool kgcContinuity() const { return kgcContinuity_; }
         bool kgcMomentum() const { return kgcMomentum_; }
+
+        bool summationDensity() const { return summationDensity_; }
         bool tic() const { return tic_; }
 
         //- Log the models and switches (and the threads used)

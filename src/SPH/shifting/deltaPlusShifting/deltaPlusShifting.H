@@ -30,8 +30,8 @@ Description
     pair distance stays above 0.6 dx to t = 5 (R 0.4).  rc = dx also
     separates them but pushes the surface outward along the normal, which
     costs angular momentum (2.5 % against 0.8 % with rc = 0.8 dx).
-    |dr_i| <= maxShift dx.  The fields are not corrected for the shift (Sun
-    et al. do not either).  n is fixed at 4 (a power of the kernel already
+    |dr_i| <= maxShift dx.  With 'consistent yes' the velocity and density
+    are corrected for the shift (Sun et al. 2019, see particleShifting).  n is fixed at 4 (a power of the kernel already
     evaluated: no pow in the pair loop).
 
 Usage
@@ -43,6 +43,7 @@ Usage
     R             | anti-clustering weight                    | no       | 0.2
     velocity      | max (U_max) or local (|u_i|)              | no       | max
     maxShift      | largest shift per step over dx            | no       | 0.1
+    consistent    | correct u and rho for the shift           | no       | no
     gammaInterior | Gamma above which the full shift applies  | no       | 0.95
     gammaSurface  | Gamma below which nothing is shifted      | no       | 0
     closePairRadius | rc/dx of the close-pair repulsion, [0, 1);

@@ -14,11 +14,13 @@ max, the default, in the spirit of Sun et al. 2017: stagnation regions,
 where the flow stretches the distribution most, are shifted too)
 
     with grad Gamma_i = sum_j grad_i W_ij V_j (-grad Gamma points toward the
-    voids, as the notes say).  The fields are not corrected for the shift
-    (a first-order correction is a small effect at these shift sizes).
+    voids, as the notes say).  With 'consistent yes' the velocity and
+    density are corrected for the shift to first order (see
+    particleShifting): in a sheared internal flow the uncorrected shift
+    diffuses momentum.
 
 Usage
-    shifting { type fickian; A 2; }
+    shifting { type fickian; A 2; consistent yes; }
 
 SourceFiles
     fickianShifting.C

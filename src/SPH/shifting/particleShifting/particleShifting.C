@@ -19,7 +19,8 @@ Foam::SPH::particleShifting::particleShifting
 (
     const dictionary& dict,
     const scalar defaultA,
-    const scalar defaultGammaSurface
+    const scalar defaultGammaSurface,
+    const bool defaultConsistent
 )
 :
     dict_(dict),
@@ -36,7 +37,8 @@ Foam::SPH::particleShifting::particleShifting
     (
         dict.getOrDefault<scalar>("gammaSurface", defaultGammaSurface)
     ),
-    globalVelocity_(true)
+    globalVelocity_(true),
+    consistent_(dict.getOrDefault<bool>("consistent", defaultConsistent))
 {
     const word vel(dict.getOrDefault<word>("velocity", "max"));
     if (vel != "max" && vel != "local")
@@ -59,7 +61,7 @@ Foam::SPH::particleShifting::particleShifting
 
 Foam::wordList Foam::SPH::particleShifting::entries() const
 {
-    return wordList({"type", "A", "maxShift", "gammaInterior", "gammaSurface", "velocity"});
+    return wordList({"type", "A", "maxShift", "gammaInterior", "gammaSurface", "velocity", "consistent"});
 }
 
 

@@ -15,6 +15,14 @@ Description
     With delta-plus shifting the normal part of the repulsion of pairs
     closer than closePairRadius dx is kept (see deltaPlusShifting).
 
+    With 'consistent yes' the velocity and the density of a shifted particle
+    are interpolated to its new position to first order (shiftCorrectionTerm:
+    u_i += grad u_i . dr_i, rho_i += grad rho_i . dr_i, the gradients of the
+    step's last evaluation), the ALE correction of Sun et al. (CMAME 348
+    (2019) 912-934) to first order in dt.  Without it a shift diffuses
+    momentum (of order |dr|^2/dt): negligible where the flow is nearly
+    uniform over a support, an added viscosity in a sheared internal flow.
+
 Usage
     Dictionary \c shifting of constant/sphProperties:
     \verbatim
@@ -22,7 +30,8 @@ Usage
     \endverbatim
     \table
         Property | Description                                   | Required | Default
-        type     | none, fickian or deltaPlus                    | yes |
+        type     | none, fickian, deltaPlus or transportVelocity | yes |
+        consistent | correct u and rho for the shift            | no  | no (transportVelocity: yes)
         A        | diffusion coefficient D = A h U dt [-]        | no  | 2 (deltaPlus 4)
         velocity | U: 'local' |u_i| (Lind) or 'max' max |u| (so
                    that stagnation regions are shifted too)      | no  | max
@@ -68,6 +77,10 @@ struct shiftingStep
     scalar dx;
     //- Largest fluid speed [m/s] (the 'max' velocity)
     scalar Umax;
+    //- Reference density [kg/m^3] and speed of sound [m/s] (the transport
+    //  velocity's background pressure)
+    scalar rho0;
+    scalar c0;
 };
 
 
@@ -91,9 +104,24 @@ protected:
     //- Use the largest speed (true) or the particle's own speed (false)
     bool globalVelocity_;
 
+    //- Correct the velocity and density for the shift
+    bool consistent_;
+
     //- The displacement law for the shift gradient gS (grad Gamma, or
     //  delta-plus's grad Gamma + R G) and the close-pair gradient close
-    //  (nullptr: none), particleShiftingI.H
+    //  (nullptr: none), dr_i = -coeff(i) gS_i, with the corrections of a
+    //  consistent shift (particleShiftingI.H)
+    template<int D, class Coefficient>
+    void displace
+    (
+        particleSet<D>& ps,
+        const shiftingStep& step,
+        const std::vector<Vec<D>>& gS,
+        const std::vector<Vec<D>>* close,
+        const Coefficient& coeff
+    ) const;
+
+    //- dr_i = -A h U dt gS_i with U = max |u| or |u_i|
     template<int D>
     void displace
     (
@@ -128,7 +156,8 @@ public:
         (
             const dictionary& dict,
             const scalar defaultA = 2,
-            const scalar defaultGammaSurface = freeSurface::kernelSumSurface
+            const scalar defaultGammaSurface = freeSurface::kernelSumSurface,
+            const bool defaultConsistent = false
         );
 
         //- Select from the 'type' entry of dict; an unknown name is a
@@ -161,6 +190,10 @@ public:
         scalar A() const { return A_; }
 
         bool globalVelocity() const { return globalVelocity_; }
+
+        //- The velocity and density are corrected for the shift (the rate
+        //  loop gathers their gradients, shiftCorrectionTerm)
+        bool consistent() const { return consistent_; }
 
         //- Weight of the anti-clustering term (0 unless deltaPlus)
         scalar maxShift() const { return maxShift_; }

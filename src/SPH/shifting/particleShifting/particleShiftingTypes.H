@@ -15,6 +15,7 @@ License
 #include "noShifting.H"
 #include "fickianShifting.H"
 #include "deltaPlusShiftingTerm.H"
+#include "transportVelocityShiftingTerm.H"
 
 namespace Foam
 {
@@ -25,7 +26,8 @@ typedef typeList
 <
     shiftingModels::noShifting,
     shiftingModels::fickianShifting,
-    shiftingModels::deltaPlusShifting
+    shiftingModels::deltaPlusShifting,
+    shiftingModels::transportVelocityShifting
 > particleShiftingTypes;
 
 } // End namespace SPH

@@ -283,7 +283,9 @@ void Foam::SPH::sphSystemD<D>::evolve()
     {
         const shiftingStep step
         {
-            dt, h_, dx_, settings_.shifting().globalVelocity() ? maxSpeed() : 0
+            dt, h_, dx_,
+            settings_.shifting().globalVelocity() ? maxSpeed() : 0,
+            settings_.eos().rho0(), settings_.eos().c0()
         };
         settings_.shifting().shift(ps_, step);
     }

@@ -18,6 +18,7 @@ License
 #include "artificialViscosityTerm.H"
 #include "laminarViscosityTerm.H"
 #include "monaghanGingoldTerm.H"
+#include "monaghanClearyViscosityTerm.H"
 
 namespace Foam
 {
@@ -29,7 +30,8 @@ typedef typeList
     viscosityModels::noViscosity,
     viscosityModels::artificialViscosity,
     viscosityModels::laminarViscosity,
-    viscosityModels::monaghanGingold
+    viscosityModels::monaghanGingold,
+    viscosityModels::monaghanClearyViscosity
 > viscosityTypes;
 
 } // End namespace SPH
