@@ -42,12 +42,12 @@ fields finite.
 Default scheme: free surface, no walls, no tension in the exact solution
 (p >= 0): the free-surface row of doc/switches.md, Fourtakas density
 diffusion delta 0.1 (without gravity the same as Molteni-Colagrossi), and
-a small artificial viscosity alpha = 0.02 (Monaghan used alpha 0.01-0.1);
-Tait gamma 7, c0 = 1400 m/s (Monaghan's; Mach 0.1 at the end), Wendland
+a small artificial viscosity alpha = 0.02 (the benchmark's value);
+Tait gamma 7, c0 = 1400 m/s (Mach 0.1 of the tip speed at the end), Wendland
 C2 h/dx 2, kickDriftKick, no shifting, no TIC; the start distribution is
 sphPacking's cut lattice (-lattice: points (i + 1/2) dx within the
 circle).  Default 40 particles per radius (dx = 0.025, 5,024 particles,
-quick); SPH_ED_FULL=1: 100 (31,416 particles).
+quick); SPH_ED_FULL=1: 100 (31,428 particles).
 
 Measured (current scheme, OMP_NUM_THREADS=1 on the shared 2-core machine):
     default n 40 (about 12 s): shape error at most 0.334 % (passes; b SPH
@@ -64,6 +64,10 @@ Measured (current scheme, OMP_NUM_THREADS=1 on the shared 2-core machine):
         0.440 %, smallest pair 0.612 dx (both pass; I_xy 2e-6, the shift
         breaks the symmetry slightly); n 100 (sphFoam 90 s) 0.250 %,
         0.640 dx (pass)
+    SPH_ED_DIFF=none: shape 0.348 %, smallest pair 0.011 dx (fails:
+        the density diffusion delays the pairing, does not prevent it)
+    SPH_ED_SETUP=packed (sphPacking's packed circle, 5 s more): shape
+        0.362 %, smallest pair 0.166 dx (fails as the lattice start)
 
 Knobs (SPH_ED_*; unset = default): N (particles per radius), FULL=1,
 KERNEL, HDX, C0, A0, TEND (0.0076), WRITE (0.0002), VISC (type word or

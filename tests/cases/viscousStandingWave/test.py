@@ -29,8 +29,8 @@ by origId, projected on cos(kx)) are fitted too and printed, not asserted.
 Theory: Lamb (Hydrodynamics, arts. 348-349).  To leading order in 1/Re
 (Re = omega/(nu k^2) = 99 here) the amplitude decays as exp(-2 nu k^2 t)
 (energy exp(-4 nu k^2 t)); with a free-slip bottom this holds at any depth
-(the irrotational dissipation mu int d(q^2)/dn dS has no bottom part:
-u_x u_xy = 0 there).  At Re = 99 the vortical surface layer lowers the
+(Lamb's irrotational dissipation mu int d(q^2)/dn dS has no bottom
+part: v = 0 and u_y = 0 there).  At Re = 99 the vortical surface layer lowers the
 rate by 7 %, O(Re^-1/2), so the reference is the root of Lamb's exact
 linear dispersion relation (art. 349, deep water, with g k tanh(kH) for g k;
 the finite depth changes it by O(exp(-2kH)) = 0.2 %)
@@ -50,7 +50,7 @@ at small amplitude)" of doc/switches.md: Wendland C2, h/dx 2, Tait c0 = 25
 (> 10 sqrt(gH)), laminar (Morris) viscosity, Fourtakas density diffusion
 delta 0.1 with surfaceFade (0.95 0.99), Adami walls, kickDriftKick, no
 shifting; 40 particles per wavelength (20 over the depth; quick, about
-5 s), SPH_SW_FULL=1 100 per wavelength.
+12 s), SPH_SW_FULL=1 100 per wavelength (about 1 min).
 
 Measured (current scheme, OMP_NUM_THREADS=1 on the shared 2-core machine):
     default n 40 (about 12 s): gamma 0.0859 1/s = gamma_L - 41.4 % (FAILS
@@ -65,13 +65,15 @@ Measured (current scheme, OMP_NUM_THREADS=1 on the shared 2-core machine):
             damping (4.2 % of the amplitude over the run, 9 % of gamma_L),
             period +0.35 %; so the viscous term gives 0.0726 = 0.49 gamma_L:
             about half the physical damping, and no better at n 80, 100.
-            In a potential flow nu lap u = 0 inside: all the damping of
-            the wave comes from the stress-free surface (the surface
-            integral of Lamb's dissipation), which the viscous sum with the
-            kernel truncated at the free surface does not represent
+            In a potential flow the viscous force nu lap u vanishes inside:
+            the damping acts through the stress-free surface condition
+            (the vortical layer it makes), which the viscous sum with the
+            kernel truncated at the free surface plausibly misses (a
+            cause not verified here)
         SPH_SW_VISC=artificial SPH_SW_ALPHA=0.0128 (nu = alpha h c0/8 =
             2e-3): gamma 0.0859 (-41.4 %), the same as laminar
         SPH_SW_SLIP=noSlip: gamma 0.0882 (-39.9 %; the bottom layer adds 3 %)
+        SPH_SW_SHIFT=deltaPlus: gamma 0.0844 (-42.4 %), period +0.47 %
         SPH_SW_DIFF=none: unstable (kinetic energy x 700 by t = 3.2 s), all
             checks fail: the density diffusion is needed
 
