@@ -50,8 +50,16 @@ SWITCHES = [
     ("densityDiffusion fourtakas + surfaceFade",
      {"densityDiffusion": {"type": "fourtakas", "delta": 0.1, "surfaceFade": (0.95, 0.99)}}),
     ("viscosity laminar", {"fluid": "laminar"}),
+    ("viscosity monaghanCleary", {"fluid": "monaghanCleary"}),
     ("shifting fickian", {"shifting": {"type": "fickian", "A": 2}}),
     ("shifting deltaPlus", {"shifting": {"type": "deltaPlus"}}),
+    ("shifting fickian consistent", {"shifting": {"type": "fickian", "A": 2, "consistent": True}}),
+    ("shifting transportVelocity", {"shifting": {"type": "transportVelocity"}}),
+    ("densityEquation summation (diffusion none)",
+     {"densityEquation": "summation", "densityDiffusion": {"type": "none"}}),
+    ("internal flows: summation + transportVelocity",
+     {"densityEquation": "summation", "densityDiffusion": {"type": "none"},
+      "shifting": {"type": "transportVelocity"}}),
     ("tensileInstabilityControl", {"tensileInstabilityControl": True}),
     ("deltaPlus + TIC", {"shifting": {"type": "deltaPlus"}, "tensileInstabilityControl": True}),
     ("kernelCorrection continuity + momentum", {"kernelCorrection": {"continuity": True, "momentum": True}}),
@@ -83,7 +91,7 @@ def make_case(nFluid, dim, changes=None, tag=""):
          "timeScheme": {"type": "kickDriftKick"}}
     for k, v in (changes or {}).items():
         if k == "fluid":
-            sph["fluid"]["viscosity"] = {"type": "laminar", "nu": 1e-6}
+            sph["fluid"]["viscosity"] = {"type": v, "nu": 1e-6}
         else:
             sph[k] = v
     case.setup(

@@ -13,8 +13,16 @@ the sampled velocity fluctuates by about 0.01 U from write to write (particle
 noise, not an acoustic or a spin-up effect: density diffusion does not
 reduce it, the series is stationary from t U/L = 8 to 30).
 
-Adami no-slip walls, laminar (Morris) viscosity, linear EOS (c0 = 10 U,
-background pressure 0.1 c0^2), kickDriftKick, fickian shifting.  The Adami
+The internal-flow scheme of doc/switches.md: Adami no-slip walls, laminar
+(Morris) viscosity, linear EOS (c0 = 10 U, no background pressure),
+densityEquation summation, transportVelocity shifting (background pressure
+rho0 c0^2 on the particle distribution only), kickDriftKick.  At Re 1000
+(SPH_CAV_RE=1000, t U/L = 30) it gives an RMS over both centrelines of
+0.067 / 0.0315 U at n = 40 / 80, where the former scheme of this test
+(continuity, fickian shifting, background pressure 0.1 c0^2:
+SPH_CAV_DENSITY=continuity SPH_CAV_SHIFT=fickian SPH_CAV_PB=10) gave 0.178 /
+0.147 U, a Re 1000 flow that behaved like Re 150-300 (doc/switches.md has
+the table of the changes one at a time).  Re 100, n = 50: 0.0074 U.  The Adami
 model uses each wall particle's own velocity as the wall velocity and never
 moves wall particles, so the lid is the top wall layers with U = (1 0 0).
 It spans the full width, the corner blocks above the side walls included,
@@ -77,7 +85,7 @@ tEnd = env("SPH_CAV_TEND", 15.0)*L/U
 tWrite = env("SPH_CAV_WRITE", 0.25)*L/U
 tAvg = env("SPH_CAV_TAVG", 5.0)*L/U
 Ulid = env("SPH_CAV_ULID", U)
-shift = {"type": os.environ.get("SPH_CAV_SHIFT") or "fickian"}
+shift = {"type": os.environ.get("SPH_CAV_SHIFT") or "transportVelocity"}
 if os.environ.get("SPH_CAV_A"):
     shift["A"] = env("SPH_CAV_A", 2.0)
 if os.environ.get("SPH_CAV_SHIFT_VELOCITY"):
@@ -85,7 +93,7 @@ if os.environ.get("SPH_CAV_SHIFT_VELOCITY"):
 if os.environ.get("SPH_CAV_SHIFT_CONSISTENT"):
     shift["consistent"] = os.environ["SPH_CAV_SHIFT_CONSISTENT"]
 c0 = 10*U
-pb = env("SPH_CAV_PB", 0.1*c0**2)
+pb = env("SPH_CAV_PB", 0.0)
 tolU = env("SPH_CAV_TOL_U", 0.06)
 tolV = env("SPH_CAV_TOL_V", 0.04)
 tolSteady = env("SPH_CAV_TOL_STEADY", 0.025)
@@ -143,7 +151,7 @@ case.setup(
      "timeScheme": {"type": "kickDriftKick"},
      "densityDiffusion": {"type": os.environ.get("SPH_CAV_DIFF") or "none", "delta": 0.1},
      "shifting": shift,
-     "densityEquation": os.environ.get("SPH_CAV_DENSITY") or "continuity"},
+     "densityEquation": os.environ.get("SPH_CAV_DENSITY") or "summation"},
     {"regions": {
         # bottom and side walls up to y = L (an open box), the lid above
         "box": {"type": "wall", "min": (-wall, -wall, 0), "max": (L + wall, L, 0),

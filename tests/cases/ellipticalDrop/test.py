@@ -39,41 +39,38 @@ pair distance above 0.3 dx at every write (anti-pairing); every particle
 kept (the domain, [-2.5, 2.5] x [-3, 3], is larger than the drop gets),
 fields finite.
 
-Default scheme: free surface, no walls, no tension in the exact solution
-(p >= 0): the free-surface row of doc/switches.md, Fourtakas density
-diffusion delta 0.1 (without gravity the same as Molteni-Colagrossi), and
-a small artificial viscosity alpha = 0.02 (the benchmark's value);
-Tait gamma 7, c0 = 1400 m/s (Mach 0.1 of the tip speed at the end), Wendland
-C2 h/dx 2, kickDriftKick, no shifting, no TIC; the start distribution is
-sphPacking's cut lattice (-lattice: points (i + 1/2) dx within the
-circle).  Default 40 particles per radius (dx = 0.025, 5,024 particles,
-quick); SPH_ED_FULL=1: 100 (31,428 particles).
+Default scheme: the "strained free surfaces" row of doc/switches.md
+(tensileInstabilityControl yes, delta-plus shifting R 0.4), Fourtakas
+density diffusion delta 0.1 and a small artificial viscosity alpha = 0.02
+(the benchmark's value); Tait gamma 7, c0 = 1400 m/s (Mach 0.1 of the tip
+speed at the end), Wendland C2 h/dx 2, kickDriftKick; the start
+distribution is sphPacking's cut lattice (-lattice: points (i + 1/2) dx
+within the circle).  Default 40 particles per radius (dx = 0.025, 5,024
+particles, quick); SPH_ED_FULL=1: 100 (31,428 particles).
 
-Measured (current scheme, OMP_NUM_THREADS=1 on the shared 2-core machine):
-    default n 40 (about 12 s): shape error at most 0.334 % (passes; b SPH
-        1.9443 against 1.9445 at the end), smallest pair 0.171 dx at the
-        end (FAILS 0.3 dx; the exact flow's own is 0.514 dx): the pairs
-        form in the second and third rows under the surface (ellipse
-        radius 0.90-0.95: a third of those particles closer than 0.4 dx),
-        where the truncated kernel gives p < 0 (down to -920 Pa against
-        p0 = 5000 Pa): the tensile instability of the outer rows
-    full n 100 (sphFoam 58 s): shape 0.346 % (passes), smallest pair
-        0.165 dx (FAILS)
-    variation: the "free surfaces under tension" row of doc/switches.md,
-        SPH_ED_TIC=1 SPH_ED_SHIFT=deltaPlus SPH_ED_SHIFT_R=0.4: n 40 shape
-        0.440 %, smallest pair 0.612 dx (both pass; I_xy 2e-6, the shift
-        breaks the symmetry slightly); n 100 (sphFoam 90 s) 0.250 %,
-        0.640 dx (pass)
-    SPH_ED_DIFF=none: shape 0.348 %, smallest pair 0.011 dx (fails:
-        the density diffusion delays the pairing, does not prevent it)
-    SPH_ED_SETUP=packed (sphPacking's packed circle, 5 s more): shape
-        0.362 %, smallest pair 0.166 dx (fails as the lattice start)
+Measured (OMP_NUM_THREADS=1 on the shared 2-core machine):
+    default n 40: shape error at most 0.440 %, smallest pair 0.612 dx
+        (I_xy 2e-6: the shift breaks the symmetry slightly); n 100
+        (sphFoam 90 s): 0.250 %, 0.640 dx
+    without TIC and shifting (SPH_ED_TIC=0 SPH_ED_SHIFT=none, the
+        free-surface impact row): n 40 shape 0.334 % but smallest pair
+        0.171 dx (FAILS 0.3 dx; the exact flow's own is 0.514 dx): the
+        pairs form in the second and third rows under the surface
+        (ellipse radius 0.90-0.95: a third of those particles closer than
+        0.4 dx), where the truncated kernel gives p < 0 (down to -920 Pa
+        against p0 = 5000 Pa): the tensile instability of the outer rows;
+        n 100 0.346 %, 0.165 dx (FAILS)
+    SPH_ED_TIC=0 SPH_ED_SHIFT=none SPH_ED_DIFF=none: shape 0.348 %,
+        smallest pair 0.011 dx (the density diffusion delays the pairing,
+        does not prevent it)
+    SPH_ED_TIC=0 SPH_ED_SHIFT=none SPH_ED_SETUP=packed (sphPacking's
+        packed circle): 0.362 %, 0.166 dx (fails as the lattice start)
 
 Knobs (SPH_ED_*; unset = default): N (particles per radius), FULL=1,
 KERNEL, HDX, C0, A0, TEND (0.0076), WRITE (0.0002), VISC (type word or
 block: artificial with SPH_ED_ALPHA 0.02, laminar with SPH_ED_NU, none),
 DIFF (type or block), DIFF_DELTA, SHIFT (type or block), SHIFT_A, SHIFT_R,
-TIC=1, PB (backgroundPressure), SCHEME (timeScheme type), SETUP (lattice
+TIC (1; 0 off), PB (backgroundPressure), SCHEME (timeScheme type), SETUP (lattice
 | packed: sphPacking's packed circle), TOL_SHAPE (0.01), TOL_PAIR (0.3),
 EXTRA (dict literal merged into sphProperties, tests/cases/lib/
 schemeKnobs.py), NAME (case folder).
@@ -123,7 +120,7 @@ visc = block(P, "VISC", {"type": "artificial", "alpha": env(P, "ALPHA", 0.02)})
 if visc["type"] == "laminar":
     visc.setdefault("nu", env(P, "NU", 1e-3))
 diff = block(P, "DIFF", {"type": "fourtakas", "delta": env(P, "DIFF_DELTA", 0.1)})
-shift = block(P, "SHIFT", {"type": "none"})
+shift = block(P, "SHIFT", {"type": "deltaPlus", "R": 0.4})
 for key in ("A", "R"):
     if os.environ.get("SPH_ED_SHIFT_" + key):
         shift[key] = env(P, "SHIFT_" + key, 1.0)
@@ -137,7 +134,7 @@ sph = {"dimension": 2, "dx": dx, "logInterval": 5000,
        "timeScheme": {"type": os.environ.get("SPH_ED_SCHEME") or "kickDriftKick"},
        "shifting": shift,
        "domain": {"min": (-2.5, -3, 0), "max": (2.5, 3, 0)}}
-if env(P, "TIC", 0, int) == 1:
+if env(P, "TIC", 1, int) == 1:
     sph["tensileInstabilityControl"] = True
 sph = extra(P, sph)
 

@@ -45,20 +45,26 @@ within 5 % of gamma_L and the period within 1 % of T0.  A numerical
 damping of its own (the inviscid run, SPH_SW_NU=0) counts against the
 first.
 
-Default scheme: the row "long runs at rest under gravity (tanks, sloshing
-at small amplitude)" of doc/switches.md: Wendland C2, h/dx 2, Tait c0 = 25
-(> 10 sqrt(gH)), laminar (Morris) viscosity, Fourtakas density diffusion
-delta 0.1 with surfaceFade (0.95 0.99), Adami walls, kickDriftKick, no
-shifting; 40 particles per wavelength (20 over the depth; quick, about
-12 s), SPH_SW_FULL=1 100 per wavelength (about 1 min).
+Default scheme: the row "free-surface waves" of doc/switches.md:
+Wendland C2, h/dx 2, Tait c0 = 25 (> 10 sqrt(gH)), the Monaghan & Cleary
+viscosity (monaghanCleary: the divergence of the whole viscous stress, which
+at the free surface is what damps a wave; Colagrossi et al., Phys. Rev. E 87
+(2013) 023302), Fourtakas density diffusion delta 0.1 with surfaceFade
+(0.95 0.99), Adami walls, kickDriftKick, no shifting; 80 particles per
+wavelength (40 over the depth; about 30-50 s), SPH_SW_FULL=1 100.
 
-Measured (current scheme, OMP_NUM_THREADS=1 on the shared 2-core machine):
-    default n 40 (about 12 s): gamma 0.0859 1/s = gamma_L - 41.4 % (FAILS
-        the 5 % target), period 0.8049 s = T0 + 0.39 % (passes); the
-        energy envelope and the top-row elevation give the same rate
-        (-41.5 %, -41.4 %); amplitude at the end 0.76 against 0.63
-    n 80:  gamma 0.0790 (-46.1 %), period -0.37 %
-    full n 100 (about 56 s): gamma 0.0782
+Measured (OMP_NUM_THREADS=1 on the shared 2-core machine):
+    default n 80, monaghanCleary: gamma 0.1520 1/s = gamma_L + 3.67 %
+        (passes), period 0.7997 s = T0 - 0.26 %
+    n 40, monaghanCleary: gamma 0.1585 (+8.10 %), period +0.49 %: the
+        scheme's own damping (the inviscid run below, 0.0133) on top of a
+        viscous damping 0.1452 = gamma_L - 1 %; it falls with dx
+    laminar (Morris) viscosity, SPH_SW_VISC=laminar, before the
+        monaghanCleary model: n 40: gamma 0.0859 1/s = gamma_L - 41.4 %
+        (FAILS), period 0.8049 s = T0 + 0.39 %; the energy envelope and
+        the top-row elevation give the same rate (-41.5 %, -41.4 %)
+    n 80 laminar:  gamma 0.0790 (-46.1 %), period -0.37 %
+    full n 100 laminar (about 56 s): gamma 0.0782
         (-46.7 %), period 0.7981 s (-0.46 %)
     variations at n 40:
         SPH_SW_NU=0 (inviscid): gamma 0.0133 1/s, the scheme's own
@@ -100,7 +106,7 @@ P = "SW"
 lam, H, g, rho0 = 1.0, 0.5, 9.81, 1000.0
 k = 2*np.pi/lam
 full = env(P, "FULL", 0, int) == 1
-n = env(P, "N", 100 if full else 40, int)
+n = env(P, "N", 100 if full else 80, int)
 hdx = env(P, "HDX", 2.0)
 kernel = os.environ.get("SPH_SW_KERNEL") or "wendlandC2"
 nu = env(P, "NU", 2e-3)
@@ -144,11 +150,11 @@ gammaL, omegaL = -sL.real, sL.imag
 gamma0 = 2*nu*k*k
 
 nl = int(np.ceil(SUPPORT[kernel]*hdx - 1e-9))
-visc = {"type": "laminar", "nu": nu} if nu > 0 else {"type": "none"}
+visc = {"type": "monaghanCleary", "nu": nu} if nu > 0 else {"type": "none"}
 visc = block(P, "VISC", visc)
 if visc["type"] == "artificial":
     visc.setdefault("alpha", env(P, "ALPHA", 0.02))
-elif visc["type"] == "laminar":
+elif visc["type"] in ("laminar", "monaghanCleary"):
     visc.setdefault("nu", nu)
 diff = block(P, "DIFF", {"type": "fourtakas", "delta": env(P, "DIFF_DELTA", 0.1), "surfaceFade": (0.95, 0.99)})
 if env(P, "FADE", 1, int) == 0:
@@ -169,7 +175,7 @@ sph = {"dimension": 2, "dx": dx, "logInterval": 5000,
        "domain": {"min": (0, -nl*dx - 0.1, 0), "max": (lam, H + 0.5, 0), "periodic": ["x"]}}
 sph = extra(P, sph)
 
-name = os.environ.get("SPH_SW_NAME") or "viscousStandingWave" + ("" if n == 40 else "_n%d" % n)
+name = os.environ.get("SPH_SW_NAME") or "viscousStandingWave" + ("" if n == 80 else "_n%d" % n)
 case = Case(name)
 U = "vector(%r*cosh(%r*y)*sin(%r*x), %r*sinh(%r*y)*cos(%r*x), 0)" % (-A0, k, k, A0, k, k)
 case.setup(
