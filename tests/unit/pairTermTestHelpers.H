@@ -76,6 +76,8 @@ struct modelEntries
     bool kgcContinuity = false;
     bool kgcMomentum = false;
     bool tic = false;
+    //- densityEquation summation (schemeModels::summationDensity)
+    bool summationDensity = false;
 };
 
 
@@ -124,7 +126,8 @@ public:
         return schemeModels
         {
             eos(), viscosity(), diffusion(), walls(), shifting(),
-            entries.kgcContinuity, entries.kgcMomentum, entries.tic, false
+            entries.kgcContinuity, entries.kgcMomentum, entries.tic,
+            entries.summationDensity
         };
     }
 };

@@ -97,14 +97,15 @@ void Foam::SPH::particleShifting::displace
     const std::vector<Vec<D>>* close
 ) const
 {
-    const double Ahdt = A_*step.h*step.dt;
+    const double Ah = A_*step.h;
+    const double dt = step.dt;
     const double Umax = step.Umax;
     const bool global = globalVelocity_;
     const Vec<D>* U = ps.U.data();
     displace<D>
     (
         ps, step, gS, close,
-        [=](const label i) { return Ahdt*(global ? Umax : mag(U[i])); }
+        [=](const label i) { return Ah*(global ? Umax : mag(U[i]))*dt; }
     );
 }
 
