@@ -4,8 +4,9 @@ U = 1 in +x): the velocity along the vertical centreline (u at x = 0.5) and
 the horizontal centreline (v at y = 0.5), averaged over the writes of the
 last 5 L/U up to t U/L = 15, agree with Ghia, Ghia & Shin (1982,
 shared/refdata/cavity_ghia1982_*.csv): RMS over Ghia's interior points below
-6 % (u) and 4 % (v) of U (the default run, n = 40, gets 3.6 % and 2.1 %; with
-the lid at rest, SPH_CAV_ULID=0, 41 % and 14 %); no fluid particle leaves the
+2.5 % (u) and 1 % (v) of U (the default run, n = 40, gets 1.92 % and 0.48 %;
+the former scheme of this test, see below, 3.6 % and 2.1 %; with the lid at
+rest, SPH_CAV_ULID=0, about 40 % and 14 %); no fluid particle leaves the
 cavity; the flow is near steady: the mean profiles over the two halves of the
 averaging window differ by less than 0.025 U (default run 0.005 U; a window
 ending at t U/L = 7 gives 0.03 U, at 5 0.14 U).  The average is there because
@@ -48,10 +49,11 @@ Environment: SPH_CAV_RE (100; a Ghia column: 100 400 1000 3200 5000 7500
 10000), SPH_CAV_N (fluid particles per side, 40), SPH_CAV_HDX (2.0),
 SPH_CAV_KERNEL (wendlandC2), SPH_CAV_TEND (t U/L, 15), SPH_CAV_WRITE (write
 interval, 0.25 L/U), SPH_CAV_TAVG (averaging window, 5 L/U), SPH_CAV_ULID
-(lid velocity, 1), SPH_CAV_SHIFT (fickian), SPH_CAV_A (shifting A, default
-the model's), SPH_CAV_SHIFT_VELOCITY (max|local, default the model's),
-SPH_CAV_DIFF (density diffusion, none), SPH_CAV_PB (background pressure,
-0.1 c0^2), SPH_CAV_TOL_U, SPH_CAV_TOL_V, SPH_CAV_TOL_STEADY (over U),
+(lid velocity, 1), SPH_CAV_SHIFT (transportVelocity), SPH_CAV_A (shifting
+A, default the model's), SPH_CAV_SHIFT_VELOCITY (max|local, default the
+model's), SPH_CAV_SHIFT_CONSISTENT (yes|no, default the model's),
+SPH_CAV_DENSITY (densityEquation, summation), SPH_CAV_DIFF (density
+diffusion, none), SPH_CAV_PB (background pressure, 0), SPH_CAV_TOL_U, SPH_CAV_TOL_V, SPH_CAV_TOL_STEADY (over U),
 SPH_CAV_NAME (case folder under tests/results/run/; default cavity, with
 _Re<Re> and _n<n> appended where they are not the default).
 """
@@ -94,8 +96,8 @@ if os.environ.get("SPH_CAV_SHIFT_CONSISTENT"):
     shift["consistent"] = os.environ["SPH_CAV_SHIFT_CONSISTENT"]
 c0 = 10*U
 pb = env("SPH_CAV_PB", 0.0)
-tolU = env("SPH_CAV_TOL_U", 0.06)
-tolV = env("SPH_CAV_TOL_V", 0.04)
+tolU = env("SPH_CAV_TOL_U", 0.025)
+tolV = env("SPH_CAV_TOL_V", 0.01)
 tolSteady = env("SPH_CAV_TOL_STEADY", 0.025)
 if not (Re > 0 and n >= 4 and hdx > 0 and tEnd > 0 and 0 < tWrite <= tEnd and 0 < tAvg <= tEnd):
     sys.exit("FAIL: need SPH_CAV_RE > 0, SPH_CAV_N >= 4, SPH_CAV_HDX > 0, 0 < SPH_CAV_WRITE <= SPH_CAV_TEND,"
