@@ -48,41 +48,6 @@ template<> std::array<int, 3> slabSize<3>() { return {{14, 16, 14}}; }
 
 
 template<int D>
-Vec<D> centre(const latticeBlock<D>& L)
-{
-    Vec<D> c;
-    for (int d = 0; d < D; ++d) c[d] = 0.5*L.length(d) + 0.0013*(d + 1);
-    return c;
-}
-
-
-//- u = omega x (x - c) (2D: omega along z)
-template<int D>
-Vec<D> rotation(const Vec<D>& r);
-
-template<>
-Vec<2> rotation<2>(const Vec<2>& r)
-{
-    const double w = 2.3;
-    Vec<2> u;
-    u[0] = -w*r[1];
-    u[1] = w*r[0];
-    return u;
-}
-
-template<>
-Vec<3> rotation<3>(const Vec<3>& r)
-{
-    const double w[3] = {0.8, -1.4, 1.9};
-    Vec<3> u;
-    u[0] = w[1]*r[2] - w[2]*r[1];
-    u[1] = w[2]*r[0] - w[0]*r[2];
-    u[2] = w[0]*r[1] - w[1]*r[0];
-    return u;
-}
-
-
-template<int D>
 void checkArtificial()
 {
     modelEntries e;
