@@ -51,6 +51,7 @@ SWITCHES = [
      {"densityDiffusion": {"type": "fourtakas", "delta": 0.1, "surfaceFade": (0.95, 0.99)}}),
     ("viscosity laminar", {"fluid": "laminar"}),
     ("viscosity monaghanCleary", {"fluid": "monaghanCleary"}),
+    ("viscosity laminar normalise", {"fluid": ("laminar", {"normalise": True})}),
     ("shifting fickian", {"shifting": {"type": "fickian", "A": 2}}),
     ("shifting deltaPlus", {"shifting": {"type": "deltaPlus"}}),
     ("shifting fickian consistent", {"shifting": {"type": "fickian", "A": 2, "consistent": True}}),
@@ -63,6 +64,9 @@ SWITCHES = [
     ("tensileInstabilityControl", {"tensileInstabilityControl": True}),
     ("deltaPlus + TIC", {"shifting": {"type": "deltaPlus"}, "tensileInstabilityControl": True}),
     ("kernelCorrection continuity + momentum", {"kernelCorrection": {"continuity": True, "momentum": True}}),
+    ("pressureGradient difference", {"pressureGradient": "difference"}),
+    ("pressureGradient difference + kernelCorrection",
+     {"pressureGradient": "difference", "kernelCorrection": {"continuity": True, "momentum": True}}),
     ("walls dynamic (DBC)", {"walls": {"type": "dynamic"}}),
     ("timeScheme predictorCorrector", {"timeScheme": {"type": "predictorCorrector"}}),
 ]
@@ -91,7 +95,9 @@ def make_case(nFluid, dim, changes=None, tag=""):
          "timeScheme": {"type": "kickDriftKick"}}
     for k, v in (changes or {}).items():
         if k == "fluid":
-            sph["fluid"]["viscosity"] = {"type": v, "nu": 1e-6}
+            # a viscosity type, or (type, its other entries)
+            t, extra = (v, {}) if isinstance(v, str) else v
+            sph["fluid"]["viscosity"] = dict({"type": t, "nu": 1e-6}, **extra)
         else:
             sph[k] = v
     case.setup(

@@ -43,12 +43,18 @@ of the final Summary of log.sphFoam.  Cases:
                   extra2: the P1 first peak's t_sim - t_exp), from the
                   tutorial's validation/compare.py; full mode only
 
-Configurations: kernel x h/dx, and for Taylor-Green the schemes of
-TG_SCHEMES (time integrator, shifting, kernel correction, delta-SPH).
+Configurations: kernel x h/dx, for Taylor-Green the schemes of
+TG_SCHEMES (time integrator, shifting, kernel correction, delta-SPH, the
+pressure-gradient form) and delta-plus shifting on the wider kernels of
+TG_WIDE, for the cavities the schemes of CAV_SCHEMES (the former test
+set-up and the internal-flow scheme).
 
 usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCHEME]]],...]
+                            [--resolutions N,...]
     --quick   Wendland C2, h/dx 2, three resolutions of Taylor-Green and
-              Poiseuille; asserts an observed order >= 0.8 (from the two
+              Poiseuille, and Taylor-Green with the second-order scheme
+              (Wendland C2 h/dx 3, n 45, 68, 100); asserts an observed order
+              >= 0.8 (>= 1.8 for the second-order scheme; from the two
               finest resolutions) and errors that fall with resolution
               (exit 1 otherwise)
     full      (default) the kernels wendlandC2, wendlandC4, quinticSpline,
@@ -58,6 +64,8 @@ usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCH
               others; an empty or '*' field matches anything, e.g.
               'cavity1000', 'taylorGreen:wendlandC2', 'poiseuille::1.2',
               'taylorGreen:wendlandC2:2:deltaPlusTIC'
+    --resolutions  with --only: rerun only these n of the matching rows
+              (the other resolutions' rows are kept)
 """
 import argparse
 import os
@@ -80,6 +88,8 @@ ap.add_argument("--out", default=None)
 ap.add_argument("--only", default=None,
                 help="comma-separated 'case[:kernel[:hdx[:scheme]]]' to rerun (empty or * matches any); the other rows are kept from the "
                      "results folder's study.csv and the tables and plots are rewritten from all of them")
+ap.add_argument("--resolutions", default=None,
+                help="comma-separated n: run only these resolutions of the selected rows (with --only)")
 a = ap.parse_args()
 out = a.out or (os.path.join(ROOT, "tests", "results", "study") if a.quick
                 else os.path.join(ROOT, "doc", "validation"))
@@ -136,7 +146,37 @@ TG_SCHEMES = {
     "deltaPlusTIC_pb0": [("shifting/type", "deltaPlus"), ("tensileInstabilityControl", "yes"),
                          ("fluid/equationOfState/backgroundPressure", "0")],
     "deltaPlus_pb0": [("shifting/type", "deltaPlus"), ("fluid/equationOfState/backgroundPressure", "0")],
+    # The shift's first-order correction of u and rho (Sun et al. 2019)
+    "consistentFickian": [("shifting/consistent", "yes")],
+    # The first-order consistent operators: (p_j - p_i) and the kernel
+    # correction of the pressure gradient and the divergence, delta-plus
+    # shifting
+    "differenceKC": [("shifting/type", "deltaPlus"), ("pressureGradient", "difference"),
+                     ("kernelCorrection/continuity", "yes"), ("kernelCorrection/momentum", "yes")],
 }
+# The second-order scheme of doc/switches.md: delta-plus shifting, the
+# laminar sum normalised by its moment N_i (the particle volumes drift with
+# the continuity equation), Wendland C2 at h/dx 3
+TG_SCHEMES["secondOrder"] = [("shifting/type", "deltaPlus"), ("fluid/viscosity/normalise", "yes")]
+# Taylor-Green with delta-plus shifting on the wider kernels (h/dx 3 for
+# Wendland C2, 2 for the quintic spline): the error is then mostly the
+# kernel smoothing of the viscous term, of second order, and the particle
+# volumes' drift; the second-order scheme
+TG_WIDE = [("wendlandC2", 3.0, "deltaPlusShifting"), ("quinticSpline", 2.0, "deltaPlusShifting"),
+           ("wendlandC2", 3.0, "secondOrder")]
+# Poiseuille's schemes: the laminar normalisation (second-order scheme; no
+# shifting in the parallel flow)
+POIS_SCHEMES = {"reference": [], "secondOrder": [("fluid/viscosity/normalise", "yes")]}
+# Resolutions of a (case, scheme) other than CASES's: (quick, full); the
+# second-order scheme's observed order is asserted >= 1.8 in quick mode
+RESOLUTIONS = {("taylorGreen", "secondOrder"): ([45, 68, 100], [30, 45, 68, 100, 150])}
+MIN_ORDER = {"secondOrder": 1.8}
+# The lid-driven cavities: the test's former set-up (continuity, fickian
+# shifting, background pressure 0.1 c0^2) and the internal-flow scheme of
+# doc/switches.md (tests/cases/cavity's default)
+CAV_SCHEMES = {"reference": [],
+               "internalFlow": [("fluid/equationOfState/backgroundPressure", "0"),
+                                ("shifting/type", "transportVelocity"), ("densityEquation", "summation")]}
 # damBreak schemes: the tutorial's (Antuono diffusion) and Fourtakas'
 DB_SCHEMES = {"reference": [], "fourtakas": [("densityDiffusion/type", "fourtakas")]}
 
@@ -144,16 +184,23 @@ DB_SCHEMES = {"reference": [], "fourtakas": [("densityDiffusion/type", "fourtaka
 def configs(case):
     """(kernel, h/dx, scheme) triples of a case."""
     if a.quick:
-        return [("wendlandC2", 2.0, "reference")]
-    if case in ("hydrostatic", "cavity"):
+        return [("wendlandC2", 2.0, "reference")] + (
+            [("wendlandC2", 3.0, "secondOrder")] if case == "taylorGreen" else [])
+    if case == "hydrostatic":
         return [("wendlandC2", hdx, "reference") for hdx in (1.5, 2.0)]
+    if case == "cavity":
+        return [("wendlandC2", hdx, "reference") for hdx in (1.5, 2.0)] + [("wendlandC2", 2.0, "internalFlow")]
+    if case == "cavity1000":
+        return [("wendlandC2", 2.0, s) for s in CAV_SCHEMES]
     if case == "damBreak":
         return [("wendlandC2", 2.0, s) for s in DB_SCHEMES]
-    if case in ("cavity1000", "lobovsky", "sphericTest2"):
+    if case in ("lobovsky", "sphericTest2"):
         return [("wendlandC2", 2.0, "reference")]
     out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.2, 1.3, 1.5, 2.0)]
+    if case == "poiseuille":
+        out += [("wendlandC2", hdx, "secondOrder") for hdx in (2.0, 3.0)]
     if case == "taylorGreen":
-        out += [("wendlandC2", 2.0, s) for s in TG_SCHEMES if s != "reference"]
+        out += [("wendlandC2", 2.0, s) for s in TG_SCHEMES if s != "reference"] + TG_WIDE
     return out
 
 
@@ -323,7 +370,8 @@ def run_poiseuille(kernel, hdx, scheme, n):
                                 "holes": [{"min": (-1, 0, 0), "max": (Lx + 1, L, 0)}]},
                      "fluid": {"type": "fluid", "min": (0, 0, 0), "max": (Lx, L, 0)}}},
         g=(F, 0, 0))
-    foam_set(case.path, "constant/sphProperties", [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)])
+    foam_set(case.path, "constant/sphProperties",
+             [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)] + POIS_SCHEMES[scheme])
     ok, wall, rss = run_apps(case.path)
     err = np.nan
     if ok:
@@ -384,7 +432,7 @@ def ghia(path, coord, Re):
     return data[:, head.index(coord)], data[:, head.index("Re%g" % Re)]
 
 
-def run_cavity(kernel, hdx, n, Re, tEnd, tWrite, tAvg, name):
+def run_cavity(kernel, hdx, scheme, n, Re, tEnd, tWrite, tAvg, name):
     L, U, c0 = 1.0, 1.0, 10.0
     dx = L/n
     h = hdx*dx
@@ -408,7 +456,8 @@ def run_cavity(kernel, hdx, n, Re, tEnd, tWrite, tAvg, name):
             "lid": {"type": "wall", "min": (-wall, L, 0), "max": (L + wall, L + wall, 0),
                     "velocity": {"type": "uniform", "U": (U, 0, 0)}},
             "fluid": {"type": "fluid", "min": (0, 0, 0), "max": (L, L, 0)}}})
-    foam_set(case.path, "constant/sphProperties", [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)])
+    foam_set(case.path, "constant/sphProperties",
+             [("kernel/type", kernel), ("kernel/hdx", "%.17g" % hdx)] + CAV_SCHEMES[scheme])
     ok, wall_s, rss = run_apps(case.path)
     nan3 = (np.nan, np.nan, np.nan)
     ws = writes(case)
@@ -514,11 +563,11 @@ def run_one(case, kernel, hdx, scheme, n):
     elif case == "hydrostatic":
         r = run_hydrostatic(kernel, hdx, scheme, n)
     elif case == "cavity":
-        r = run_cavity(kernel, hdx, n, 100.0, 15.0, 0.25, 5.0, RUN_DIR["cavity"])
+        r = run_cavity(kernel, hdx, scheme, n, 100.0, 15.0, 0.25, 5.0, RUN_DIR["cavity"])
     elif case == "cavity1000":
         # Re 1000 spins up slowly: to t U/L = 50, the mean over 40-50 (20
         # writes); a folder per resolution
-        r = run_cavity(kernel, hdx, n, 1000.0, 50.0, 0.5, 10.0, RUN_DIR["cavity1000"] % n)
+        r = run_cavity(kernel, hdx, scheme, n, 1000.0, 50.0, 0.5, 10.0, RUN_DIR["cavity1000"] % n)
     elif case == "damBreak":
         r = run_dam_break(scheme, n)
     elif case == "lobovsky":
@@ -561,15 +610,18 @@ if only:
     head = lines[0].split(",")
     for l in lines[1:]:
         v = dict(zip(head, l.split(",")))
-        if selected(v["case"], v["kernel"], v["hdx"], v["scheme"]):
+        if selected(v["case"], v["kernel"], v["hdx"], v["scheme"]) and (
+                not a.resolutions or int(v["n"]) in [int(x) for x in a.resolutions.split(",")]):
             continue
         rows.append({k: (v[k] if k in ("case", "kernel", "scheme") else
                          int(v[k]) if k == "n" else float(v.get(k, "nan"))) for k in KEYS})
 for case, (quick, full) in CASES.items():
-    ns = quick if a.quick else full
     for (kernel, hdx, scheme) in configs(case):
         if not selected(case, kernel, hdx, scheme):
             continue
+        ns = RESOLUTIONS.get((case, scheme), (quick, full))[0 if a.quick else 1]
+        if a.resolutions:
+            ns = [n for n in ns if n in [int(x) for x in a.resolutions.split(",")]]
         for n in ns:
             r = run_one(case, kernel, hdx, scheme, n)
             rows.append(r)
@@ -635,8 +687,9 @@ for case in CASES:
         ax.loglog([r["wall_s"] for r in cr], [r["error"] for r in cr], "-", marker=markers[k % len(markers)],
                   color=colours[k % 20], label="%s h/dx %.1f %s" % cfg)
         if a.quick:
-            if not (p >= 0.8):
-                failures.append("%s %s: observed order %.2f < 0.8" % (case, cfg, p))
+            pmin = MIN_ORDER.get(cfg[2], 0.8)
+            if not (p >= pmin):
+                failures.append("%s %s: observed order %.2f < %g" % (case, cfg, p, pmin))
             if any(cr[k + 1]["error"] >= cr[k]["error"] for k in range(len(cr) - 1)):
                 failures.append("%s %s: error does not fall with resolution" % (case, cfg))
     rs_ok = [r for r in rs if np.isfinite(r["error"])]     # failed runs have no error

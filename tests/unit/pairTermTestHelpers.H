@@ -78,6 +78,8 @@ struct modelEntries
     bool tic = false;
     //- densityEquation summation (schemeModels::summationDensity)
     bool summationDensity = false;
+    //- pressureGradient difference (schemeModels::pressureDifference)
+    bool pressureDifference = false;
 };
 
 
@@ -127,7 +129,7 @@ public:
         {
             eos(), viscosity(), diffusion(), walls(), shifting(),
             entries.kgcContinuity, entries.kgcMomentum, entries.tic,
-            entries.summationDensity
+            entries.summationDensity, entries.pressureDifference
         };
     }
 };

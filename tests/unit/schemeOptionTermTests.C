@@ -667,9 +667,227 @@ void checkMonaghanClearyLaplacian()
         << " falls from h/dx 2 to 3";
 }
 
+
+//- pressureGradient difference on a jittered lattice with p = b + a.x: the
+//  force does not depend on the level b; with the momentum kernel
+//  correction it is exact (-grad p/rho = -a/rho) in the interior, where the
+//  symmetric form with the same correction is not (it sees b); within a
+//  support of the free faces (nearSurface) the symmetric form is kept
+template<int D>
+void checkPressureDifference()
+{
+    const double amp = 0.1;
+    const double rho0 = 1000;
+    const Vec<D> a = bVec<D>();
+    const double magA = mag(a);
+
+    // The accelerations of a model on the jittered lattice, p = level + a.x
+    auto run = [&](const modelEntries& e, const double level, std::vector<int>* near)
+    {
+        termLattice<D> L("wendlandC2", 2.0, blockSize<D>(), 0.01);
+        L.jitter(amp, 5);
+        for (label i = 0; i < L.ps.size(); ++i)
+        {
+            L.ps.rho[i] = rho0;
+            L.ps.m[i] = rho0*std::pow(L.dx, D);
+            L.ps.p[i] = level + dot(a, L.ps.x[i]);
+        }
+        const caseModels models(e, rho0);
+        L.passes(models);
+        // Before the probe's loop, which writes the rates again
+        std::vector<Vec<D>> acc(L.dUdt().begin(), L.dUdt().begin() + L.ps.nOwned);
+        if (near)
+        {
+            std::vector<int> formed(L.ps.size());
+            std::vector<double> lambda(L.ps.size());
+            near->assign(L.ps.size(), 0);
+            evaluationState<D> s(L.state());
+            L.withKernel([&](const auto& K)
+            {
+                detail::rateLoop<D>
+                (
+                    K, s, L.cells, renormalisationTerm<D>(s, true),
+                    renormalisationProbe<D>{near->data(), lambda.data(), formed.data()}
+                );
+            });
+        }
+        std::vector<int> interior(L.ps.nOwned);
+        for (label i = 0; i < L.ps.nOwned; ++i)
+        {
+            interior[i] = L.faceDistance(i) > L.R + amp*L.dx;
+        }
+        return std::make_pair(acc, interior);
+    };
+
+    modelEntries diff, diffKC, symKC, sym;
+    diff.pressureDifference = diffKC.pressureDifference = true;
+    diffKC.kgcMomentum = symKC.kgcMomentum = true;
+    const double level = 5e4;       // against |a| L ~ 1
+    std::vector<int> near;
+    const auto d0 = run(diff, 0, nullptr);
+    const auto d1 = run(diff, level, &near);
+    const auto dk = run(diffKC, level, nullptr);
+    const auto sk = run(symKC, level, nullptr);
+    const auto s1 = run(sym, level, nullptr);
+
+    const std::vector<int>& interior = d1.second;
+    double maxLevel = 0, maxKC = 0, maxSymKC = 0, maxSurface = 0;
+    label nInt = 0, nNear = 0;
+    limitedChecks lim;
+    for (std::size_t i = 0; i < interior.size(); ++i)
+    {
+        if (near[i])
+        {
+            ++nNear;
+            maxSurface = std::max(maxSurface, mag(d1.first[i] - s1.first[i]));
+            lim([&]
+            {
+                EXPECT_EQ(mag(d1.first[i] - s1.first[i]), 0.0)
+                    << D << "D near the free faces the symmetric form is kept";
+            });
+            continue;
+        }
+        if (!interior[i]) continue;
+        ++nInt;
+        Vec<D> exact;
+        for (int d = 0; d < D; ++d) exact[d] = -a[d]/rho0;
+        const double dl = mag(d1.first[i] - d0.first[i])*rho0/magA;
+        const double ek = mag(dk.first[i] - exact)*rho0/magA;
+        maxLevel = std::max(maxLevel, dl);
+        maxKC = std::max(maxKC, ek);
+        maxSymKC = std::max(maxSymKC, mag(sk.first[i] - exact)*rho0/magA);
+        lim([&]
+        {
+            EXPECT_LT(dl, 1e-7) << D << "D difference form: the pressure level"
+                << " changes the force";
+            EXPECT_LT(ek, 1e-7) << D << "D difference form with the kernel"
+                << " correction: not exact for linear p";
+        });
+    }
+    ASSERT_GT(nInt, 0);
+    ASSERT_GT(nNear, 0);
+    EXPECT_GT(maxSymKC, 1e-2)
+        << D << "D the symmetric form with the correction should see the level"
+        << " on a jittered lattice (the check could not fail otherwise)";
+    std::printf
+    (
+        "    [pressureGradient difference %dD] jittered %.2f dx, %d interior:"
+        " level change %.1e, corrected error %.1e |a| (symmetric corrected"
+        " %.2e); %d near the faces, largest difference from symmetric %.1e\n",
+        D, amp, int(nInt), maxLevel, maxKC, maxSymKC, int(nNear), maxSurface
+    );
+}
+
+
+//- A consistent shift with the kernel correction on: the gradients of the
+//  shift correction are L_i-corrected, exact for u = G x and rho = rho0 +
+//  b.x on a jittered lattice (the uncorrected ones are not)
+template<int D>
+void checkCorrectedShiftGradients()
+{
+    const double amp = 0.1;
+    modelEntries ek, en;
+    ek.shifting = en.shifting = "type fickian; consistent yes;";
+    ek.kgcContinuity = true;
+    const caseModels corrected(ek), plain(en);
+    double errK = 0, errN = 0;
+    label n = 0;
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        termLattice<D> L("wendlandC2", 2.0, blockSize<D>(), 0.01);
+        L.jitter(amp, 3);
+        setLinearFields(L);
+        L.passes(pass ? corrected : plain);
+        const std::vector<Vec<D>>& gRho = L.ps.vectorField("shiftGradRho");
+        const Vec<D> b = bVec<D>();
+        for (label i = 0; i < L.ps.nOwned; ++i)
+        {
+            if (!(L.faceDistance(i) > L.R + amp*L.dx)) continue;
+            if (pass) ++n;
+            double e = mag(gRho[i] - b)/mag(b);
+            for (int k = 0; k < D; ++k)
+            {
+                const Vec<D>& gU = L.ps.vectorField(shiftGradUName(k))[i];
+                for (int l = 0; l < D; ++l)
+                {
+                    e = std::max(e, std::abs(gU[l] - Gfull[k][l]));
+                }
+            }
+            (pass ? errK : errN) = std::max(pass ? errK : errN, e);
+        }
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_LT(errK, 1e-8) << D << "D corrected shift gradients, linear fields";
+    EXPECT_GT(errN, 1e-3) << D << "D uncorrected shift gradients exact on a"
+        << " jittered lattice: the check could not fail";
+    std::printf
+    (
+        "    [consistent shift, kernel correction %dD] jittered %.2f dx, %d"
+        " interior: gradient error %.1e (without the correction %.2e)\n",
+        D, amp, int(n), errK, errN
+    );
+}
+
+
+
+//- laminar viscosity with 'normalise yes' on a slab whose particle volumes
+//  are 0.3 % smaller than the lattice's (the mean density drifted up by as
+//  much): the Morris sum of u = ((y - c)^2, 0) is 2 nu/1.003 times the
+//  lattice's second moment without the normalisation and 2 nu (to the
+//  eta^2 guard's 1e-4) with it
+template<int D>
+void checkNormalisedLaminar()
+{
+    const double nu = 1e-3, drift = 1.003;
+    double err[2] = {0, 0};
+    label n = 0;
+    for (int normalise = 0; normalise < 2; ++normalise)
+    {
+        modelEntries e;
+        e.viscosity = std::string("type laminar; nu 1e-3; normalise ")
+            + (normalise ? "yes;" : "no;");
+        const caseModels models(e);
+        termLattice<D> L("wendlandC2", 2.0, slabSize<D>(), 0.01, slabPeriodic<D>());
+        const double cy = 0.3*L.length(1) + 0.0123;
+        for (label i = 0; i < L.ps.size(); ++i)
+        {
+            L.ps.U[i] = Vec<D>::zero();
+            L.ps.U[i][0] = sqr(L.ps.x[i][1] - cy);
+            L.ps.m[i] = L.rho0*std::pow(L.dx, D);
+            L.ps.rho[i] = drift*L.rho0;
+        }
+        L.passes(models);
+        for (label i = 0; i < L.ps.nOwned; ++i)
+        {
+            if (!L.fullSupport(i)) continue;
+            if (normalise) ++n;
+            const double a = L.dUdt()[i][0]/nu;
+            err[normalise] = std::max(err[normalise], std::abs(a - 2.0)/2.0);
+        }
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_LT(err[1], 1e-3)
+        << D << "D normalised laminar viscosity of ((y - c)^2, 0): a_x = 2 nu"
+        << " whatever the particle volumes";
+    EXPECT_GT(err[0], 2e-3)
+        << D << "D laminar viscosity without the normalisation: the volumes'"
+        << " 0.3 % should show (the check could not fail otherwise)";
+    std::printf
+    (
+        "    [laminar normalise %dD] volumes 1/%.3f of the lattice's, %d"
+        " interior: max |a_x/(2 nu) - 1| %.2e normalised, %.2e not\n",
+        D, drift, int(n), err[1], err[0]
+    );
+}
+
+
 } // End anonymous namespace
 
 
+TEST(pressureGradientDifference, levelAndLinearPressure2D) { checkPressureDifference<2>(); }
+TEST(pressureGradientDifference, levelAndLinearPressure3D) { checkPressureDifference<3>(); }
+TEST(consistentShifting, correctedGradients2D) { checkCorrectedShiftGradients<2>(); }
+TEST(consistentShifting, correctedGradients3D) { checkCorrectedShiftGradients<3>(); }
 TEST(consistentShifting, gradientsAndCorrection2D) { checkConsistentShift<2>(); }
 TEST(consistentShifting, gradientsAndCorrection3D) { checkConsistentShift<3>(); }
 
@@ -712,6 +930,9 @@ TEST(monaghanClearyViscosityTerm, rigidRotation3D) { checkMonaghanClearyRotation
 
 TEST(monaghanClearyViscosityTerm, quadraticShear2D) { checkMonaghanClearyLaplacian<2>(); }
 TEST(monaghanClearyViscosityTerm, quadraticShear3D) { checkMonaghanClearyLaplacian<3>(); }
+
+TEST(laminarViscosityTerm, normalisedQuadraticShear2D) { checkNormalisedLaminar<2>(); }
+TEST(laminarViscosityTerm, normalisedQuadraticShear3D) { checkNormalisedLaminar<3>(); }
 
 
 // ************************************************************************* //

@@ -66,6 +66,8 @@ struct schemeModels
     //- Density from the kernel sum (densitySummationTerm) before the
     //  other passes, instead of the continuity equation
     bool summationDensity;
+    //- The (p_j - p_i) pressure gradient away from free surfaces
+    bool pressureDifference;
 };
 
 

@@ -225,12 +225,14 @@ void evaluatePasses
 
     // Shared sums, compiled in only where an option needs them: the kernel
     // sums for shifting, the diffusion's surface fade and TIC; the
-    // renormalisation matrix for the kernel corrections and TIC.  The
+    // renormalisation matrix for the kernel corrections, TIC and the
+    // difference pressure gradient (its free-surface indicator).  The
     // matrix comes with the kernel sums (TIC needs both; the kernel
     // corrections alone pay for the sums rather than the build for one
     // more instantiation per combination)
     const bool matrix =
-        models.kgcContinuity || models.kgcMomentum || models.tic;
+        models.kgcContinuity || models.kgcMomentum || models.tic
+     || models.pressureDifference;
     const bool kernelSums =
         models.shifting.needsKernelSums()
      || models.diffusion.surfaceFade()
@@ -241,7 +243,10 @@ void evaluatePasses
         models.shifting.consistent() && models.shifting.needsKernelSums();
 
     const continuityTerm<D> continuity(s, models.kgcContinuity);
-    const pressureGradientTerm<D> pressure(s, models.tic, models.kgcMomentum);
+    const pressureGradientTerm<D> pressure
+    (
+        s, models.tic, models.kgcMomentum, models.pressureDifference
+    );
 
     visitType<viscosityTypes>(models.viscosity, [&](const auto& vm)
     {

@@ -22,6 +22,20 @@ Description
     TIC is compiled in only with both renormalisationTerm and kernelSumsTerm
     in the list (the dispatch puts them there when it is on).
 
+    The difference form (pressureGradient difference) uses (p_j - p_i) at
+    every particle away from the free surface, whatever the sign of p:
+
+        du_i/dt -= 1/rho_i sum_j (p_j - p_i) grad_i W_ij V_j
+
+    It does not see the pressure level (a uniform p exerts no force on a
+    disordered lattice, where the (p_i + p_j) form pushes the particles
+    by p sum_j grad_i W_ij V_j), and with the momentum kernel correction
+    it is exact for linear p: the first-order consistent gradient that
+    Negi & Ramachandran (Phys. Fluids 34 (2022) 087125, "Techniques for
+    second order convergent weakly compressible smoothed particle
+    hydrodynamics schemes without boundaries") need for second-order
+    convergence.  Momentum is conserved only to the order of the error.
+
     With the momentum kernel correction (kernelCorrection { momentum yes; })
     the sum is multiplied by L_i where L_i is formed (momentum is then not
     exactly conserved).
@@ -54,6 +68,7 @@ class pressureGradientTerm
     const std::uint8_t* __restrict__ type_;
     bool tic_;
     bool corrected_;
+    bool difference_;
 
 public:
 
@@ -78,19 +93,22 @@ public:
         return ((pi + pj)*FV)*rij;
     }
 
-    //- tic: tensile instability control; corrected: L_i applied
+    //- tic: tensile instability control; corrected: L_i applied;
+    //  difference: (p_j - p_i) away from the free surface
     pressureGradientTerm
     (
         const evaluationState<D>& s,
         const bool tic,
-        const bool corrected
+        const bool corrected,
+        const bool difference = false
     )
     :
         p_(s.ps.p.data()),
         rho_(s.ps.rho.data()),
         type_(s.ps.type.data()),
         tic_(tic),
-        corrected_(corrected)
+        corrected_(corrected),
+        difference_(difference)
     {}
 
     inline void begin(const label i, accumulator& acc) const
@@ -119,7 +137,11 @@ public:
         if constexpr (matrix && kernelSums)
         {
             const auto* R = sums.template find<renormalisationTerm<D>>();
-            if (tic_ && acc.pi < 0 && fluid && !R->nearSurface())
+            if
+            (
+                (difference_ || (tic_ && acc.pi < 0))
+             && fluid && !R->nearSurface()
+            )
             {
                 const auto* G = sums.template find<kernelSumsTerm<D>>();
                 acc.accP -= (2.0*acc.pi)*G->gradGamma;
@@ -128,14 +150,7 @@ public:
         if constexpr (matrix)
         {
             const auto* R = sums.template find<renormalisationTerm<D>>();
-            if (corrected_ && R->corrected)
-            {
-                vec c = vec::zero();
-                for (int a = 0; a < D; ++a)
-                    for (int b = 0; b < D; ++b)
-                        c[a] += R->L[a][b]*acc.accP[b];
-                acc.accP = c;
-            }
+            if (corrected_ && R->corrected) acc.accP = R->apply(acc.accP);
         }
         if (fluid) out.dUdt -= (1.0/rho_[i])*acc.accP;
     }

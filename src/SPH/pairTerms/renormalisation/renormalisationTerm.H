@@ -131,6 +131,16 @@ public:
         double L[D][D];
         bool corrected;
 
+        //- L_i v: the corrected form of a gradient sum v
+        Vec<D> apply(const Vec<D>& v) const
+        {
+            Vec<D> c = Vec<D>::zero();
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b)
+                    c[a] += L[a][b]*v[b];
+            return c;
+        }
+
         //- Within about one support of a free surface (Marrone et al.)
         bool nearSurface() const
         {

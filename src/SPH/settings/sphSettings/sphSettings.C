@@ -85,7 +85,8 @@ void Foam::SPH::sphSettings::checkEntries() const
             "minParticlesPerThread", "maxDensityVariation", "kernel", "fluid",
             "densityDiffusion", "walls", "timeScheme", "shifting",
             "kernelCorrection", "tensileInstabilityControl",
-            "densityEquation", "gravityRampTime", "domain", "caseCheck"
+            "densityEquation", "pressureGradient", "gravityRampTime",
+            "domain", "caseCheck"
         }
     );
     for
@@ -207,6 +208,18 @@ void Foam::SPH::sphSettings::readModels()
             << " found " << densityEquation << exit(FatalIOError);
     }
     summationDensity_ = (densityEquation == "summation");
+
+    const word pressureGradient
+    (
+        dict.getOrDefault<word>("pressureGradient", "symmetric")
+    );
+    if (pressureGradient != "symmetric" && pressureGradient != "difference")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'pressureGradient' must be symmetric or difference,"
+            << " found " << pressureGradient << exit(FatalIOError);
+    }
+    pressureDifference_ = (pressureGradient == "difference");
     if (summationDensity_ && diffusion_->type() != "none")
     {
         FatalIOErrorInFunction(dict)
@@ -376,6 +389,7 @@ Foam::SPH::sphSettings::sphSettings
     kgcMomentum_(false),
     tic_(false),
     summationDensity_(false),
+    pressureDifference_(false),
     g_(Zero),
     gravityRampTime_(0),
     userDomain_(false),
@@ -449,6 +463,8 @@ void Foam::SPH::sphSettings::describe
         << ", momentum " << kgcMomentum_ << ")"
         << ", tensile instability control " << tic_
         << ", density " << (summationDensity_ ? "summation" : "continuity")
+        << ", pressure gradient "
+        << (pressureDifference_ ? "difference" : "symmetric")
         << nl
         << "    gravity (";
     for (label d = 0; d < dim_; ++d) Info<< (d ? " " : "") << g_[d];
@@ -468,7 +484,8 @@ Foam::SPH::schemeModels Foam::SPH::sphSettings::models() const
     return schemeModels
     {
         eos_(), viscosity_(), diffusion_(), walls_(), shifting_(),
-        kgcContinuity_, kgcMomentum_, tic_, summationDensity_
+        kgcContinuity_, kgcMomentum_, tic_, summationDensity_,
+        pressureDifference_
     };
 }
 

@@ -32,6 +32,7 @@ Usage
     timeScheme      { type kickDriftKick; }
     shifting        { type none; }  // fickian or deltaPlus
     tensileInstabilityControl no;   // (p_j - p_i) in the tensile interior
+    pressureGradient symmetric;     // or difference: (p_j - p_i) everywhere
     densityEquation continuity;     // or summation (internal flows)
     kernelCorrection                // renormalised grad W (Bonet & Lok 1999)
     {
@@ -65,6 +66,11 @@ Usage
         shifting   | see Foam::SPH::particleShifting           | no  | none
         kernelCorrection | continuity, momentum (switches)     | no  | no, no
         tensileInstabilityControl | Sun et al. 2018 pressure term | no | no
+        pressureGradient | symmetric: (p_i + p_j), conserves momentum;
+                     difference: (p_j - p_i) away from free surfaces,
+                     blind to the pressure level, with the momentum
+                     kernel correction exact for linear p (the
+                     second-order scheme of doc/switches.md)     | no  | symmetric
         densityEquation | continuity (drho/dt of the scheme) or
                      summation (rho_i = sum_j m_j W_ij, every
                      evaluation: no drift of the mean density in a
@@ -186,6 +192,9 @@ class sphSettings
 
         //- Density by summation instead of the continuity equation
         bool summationDensity_;
+
+        //- The (p_j - p_i) pressure gradient away from free surfaces
+        bool pressureDifference_;
         bool tic_;
 
         vector g_;
@@ -266,6 +275,7 @@ public:
         bool kgcMomentum() const { return kgcMomentum_; }
 
         bool summationDensity() const { return summationDensity_; }
+        bool pressureDifference() const { return pressureDifference_; }
         bool tic() const { return tic_; }
 
         //- Log the models and switches (and the threads used)

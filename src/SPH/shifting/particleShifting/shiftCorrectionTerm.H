@@ -10,6 +10,8 @@ Description
         grad u_i   = sum_j (u_j - u_i) (x) grad_i W_ij V_j
         grad rho_i = sum_j (rho_j - rho_i) grad_i W_ij V_j
 
+    multiplied by L_i of the renormalisation (exact for linear fields) where
+    the kernel correction forms it (kernelCorrection continuity or momentum)
     (u_j of a wall neighbour: the wall model's velocity Uw_j, no-slip ghost
     or free-slip average; rho_j its extrapolated density).  Stored as the
     particle fields shiftGradU<k> (grad of the component k of u) and
@@ -36,6 +38,7 @@ License
 
 #include "evaluationState.H"
 #include "pairTerm.H"
+#include "renormalisationTerm.H"
 #include <array>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -118,11 +121,20 @@ public:
     (
         const label i,
         accumulator& acc,
-        const Sums&,
+        const Sums& sums,
         particleRates<D>&
     ) const
     {
         if (type_[i] != fluidParticle) return;
+        if constexpr (Sums::template has<renormalisationTerm<D>>())
+        {
+            const auto* R = sums.template find<renormalisationTerm<D>>();
+            if (R->corrected)
+            {
+                for (int k = 0; k < D; ++k) acc.gradU[k] = R->apply(acc.gradU[k]);
+                acc.gradRho = R->apply(acc.gradRho);
+            }
+        }
         for (int k = 0; k < D; ++k) gradU_[k][i] = acc.gradU[k];
         gradRho_[i] = acc.gradRho;
     }

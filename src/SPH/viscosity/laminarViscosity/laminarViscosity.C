@@ -21,7 +21,8 @@ namespace viscosityModels
 Foam::SPH::viscosityModels::laminarViscosity::laminarViscosity(const dictionary& dict)
 :
     viscosityModel(dict),
-    nu_(dict.get<scalar>("nu"))
+    nu_(dict.get<scalar>("nu")),
+    normalise_(dict.getOrDefault<bool>("normalise", false))
 {
     if (!(nu_ > 0))
     {
@@ -37,7 +38,7 @@ Foam::SPH::viscosityModels::laminarViscosity::laminarViscosity(const dictionary&
 Foam::wordList Foam::SPH::viscosityModels::laminarViscosity::entries() const
 {
     wordList names(viscosityModel::entries());
-    names.append(wordList({"nu"}));
+    names.append(wordList({"nu", "normalise"}));
     return names;
 }
 

@@ -16,11 +16,28 @@ Description
     fall with dx (1.90/1.54/1.48 % at 20/40/80 particles across); with
     eta^2 = 1e-4 h^2 it falls: 1.18/0.41/0.16 %.
 
+    With 'normalise yes' the sum is divided by the particle's own moment
+
+        N_i = (1/D) sum_j -F_ij |x_ij|^2 V_j
+
+    (1 for the continuum and the exact value of the Morris sum for a
+    quadratic field on an isotropic neighbourhood), where N_i > 0.9 (full
+    support: the interior and next to walls; near a free surface the sum
+    is left as it is).  It removes the error of the sum's scale, which the
+    particle volumes carry: with the continuity equation the mean density
+    of a closed or periodic flow drifts (0.15 % in Taylor-Green at Re 100
+    by t = 1, more at finer dx), and the viscous force falls with it by as
+    much, an error that does not fall with dx.  The renormalised Laplacian
+    of Fatehi & Manzari (Comput. Math. Appl. 61 (2011) 482-498) in its
+    scalar form.  The pair forces are then not exactly antisymmetric:
+    momentum is conserved to the order of N_i - N_j.
+
 Usage
-    viscosity { type laminar; nu 1e-6; }
+    viscosity { type laminar; nu 1e-6; normalise no; }
     \table
-        Property | Description                     | Required | Default
-        nu       | kinematic viscosity [m^2/s] > 0 | yes      |
+        Property  | Description                     | Required | Default
+        nu        | kinematic viscosity [m^2/s] > 0 | yes      |
+        normalise | divide the sum by N_i (above)   | no       | no
     \endtable
 
 SourceFiles
@@ -54,6 +71,9 @@ class laminarViscosity
         //- Kinematic viscosity [m^2/s]
         scalar nu_;
 
+        //- Divide the sum by the particle's moment N_i
+        bool normalise_;
+
 
 
 public:
@@ -70,6 +90,12 @@ public:
     //- Kinematic viscosity [m^2/s]
     scalar nu() const { return nu_; }
 
+    //- Whether the sum is divided by N_i
+    bool normalise() const { return normalise_; }
+
+    //- N_i above which the normalisation applies (full support)
+    static constexpr double normaliseAbove = 0.9;
+
     //- eta^2/h^2: eta only guards |x_ij| -> 0 (0.01 would lower the
     //  Laplacian by about 1.5 % at every resolution)
     static constexpr double eta2OverH2 = 1e-4;
@@ -77,7 +103,7 @@ public:
     //- Explicit diffusion limit 0.125 h^2/nu
     virtual scalar maxDeltaT(const scalar h) const;
 
-    //- The base entries and 'nu'
+    //- The base entries, 'nu' and 'normalise'
     virtual wordList entries() const;
 
 };

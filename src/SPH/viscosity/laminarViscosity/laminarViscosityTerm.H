@@ -10,7 +10,8 @@ Description
                F_ij |x_ij|^2/(|x_ij|^2 + eta^2) (u_i - u_j)
 
     (x_ij.grad_i W_ij = F_ij |x_ij|^2); u_j is the wall velocity Uw_j of a
-    wall neighbour.
+    wall neighbour.  With 'normalise yes' the sum is divided by N_i =
+    (1/D) sum_j -F_ij |x_ij|^2 V_j where N_i > 0.9.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -42,18 +43,58 @@ class laminarViscosity::term
     using base::Uw_;
     using base::rho_;
     using base::m_;
+    using base::type_;
 
     double nu_;
     double eta2_;
+    bool normalise_;
 
 public:
+
+    //- The base's, with the moment N_i (normalise)
+    struct accumulator
+    :
+        public base::accumulator
+    {
+        double N;
+    };
 
     term(const laminarViscosity& model, const evaluationState<D>& s)
     :
         base(s),
         nu_(model.nu()),
-        eta2_(eta2OverH2*s.h*s.h)
+        eta2_(eta2OverH2*s.h*s.h),
+        normalise_(model.normalise())
     {}
+
+    inline void begin(const label i, accumulator& acc) const
+    {
+        base::begin(i, acc);
+        acc.N = 0;
+    }
+
+    inline void pair(accumulator& acc, const pairGeometry<D>& g) const
+    {
+        base::pair(acc, g);
+        if (normalise_) acc.N -= g.F*g.r2*g.Vj;
+    }
+
+    template<class Sums>
+    inline void finish
+    (
+        const label i,
+        accumulator& acc,
+        const Sums& sums,
+        particleRates<D>& out
+    ) const
+    {
+        if (normalise_)
+        {
+            const double N = acc.N/D;
+            if (N > normaliseAbove) acc.accV *= 1.0/N;
+        }
+        base::finish(i, acc, sums, out);
+    }
 
     //- Acceleration of i by neighbour j (velocity ui, density rhoi)
     inline vec pairAcceleration

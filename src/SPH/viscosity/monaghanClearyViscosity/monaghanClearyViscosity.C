@@ -28,3 +28,14 @@ Foam::SPH::viscosityModels::monaghanClearyViscosity::monaghanClearyViscosity
 :
     laminarViscosity(dict)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList
+Foam::SPH::viscosityModels::monaghanClearyViscosity::entries() const
+{
+    wordList names(viscosityModel::entries());
+    names.append(wordList({"nu"}));
+    return names;
+}

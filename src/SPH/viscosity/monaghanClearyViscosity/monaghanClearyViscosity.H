@@ -65,6 +65,9 @@ public:
     //- The pair term (monaghanClearyViscosityTerm.H)
     template<int D>
     class term;
+
+    //- The base entries and 'nu' (not laminar's 'normalise')
+    virtual wordList entries() const;
 };
 
 } // End namespace viscosityModels
