@@ -61,6 +61,27 @@ void probesMoved(const Foam::dictionary& dict)
         << exit(FatalIOError);
 }
 
+//- Whether the word entry 'key' (default: the usual choice) is the
+//  alternative; any other word is refused, naming the entry and the file
+bool isAlternative
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::word& usual,
+    const Foam::word& alternative
+)
+{
+    using namespace Foam;
+    const word value(dict.getOrDefault<word>(key, usual));
+    if (value != usual && value != alternative)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' must be " << usual << " or "
+            << alternative << ", found " << value << exit(FatalIOError);
+    }
+    return value == alternative;
+}
+
 } // End anonymous namespace
 
 
@@ -197,29 +218,10 @@ void Foam::SPH::sphSettings::readModels()
     }
     tic_ = dict.getOrDefault<bool>("tensileInstabilityControl", false);
 
-    const word densityEquation
-    (
-        dict.getOrDefault<word>("densityEquation", "continuity")
-    );
-    if (densityEquation != "continuity" && densityEquation != "summation")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'densityEquation' must be continuity or summation,"
-            << " found " << densityEquation << exit(FatalIOError);
-    }
-    summationDensity_ = (densityEquation == "summation");
-
-    const word pressureGradient
-    (
-        dict.getOrDefault<word>("pressureGradient", "symmetric")
-    );
-    if (pressureGradient != "symmetric" && pressureGradient != "difference")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'pressureGradient' must be symmetric or difference,"
-            << " found " << pressureGradient << exit(FatalIOError);
-    }
-    pressureDifference_ = (pressureGradient == "difference");
+    summationDensity_ =
+        isAlternative(dict, "densityEquation", "continuity", "summation");
+    pressureDifference_ =
+        isAlternative(dict, "pressureGradient", "symmetric", "difference");
     if (summationDensity_ && diffusion_->type() != "none")
     {
         FatalIOErrorInFunction(dict)
