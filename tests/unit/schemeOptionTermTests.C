@@ -567,26 +567,14 @@ double monaghanClearyLatticeSum(const kernel& k, const double h, const double dx
     const double V = std::pow(dx, D);
     const double eta2 = viscosityModels::laminarViscosity::eta2OverH2*h*h;
     const int m = int(std::ceil(R/dx)) + 1;
-    const int span = 2*m + 1;
-    long total = 1;
-    for (int d = 0; d < D; ++d) total *= span;
     double S = 0;
-    for (long c = 0; c < total; ++c)
+    forEachLatticeOffset<D>(m, [&](const int o[3], const long o2)
     {
-        long rest = c;
-        int o[3] = {0, 0, 0};
-        long o2 = 0;
-        for (int d = 0; d < D; ++d)
-        {
-            o[d] = int(rest % span) - m;
-            rest /= span;
-            o2 += long(o[d])*o[d];
-        }
         const double r = dx*std::sqrt(double(o2));
-        if (o2 == 0 || !(r < R)) continue;
+        if (o2 == 0 || !(r < R)) return;
         const double F = k.dWdr(r, h)/r;
         S += sqr(o[0]*dx)*sqr(o[1]*dx)*F/(r*r + eta2)*V;
-    }
+    });
     return -2.0*(D + 2)*S;
 }
 

@@ -265,6 +265,30 @@ struct latticeBlock
 };
 
 
+//- fn(o, |o|^2) for every integer offset o of the D-dimensional lattice
+//  with |o_d| <= m (o[d] = 0 for d >= D)
+template<int D, class Fn>
+void forEachLatticeOffset(const int m, Fn&& fn)
+{
+    const int span = 2*m + 1;
+    long total = 1;
+    for (int d = 0; d < D; ++d) total *= span;
+    for (long c = 0; c < total; ++c)
+    {
+        long rest = c;
+        int o[3] = {0, 0, 0};
+        long o2 = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            o[d] = int(rest % span) - m;
+            rest /= span;
+            o2 += long(o[d])*o[d];
+        }
+        fn(o, o2);
+    }
+}
+
+
 //- Reference lattice sums of the infinite regular lattice of spacing dx
 //  (V = dx^D), summed over the integer offsets o with r = |o| dx < R with
 //  the virtual kernel functions (independent of the pair loop's inline
@@ -309,20 +333,8 @@ struct latticeSums
         const double Wm = std::abs(k.W(R*(1 - 1e-12), h));
         const double Fm = std::abs(k.dWdr(R*(1 - 1e-12), h))/R;
 
-        int o[3] = {0, 0, 0};
-        const int span = 2*m + 1;
-        long total = 1;
-        for (int d = 0; d < D; ++d) total *= span;
-        for (long c = 0; c < total; ++c)
+        forEachLatticeOffset<D>(m, [&](const int o[3], const long o2)
         {
-            long rest = c;
-            long o2 = 0;
-            for (int d = 0; d < D; ++d)
-            {
-                o[d] = int(rest % span) - m;
-                rest /= span;
-                o2 += long(o[d])*o[d];
-            }
             const double r = dx*std::sqrt(double(o2));
             if (std::abs(r - R) < 1e-9*R)
             {
@@ -330,9 +342,9 @@ struct latticeSums
                 ambG += Fm*r*V;
                 ambM += Fm*r*r*V;
             }
-            if (!(r < R)) continue;
+            if (!(r < R)) return;
             Gamma += k.W(r, h)*V;
-            if (o2 == 0) continue;
+            if (o2 == 0) return;
             const double F = k.dWdr(r, h)/r;
             for (int a = 0; a < D; ++a)
             {
@@ -341,7 +353,7 @@ struct latticeSums
                     M(a, b) -= F*(o[a]*dx)*(o[b]*dx)*V;
                 }
             }
-        }
+        });
     }
 };
 
