@@ -164,12 +164,17 @@ TG_SCHEMES["secondOrder"] = [("shifting/type", "deltaPlus"), ("fluid/viscosity/n
 # volumes' drift; the second-order scheme
 TG_WIDE = [("wendlandC2", 3.0, "deltaPlusShifting"), ("quinticSpline", 2.0, "deltaPlusShifting"),
            ("wendlandC2", 3.0, "secondOrder")]
-# Poiseuille's schemes: the laminar normalisation (second-order scheme; no
-# shifting in the parallel flow)
-POIS_SCHEMES = {"reference": [], "secondOrder": [("fluid/viscosity/normalise", "yes")]}
+# Poiseuille's schemes: the wall velocity from the fluid at the mirror
+# point (Adami walls' velocityExtrapolation mirror) alone, and the
+# second-order scheme (with it; delta-plus shifting does nothing in the
+# parallel flow, the laminar normalisation next to nothing)
+POIS_SCHEMES = {"reference": [], "mirror": [("walls/velocityExtrapolation", "mirror")],
+                "secondOrder": [("shifting", "{ type deltaPlus; }"), ("fluid/viscosity/normalise", "yes"),
+                                ("walls/velocityExtrapolation", "mirror")]}
 # Resolutions of a (case, scheme) other than CASES's: (quick, full); the
 # second-order scheme's observed order is asserted >= 1.8 in quick mode
-RESOLUTIONS = {("taylorGreen", "secondOrder"): ([45, 68, 100], [30, 45, 68, 100, 150])}
+RESOLUTIONS = {("taylorGreen", "secondOrder"): ([45, 68, 100], [30, 45, 68, 100, 150]),
+               ("poiseuille", "secondOrder"): ([20, 40, 80], [20, 40, 80, 160])}
 MIN_ORDER = {"secondOrder": 1.8}
 # The lid-driven cavities: the test's former set-up (continuity, fickian
 # shifting, background pressure 0.1 c0^2) and the internal-flow scheme of
@@ -177,6 +182,7 @@ MIN_ORDER = {"secondOrder": 1.8}
 CAV_SCHEMES = {"reference": [],
                "internalFlow": [("fluid/equationOfState/backgroundPressure", "0"),
                                 ("shifting/type", "transportVelocity"), ("densityEquation", "summation")]}
+CAV_SCHEMES["internalFlowMirror"] = CAV_SCHEMES["internalFlow"] + [("walls/velocityExtrapolation", "mirror")]
 # damBreak schemes: the tutorial's (Antuono diffusion) and Fourtakas'
 DB_SCHEMES = {"reference": [], "fourtakas": [("densityDiffusion/type", "fourtakas")]}
 
@@ -185,7 +191,7 @@ def configs(case):
     """(kernel, h/dx, scheme) triples of a case."""
     if a.quick:
         return [("wendlandC2", 2.0, "reference")] + (
-            [("wendlandC2", 3.0, "secondOrder")] if case == "taylorGreen" else [])
+            [("wendlandC2", 3.0, "secondOrder")] if case in ("taylorGreen", "poiseuille") else [])
     if case == "hydrostatic":
         return [("wendlandC2", hdx, "reference") for hdx in (1.5, 2.0)]
     if case == "cavity":
@@ -198,7 +204,7 @@ def configs(case):
         return [("wendlandC2", 2.0, "reference")]
     out = [(k, hdx, "reference") for k in KERNELS for hdx in (1.2, 1.3, 1.5, 2.0)]
     if case == "poiseuille":
-        out += [("wendlandC2", hdx, "secondOrder") for hdx in (2.0, 3.0)]
+        out += [("wendlandC2", hdx, s) for hdx in (2.0, 3.0) for s in ("mirror", "secondOrder")]
     if case == "taylorGreen":
         out += [("wendlandC2", 2.0, s) for s in TG_SCHEMES if s != "reference"] + TG_WIDE
     return out

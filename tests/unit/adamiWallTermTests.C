@@ -16,6 +16,14 @@ Description
         those, are flagged for the guard (nearWall).
     2D (h/dx 2) and 3D (h/dx 1.3).
 
+    velocityExtrapolation mirror (adamiWall::mirrorVelocity): the same
+    column in a linear shear u = u_w + gamma (y - y_s) e_x (y_s the wall
+    surface, half a spacing above the top wall row; u_w the wall's own
+    velocity), so that the no-slip ghost velocity is the profile's linear
+    continuation, Uw_w = u_w + gamma (y_w - y_s) e_x, to 1e-10 gamma dx for
+    every wall particle with fluid in its support.  Shepard's extrapolation
+    misses it by O(gamma dx) (checked, so that the test can fail).
+
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
@@ -130,6 +138,81 @@ void checkAdami(const double hdx)
     );
 }
 
+
+template<int D>
+void checkMirror(const double hdx)
+{
+    const double rho0 = 1000;
+    const int nWall = 5;
+    double shepardErr = 0;
+    for (const bool mirror : {true, false})
+    {
+        modelEntries e;
+        e.walls = mirror
+          ? "type adami; velocityExtrapolation mirror;"
+          : "type adami;";
+        const caseModels models(e, rho0);
+        termLattice<D> L
+        (
+            "wendlandC2", hdx, columnSize<D>(), 0.01, slabPeriodic<D>(), rho0, 20
+        );
+        const double yWall = nWall*L.dx;
+        const double gamma = 3.0;
+        Vec<D> uw = Vec<D>::zero();
+        uw[0] = 0.2;
+        if (D == 3) uw[D - 1] = -0.1;
+
+        particleSet<D>& ps = L.ps;
+        auto profile = [&](const double y)
+        {
+            Vec<D> u = uw;
+            u[0] += gamma*(y - yWall);
+            return u;
+        };
+        for (label i = 0; i < ps.nOwned; ++i)
+        {
+            const bool wall = ps.x[i][1] < yWall;
+            ps.type[i] = wall ? wallParticle : fluidParticle;
+            ps.rho[i] = rho0;
+            ps.p[i] = 0;
+            ps.U[i] = wall ? uw : profile(ps.x[i][1]);
+        }
+        L.passes(models, false);
+
+        label nWet = 0;
+        double maxErr = 0;
+        limitedChecks lim;
+        for (label i = 0; i < ps.nOwned; ++i)
+        {
+            if (ps.type[i] != wallParticle) continue;
+            // Fluid within the support of i (the first fluid row is half a
+            // spacing above the surface)
+            if (yWall + 0.5*L.dx - ps.x[i][1] > L.R*(1 - 1e-9)) continue;
+            ++nWet;
+            const double err =
+                mag(ps.Uw[i] - profile(ps.x[i][1]))/(gamma*L.dx);
+            maxErr = std::max(maxErr, err);
+            if (!mirror) continue;
+            lim([&]
+            {
+                EXPECT_LT(err, 1e-10)
+                    << D << "D mirror no-slip wall velocity at y = "
+                    << ps.x[i][1] << ": the shear profile's continuation";
+            });
+        }
+        EXPECT_GT(nWet, 0);
+        if (!mirror) shepardErr = maxErr;
+        std::printf
+        (
+            "    [Adami %s %dD h/dx %.1f] %ld wall particles with fluid;"
+            " max |Uw - continued profile|/(gamma dx) %.2e\n",
+            mirror ? "mirror" : "shepard", D, hdx, long(nWet), maxErr
+        );
+    }
+    EXPECT_GT(shepardErr, 0.05)
+        << D << "D Shepard's extrapolation misses the continued profile";
+}
+
 } // End anonymous namespace
 
 
@@ -141,6 +224,17 @@ TEST(adamiWallTerm, hydrostaticWallPressure2D)
 TEST(adamiWallTerm, hydrostaticWallPressure3D)
 {
     checkAdami<3>(1.3);
+}
+
+TEST(adamiWallTerm, mirrorShearProfile2D)
+{
+    checkMirror<2>(2.0);
+    checkMirror<2>(3.0);
+}
+
+TEST(adamiWallTerm, mirrorShearProfile3D)
+{
+    checkMirror<3>(1.3);
 }
 
 

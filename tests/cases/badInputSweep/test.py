@@ -227,6 +227,8 @@ inputs = [
      [r"Entry 'surfaceFade'", SPHP]),
     ("old probes entry", sph(setv(["probes"], {"fields": ["p"]})), [r"Entry 'probes'", r"function object"]),
     ("walls slip partial", sph(setv(["walls", "slip"], "partial")), [r"slip", SPHP]),
+    ("walls velocityExtrapolation linear", sph(setv(["walls", "velocityExtrapolation"], "linear")),
+     [r"Entry 'velocityExtrapolation'", SPHP]),
     ("shifting velocity mean", sph(setv(["shifting"], {"type": "fickian", "velocity": "mean"})),
      [r"Entry 'velocity'", SPHP]),
     ("densityEquation unknown", sph(setv(["densityEquation"], "integral")), [r"Entry 'densityEquation'", SPHP]),

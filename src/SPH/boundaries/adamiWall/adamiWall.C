@@ -23,6 +23,7 @@ Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
     wallBoundary(dict),
     noSlip_(true),
     noTension_(dict.getOrDefault<bool>("noTension", false)),
+    mirror_(false),
     guardCount_(0)
 {
     const word slip(dict.getOrDefault<word>("slip", "noSlip"));
@@ -40,6 +41,17 @@ Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
             << "Entry 'slip' must be noSlip or freeSlip, found " << slip
             << exit(FatalIOError);
     }
+    const word extrapolation
+    (
+        dict.getOrDefault<word>("velocityExtrapolation", "shepard")
+    );
+    if (extrapolation != "shepard" && extrapolation != "mirror")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'velocityExtrapolation' must be shepard or mirror,"
+            << " found " << extrapolation << exit(FatalIOError);
+    }
+    mirror_ = extrapolation == "mirror";
 }
 
 
@@ -48,6 +60,6 @@ Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
 Foam::wordList Foam::SPH::wallBoundaries::adamiWall::entries() const
 {
     wordList names(wallBoundary::entries());
-    names.append(wordList({"slip", "noTension"}));
+    names.append(wordList({"slip", "noTension", "velocityExtrapolation"}));
     return names;
 }

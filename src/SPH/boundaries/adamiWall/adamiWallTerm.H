@@ -29,6 +29,7 @@ License
 #include "equationOfState.H"
 #include "evaluationState.H"
 #include "pairTerm.H"
+#include "renormalisationTerm.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -56,6 +57,8 @@ class adamiWall::prePassTerm
     double pb_;
     double rho0_;
     std::uint8_t* near_;
+    // Normals toward the fluid centroid (velocityExtrapolation mirror)
+    double* normal_;
 
 public:
 
@@ -67,6 +70,7 @@ public:
         double sumPW;
         vec sumRhoRW;
         vec sumUW;
+        vec sumRW;
     };
 
     prePassTerm
@@ -84,7 +88,8 @@ public:
         noTension_(model.noTension()),
         pb_(eos.backgroundPressure()),
         rho0_(eos.rho0()),
-        near_(model.nearWall().data())
+        near_(model.nearWall().data()),
+        normal_(model.mirror() ? model.normals().data() : nullptr)
     {}
 
     //- Computed for the wall particles
@@ -99,6 +104,7 @@ public:
         acc.sumPW = 0;
         acc.sumRhoRW = vec::zero();
         acc.sumUW = vec::zero();
+        acc.sumRW = vec::zero();
     }
 
     inline void pair(accumulator& acc, const pairGeometry<D>& g) const
@@ -116,6 +122,7 @@ public:
         acc.sumPW += ps_.p[j]*W;
         acc.sumRhoRW += (ps_.rho[j]*W)*g.rij;
         acc.sumUW += W*ps_.U[j];
+        if (normal_) acc.sumRW += W*g.rij;
     }
 
     template<class Sums>
@@ -134,6 +141,15 @@ public:
             ps_.rho[i] = eos_.density(ps_.p[i]);
             const vec ut = (1.0/acc.sumW)*acc.sumUW;
             ps_.Uw[i] = noSlip_ ? 2.0*ps_.U[i] - ut : ut;
+            // rij = x_w - x_f: the centroid lies along -sumRW
+            const double mr = mag(acc.sumRW);
+            if (normal_ && mr > 0)
+            {
+                for (int d = 0; d < D; ++d)
+                {
+                    normal_[D*i + d] = -acc.sumRW[d]/mr;
+                }
+            }
         }
         else
         {
@@ -144,6 +160,109 @@ public:
         V_[i] = ps_.m[i]/ps_.rho[i];
     }
 };
+
+
+template<int D, class Kernel>
+void adamiWall::mirrorVelocity
+(
+    const Kernel& kern,
+    const evaluationState<D>& s,
+    const cellList<D>& cells
+) const
+{
+    typedef Vec<D> vec;
+
+    particleSet<D>& ps = s.ps;
+    const label n = ps.nOwned;
+    if (normal_.size() != size_t(D*n)) return;
+    const auto& type = ps.type;
+    const double* V = s.V();
+    const double halfDx = 0.5*s.dx;
+    const double lateral2 = halfDx*halfDx;
+
+    #pragma omp parallel for schedule(dynamic, 64)
+    for (label i = 0; i < n; ++i)
+    {
+        if (type[i] != wallParticle) continue;
+        vec nw;
+        for (int d = 0; d < D; ++d) nw[d] = normal_[D*i + d];
+        if (!(magSqr(nw) > 0)) continue;
+        const vec xw = ps.x[i];
+
+        // Distance to the wall surface: the wall particle farthest toward
+        // the fluid on the normal line, plus half a spacing
+        double depth = 0;
+        cells.forNeighbours
+        (
+            xw, ps.x,
+            [&](const label j, const vec& rij, const double r2)
+            {
+                if (type[j] != wallParticle) return;
+                const double sj = -dot(rij, nw);
+                if (sj > depth && r2 - sj*sj < lateral2) depth = sj;
+            }
+        );
+        const vec xm = xw + (2.0*(depth + halfDx))*nw;
+
+        // Shepard sums and the gradient sums of the fluid around x_m
+        double sumW = 0;
+        vec sumRW = vec::zero(), sumUW = vec::zero(), sumGV = vec::zero();
+        double A[D][D] = {}, B[D][D] = {};
+        cells.forNeighbours
+        (
+            xm, ps.x,
+            [&](const label j, const vec& rmj, const double r2)
+            {
+                if (type[j] != fluidParticle) return;
+                const double r = std::sqrt(r2);
+                const double W = kern.W(r);
+                // grad_m W_mj V_j, with rmj = x_m - x_j
+                const vec gV = (kern.F(r)*V[j])*rmj;
+                sumW += W;
+                sumRW -= W*rmj;
+                sumUW += W*ps.U[j];
+                sumGV += gV;
+                for (int a = 0; a < D; ++a)
+                {
+                    for (int b = 0; b < D; ++b)
+                    {
+                        A[a][b] -= rmj[a]*gV[b];
+                        B[a][b] += ps.U[j][a]*gV[b];
+                    }
+                }
+            }
+        );
+        if (!(sumW > 0)) continue;
+        const vec um = (1.0/sumW)*sumUW;
+        const vec cm = (1.0/sumW)*sumRW;
+        // Centred on the centroid, so that u^_m - G c_m is exact for a
+        // linear field: M = A - c (x) sum grad W V, N = B - u^ (x) sum grad W V
+        double M[D][D], L[D][D];
+        for (int a = 0; a < D; ++a)
+        {
+            for (int b = 0; b < D; ++b)
+            {
+                M[a][b] = A[a][b] - cm[a]*sumGV[b];
+                B[a][b] -= um[a]*sumGV[b];
+            }
+        }
+        vec ufm = um;
+        if (invertRenormalisation<D>(M, L))
+        {
+            // G = N L; u(x_m) = u^ - G c
+            for (int a = 0; a < D; ++a)
+            {
+                for (int c = 0; c < D; ++c)
+                {
+                    double G = 0;
+                    for (int b = 0; b < D; ++b) G += B[a][b]*L[b][c];
+                    ufm[a] -= G*cm[c];
+                }
+            }
+        }
+        ps.Uw[i] = noSlip_ ? 2.0*ps.U[i] - ufm : ufm;
+    }
+}
 
 
 template<int D, class Kernel>

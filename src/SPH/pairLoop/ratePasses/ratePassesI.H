@@ -126,6 +126,7 @@ bool prePasses
             {
                 if (ps.nFluid() == ps.nOwned) return;
                 walls.nearWall().assign(ps.nOwned, 0);
+                if (walls.mirror()) walls.normals().assign(D*ps.nOwned, 0);
                 // Wall particles with no fluid in the cells around (most
                 // of a 3D tank's walls) are not scanned
                 cells.countMarked(ps.type.data(), fluidParticle);
@@ -141,6 +142,7 @@ bool prePasses
                         return cells.anyMarkedAround(ps.x[i]);
                     }
                 );
+                if (walls.mirror()) walls.mirrorVelocity(kern, s, cells);
                 ran = true;
             }
         }
