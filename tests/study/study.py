@@ -52,8 +52,9 @@ set-up and the internal-flow scheme).
 usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCHEME]]],...]
                             [--resolutions N,...]
     --quick   Wendland C2, h/dx 2, three resolutions of Taylor-Green and
-              Poiseuille, and Taylor-Green with the second-order scheme
-              (Wendland C2 h/dx 3, n 45, 68, 100); asserts an observed order
+              Poiseuille, and both with the second-order scheme
+              (Wendland C2 h/dx 3; Taylor-Green n 45, 68, 100, Poiseuille
+              n 20, 40, 80); asserts an observed order
               >= 0.8 (>= 1.8 for the second-order scheme; from the two
               finest resolutions) and errors that fall with resolution
               (exit 1 otherwise)
