@@ -12,8 +12,16 @@ run minus that of a 1-particle-column run, over the particle count).
 
 usage: tests/benchmark/benchmark.py [--sizes 20000,80000] [--threads 1,2]
                                     [--steps 200] [--dim 2] [--repeat 3]
-                                    [--switches] [--out DIR]
+                                    [--switches] [--busy] [--out DIR]
 Writes DIR/benchmark.csv and DIR/benchmark.md (default tests/results/benchmark).
+
+--busy runs every configuration twice, on a quiet machine and with a
+competing busy process (one single-threaded busy loop, started before the
+run and stopped after it), and reports both, with the ratio of each thread
+count's busy rate to the 1-thread busy rate: a 2-thread run on a machine
+whose second core is taken must not be much slower than a 1-thread run.
+SPH_BENCH_ENV="NAME=VALUE ..." adds environment entries to the runs (for
+example GOMP_SPINCOUNT=0 to compare OpenMP wait policies).
 """
 import argparse
 import math
@@ -39,6 +47,8 @@ ap.add_argument("--out", default=os.path.join(ROOT, "tests", "results", "benchma
 ap.add_argument("--repeat", type=int, default=3, help="runs per configuration, alternating (the best counts)")
 ap.add_argument("--switches", action="store_true",
                 help="cost of each switch: the configuration with one option changed at a time")
+ap.add_argument("--busy", action="store_true",
+                help="each run also with a competing busy process (both reported)")
 args = ap.parse_args()
 
 # One option changed at a time from the reference configuration (--switches)
@@ -113,14 +123,24 @@ def make_case(nFluid, dim, changes=None, tag=""):
     return case
 
 
-def run(case, threads):
+def run(case, threads, busy=False):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    log = os.path.join(case.path, "log.sphFoam.%dt" % threads)
-    t0 = time.time()
-    with open(log, "w") as f:
-        proc = subprocess.Popen(["sphFoam", "-case", case.path], stdout=f, stderr=subprocess.STDOUT, env=env)
-        _, status, usage = os.wait4(proc.pid, 0)
-    wall = time.time() - t0
+    for kv in os.environ.get("SPH_BENCH_ENV", "").split():
+        k, v = kv.split("=", 1)
+        env[k] = v
+    log = os.path.join(case.path, "log.sphFoam.%dt%s" % (threads, ".busy" if busy else ""))
+    # The competitor: one busy loop on its own, as another user's job
+    hog = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if busy else None
+    try:
+        t0 = time.time()
+        with open(log, "w") as f:
+            proc = subprocess.Popen(["sphFoam", "-case", case.path], stdout=f, stderr=subprocess.STDOUT, env=env)
+            _, status, usage = os.wait4(proc.pid, 0)
+        wall = time.time() - t0
+    finally:
+        if hog:
+            hog.kill()
+            hog.wait()
     text = open(log).read()
     if status != 0:
         print(text[-2000:])
@@ -175,27 +195,35 @@ for dim in [args.dim]:
         # --repeat runs alternating over the thread counts, the fastest
         # counting (host noise only ever slows a run down)
         threads = [int(t) for t in args.threads.split(",")]
+        modes = [False, True] if args.busy else [False]
         best = {}
         for r in range(args.repeat):
+            for busy in modes:
+                for th in threads:
+                    res = run(case, th, busy)
+                    if (th, busy) not in best or res[0] > best[th, busy][0]:
+                        best[th, busy] = res
+        for busy in modes:
             for th in threads:
-                res = run(case, th)
-                if th not in best or res[0] > best[th][0]:
-                    best[th] = res
-        for th in threads:
-            rate, rss, nf, ntot, wall = best[th]
-            bpp = (rss - base_rss)/ntot
-            rows.append((dim, nf, ntot, th, rate, 1e9/rate, bpp, wall))
-            print("%dD  fluid %8d  total %8d  threads %d  %.3e particle-steps/s  %6.1f ns/particle-step"
-                  "  %5.0f bytes/particle  (%.1f s)" % rows[-1])
-            sys.stdout.flush()
+                rate, rss, nf, ntot, wall = best[th, busy]
+                bpp = (rss - base_rss)/ntot
+                rows.append((dim, nf, ntot, th, rate, 1e9/rate, bpp, wall, busy))
+                print("%dD  fluid %8d  total %8d  threads %d  %.3e particle-steps/s  %6.1f ns/particle-step"
+                      "  %5.0f bytes/particle  (%.1f s)%s" % (rows[-1][:8] + (" with a busy process" if busy else "",)))
+                if busy and th != threads[0] and (threads[0], True) in best:
+                    print("    %d threads against %d with the busy process: %.2f"
+                          % (th, threads[0], rate/best[threads[0], True][0]))
+                sys.stdout.flush()
 
 with open(os.path.join(args.out, "benchmark.csv"), "w") as f:
-    f.write("dim,fluid,total,threads,particle_steps_per_s,ns_per_particle_step,bytes_per_particle,wall_s\n")
+    f.write("dim,fluid,total,threads,particle_steps_per_s,ns_per_particle_step,bytes_per_particle,wall_s,busy\n")
     for r in rows:
-        f.write("%d,%d,%d,%d,%.6g,%.4g,%.1f,%.2f\n" % r)
+        f.write("%d,%d,%d,%d,%.6g,%.4g,%.1f,%.2f,%d\n" % r)
 with open(os.path.join(args.out, "benchmark.md"), "w") as f:
-    f.write("| dim | fluid particles | all particles | threads | particle-steps/s | ns/particle-step | bytes/particle |\n")
-    f.write("|---|---|---|---|---|---|---|\n")
+    f.write("| dim | fluid particles | all particles | threads | particle-steps/s | ns/particle-step | bytes/particle |"
+            + (" machine |\n" if args.busy else "\n"))
+    f.write("|---|---|---|---|---|---|---|" + ("---|\n" if args.busy else "\n"))
     for r in rows:
-        f.write("| %dD | %d | %d | %d | %.3g | %.1f | %.0f |\n" % r[:7])
+        f.write("| %dD | %d | %d | %d | %.3g | %.1f | %.0f |" % r[:7]
+                + ((" busy process |\n" if r[8] else " quiet |\n") if args.busy else "\n"))
 print("wrote", os.path.join(args.out, "benchmark.md"))

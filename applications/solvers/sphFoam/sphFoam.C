@@ -41,6 +41,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "threadPolicy.H"
 #include "Time.H"
 #include "sphSystem.H"
 #include "cloudIO.H"
@@ -54,6 +55,9 @@ using namespace Foam;
 
 int main(int argc, char *argv[])
 {
+    // Before anything else: it may execute the application again
+    SPH::threadPolicy::apply(argc, argv);
+
     argList::addNote
     (
         "Weakly-compressible SPH solver"

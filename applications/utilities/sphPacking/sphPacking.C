@@ -89,6 +89,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "threadPolicy.H"
 #include "caseLock.H"
 #include "Time.H"
 #include "IOdictionary.H"
@@ -388,6 +389,9 @@ void run
 
 int main(int argc, char *argv[])
 {
+    // Before anything else: it may execute the application again
+    SPH::threadPolicy::apply(argc, argv);
+
     argList::addNote
     (
         "Fill fluid and wall regions of any geometry with particles, pack"

@@ -1,6 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 #include "sphSettings.H"
 #include "dictionaryCheck.H"
+#include "threadPolicy.H"
 #include "uniformDimensionedFields.H"
 #include <cmath>
 
@@ -476,6 +477,10 @@ void Foam::SPH::sphSettings::describe
     {
         Info<< " (fewer than minParticlesPerThread "
             << minParticlesPerThread_ << " particles per thread)";
+    }
+    if (nThreads > 1)
+    {
+        Info<< nl << "    idle threads: " << threadPolicy::describe().c_str();
     }
     Info<< endl;
 }
