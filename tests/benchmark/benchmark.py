@@ -49,6 +49,8 @@ ap.add_argument("--switches", action="store_true",
                 help="cost of each switch: the configuration with one option changed at a time")
 ap.add_argument("--busy", action="store_true",
                 help="each run also with a competing busy process (both reported)")
+ap.add_argument("--adapt-threads", default="yes", choices=["yes", "no"],
+                help="sphProperties adaptThreads (the thread count follows the cores obtained)")
 args = ap.parse_args()
 
 # One option changed at a time from the reference configuration (--switches)
@@ -102,7 +104,8 @@ def make_case(nFluid, dim, changes=None, tag=""):
                    "viscosity": {"type": "artificial", "alpha": 0.02}},
          "densityDiffusion": {"type": args.diffusion, "delta": 0.1},
          "walls": {"type": "adami", "slip": "freeSlip"},
-         "timeScheme": {"type": "kickDriftKick"}}
+         "timeScheme": {"type": "kickDriftKick"},
+         "adaptThreads": args.adapt_threads == "yes"}
     for k, v in (changes or {}).items():
         if k == "fluid":
             # a viscosity type, or (type, its other entries)

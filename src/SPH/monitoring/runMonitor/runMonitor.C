@@ -40,7 +40,14 @@ Foam::SPH::runMonitor::runMonitor(const Time& runTime, const label logInterval)
     lastReportCpu_(0),
     nThreads_(1),
     maxThreads_(1),
+    startThreads_(1),
     bestRate_(0),
+    adapter_(),
+    windowSteps_(1),
+    windowStep_(0),
+    windowWall_(0),
+    windowCpu_(0),
+    windowParticleSteps_(0),
     machWarned_(0),
     startFluidMass_(0)
 {}
@@ -51,7 +58,8 @@ Foam::SPH::runMonitor::runMonitor(const Time& runTime, const label logInterval)
 void Foam::SPH::runMonitor::setThreads
 (
     const label nParticles,
-    const label minPerThread
+    const label minPerThread,
+    const bool adapt
 )
 {
     #ifdef _OPENMP
@@ -69,6 +77,20 @@ void Foam::SPH::runMonitor::setThreads
         omp_set_num_threads(nThreads_);
     }
     #endif
+    startThreads_ = nThreads_;
+    if (adapt && nThreads_ > 1)
+    {
+        adapter_.reset(new threadAdapter(nThreads_));
+    }
+}
+
+
+void Foam::SPH::runMonitor::useThreads(const int n)
+{
+    #ifdef _OPENMP
+    omp_set_num_threads(n);
+    #endif
+    nThreads_ = n;
 }
 
 
@@ -78,6 +100,8 @@ void Foam::SPH::runMonitor::start(const scalar fluidMass)
     startWall_ = clock_.elapsedTime();
     lastReportWall_ = startWall_;
     lastReportCpu_ = processCpuTime();
+    windowWall_ = startWall_;
+    windowCpu_ = lastReportCpu_;
 }
 
 
@@ -85,6 +109,32 @@ void Foam::SPH::runMonitor::stepDone(const label nFluid)
 {
     ++step_;
     particleSteps_ += nFluid;
+
+    if (!adapter_ || ++windowStep_ < windowSteps_) return;
+    const double now = clock_.elapsedTime();
+    const double dtWall = now - windowWall_;
+    if (dtWall < 0.2)
+    {
+        // Too short to time: a longer window
+        windowSteps_ *= 2;
+        return;
+    }
+    const double cpu = processCpuTime();
+    const double rate = (particleSteps_ - windowParticleSteps_)/dtWall;
+    const double cores = (cpu - windowCpu_)/dtWall;
+    windowStep_ = 0;
+    windowWall_ = now;
+    windowCpu_ = cpu;
+    windowParticleSteps_ = particleSteps_;
+    useThreads(adapter_->endWindow(rate, cores));
+    if (adapter_->changed() && adapter_->changes() <= 10)
+    {
+        Info<< "    Threads: " << adapter_->previousThreads() << " -> "
+            << nThreads_ << " (" << rate << " particle-steps/s against "
+            << adapter_->previousRate() << "; cores obtained " << cores
+            << (adapter_->changes() == 10 ? "; further changes not logged" : "")
+            << ")" << endl;
+    }
 }
 
 
@@ -163,7 +213,12 @@ void Foam::SPH::runMonitor::report(const snapshot& s, const bool force)
         const scalar m = s.fluidMass;
         Info<< nl << "Summary: " << step_ << " steps, "
             << particleSteps_/std::max(now - startWall_, 1e-9)
-            << " particle-steps/s on " << nThreads_ << " threads" << nl
+            << " particle-steps/s on " << nThreads_ << " threads";
+        if (adapter_)
+        {
+            Info<< " (" << adapter_->changes() << " thread-count changes)";
+        }
+        Info<< nl
             << "    fluid mass " << m << " (start " << startFluidMass_
             << ", relative change " << (m - startFluidMass_)/startFluidMass_
             << ")" << nl

@@ -13,6 +13,11 @@ Description
     Summary (fluid mass balance, particles removed, wall-guard
     corrections, largest Mach number).
 
+    Adaptive threads (adaptThreads yes, the default): the steps are timed
+    in windows of at least 0.2 s and the thread count of the next window
+    comes from Foam::SPH::threadAdapter (fewer threads while another
+    process holds a core); each change is logged.
+
 SourceFiles
     runMonitor.C
 
@@ -26,6 +31,8 @@ License
 
 #include "Time.H"
 #include "clockTime.H"
+#include "threadAdapter.H"
+#include <memory>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -69,11 +76,27 @@ private:
         scalar lastReportCpu_;
         int nThreads_;
         int maxThreads_;
+        //- Threads after setThreads (the most adaptation uses)
+        int startThreads_;
         //- Best throughput seen (particle-steps/s), for the starvation note
         scalar bestRate_;
+        // Adaptive threads (null: off)
+            std::unique_ptr<threadAdapter> adapter_;
+            //- Steps per timing window (grown to last >= 0.2 s)
+            label windowSteps_;
+            label windowStep_;
+            scalar windowWall_;
+            scalar windowCpu_;
+            label windowParticleSteps_;
+
         //- Mach number of the last warning (0: none yet)
         scalar machWarned_;
         scalar startFluidMass_;
+
+    // Private Member Functions
+
+        //- The OpenMP threads of the next parallel loops
+        void useThreads(const int n);
 
 public:
 
@@ -82,8 +105,14 @@ public:
 
     // Member Functions
 
-        //- Limit the OpenMP threads to one per minPerThread particles
-        void setThreads(const label nParticles, const label minPerThread);
+        //- Limit the OpenMP threads to one per minPerThread particles;
+        //  adapt: the count follows the cores obtained
+        void setThreads
+        (
+            const label nParticles,
+            const label minPerThread,
+            const bool adapt
+        );
 
         //- Threads used and available
         int nThreads() const { return nThreads_; }

@@ -104,7 +104,8 @@ void Foam::SPH::sphSettings::checkEntries() const
         dict,
         {
             "dimension", "dx", "cloudName", "logInterval",
-            "minParticlesPerThread", "maxDensityVariation", "kernel", "fluid",
+            "minParticlesPerThread", "adaptThreads", "maxDensityVariation",
+            "kernel", "fluid",
             "densityDiffusion", "walls", "timeScheme", "shifting",
             "kernelCorrection", "tensileInstabilityControl",
             "densityEquation", "pressureGradient", "gravityRampTime",
@@ -162,6 +163,7 @@ void Foam::SPH::sphSettings::readScalars()
             << "Entry 'minParticlesPerThread' must be >= 1, found "
             << minParticlesPerThread_ << exit(FatalIOError);
     }
+    adaptThreads_ = dict.getOrDefault<bool>("adaptThreads", true);
     maxDensityVariation_ =
         dict.getOrDefault<scalar>("maxDensityVariation", 0.5);
     if (!(maxDensityVariation_ > 0))
@@ -387,6 +389,7 @@ Foam::SPH::sphSettings::sphSettings
     dx_(0),
     logInterval_(100),
     minParticlesPerThread_(1000),
+    adaptThreads_(true),
     maxDensityVariation_(0.5),
     kgcContinuity_(false),
     kgcMomentum_(false),

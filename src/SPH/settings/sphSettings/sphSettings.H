@@ -55,6 +55,8 @@ Usage
         logInterval | steps between log lines                  | no  | 100
         minParticlesPerThread | fewer particles per thread than
                      this: fewer OpenMP threads than OMP_NUM_THREADS | no | 1000
+        adaptThreads | the thread count follows the cores the run
+                     obtains (see Foam::SPH::runMonitor)       | no  | yes
         maxDensityVariation | blow-up threshold on rho/rho0    | no  | 0.5
         gravityRampTime | g(t) = g (sin((t/tr - 1/2) pi) + 1)/2 for t < tr
                      (Adami et al. 2012), settles a tank at rest  | no  | 0
@@ -177,6 +179,7 @@ class sphSettings
         word cloudName_;
         label logInterval_;
         label minParticlesPerThread_;
+        bool adaptThreads_;
         scalar maxDensityVariation_;
 
         autoPtr<kernel> kernel_;
@@ -260,6 +263,7 @@ public:
         const word& cloudName() const { return cloudName_; }
         label logInterval() const { return logInterval_; }
         label minParticlesPerThread() const { return minParticlesPerThread_; }
+        bool adaptThreads() const { return adaptThreads_; }
         scalar maxDensityVariation() const { return maxDensityVariation_; }
 
         const kernel& kern() const { return kernel_(); }

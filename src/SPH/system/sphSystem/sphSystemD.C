@@ -220,7 +220,10 @@ void Foam::SPH::sphSystemD<D>::initialise()
     }
     startChecks<D>(runTime_, settings_, dict_, ps_, box_, g_).run();
 
-    monitor_.setThreads(ps_.nOwned, settings_.minParticlesPerThread());
+    monitor_.setThreads
+    (
+        ps_.nOwned, settings_.minParticlesPerThread(), settings_.adaptThreads()
+    );
     Info<< "SPH system: " << D << "D, " << ps_.nOwned << " particles ("
         << ps_.nFluid() << " fluid, " << ps_.nOwned - ps_.nFluid()
         << " wall)" << nl;
