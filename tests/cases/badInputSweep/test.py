@@ -229,6 +229,7 @@ inputs = [
     ("walls slip partial", sph(setv(["walls", "slip"], "partial")), [r"slip", SPHP]),
     ("walls velocityExtrapolation linear", sph(setv(["walls", "velocityExtrapolation"], "linear")),
      [r"Entry 'velocityExtrapolation'", SPHP]),
+    ("adaptThreads not a switch", sph(setv(["adaptThreads"], "sometimes")), [r"adaptThreads", SPHP]),
     ("shifting velocity mean", sph(setv(["shifting"], {"type": "fickian", "velocity": "mean"})),
      [r"Entry 'velocity'", SPHP]),
     ("densityEquation unknown", sph(setv(["densityEquation"], "integral")), [r"Entry 'densityEquation'", SPHP]),
