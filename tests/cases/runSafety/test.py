@@ -9,8 +9,10 @@
     complete, and the run restarts from the latest of them once space is
     free (a tmpfs of a few hundred kB; needs root to mount, as CI has);
   - a read-only case directory is refused before anything runs;
-  - under load: with busy processes on every core, a 2-thread run says in
-    its log that it is starved (threads, cores obtained, throughput)."""
+  - under load: with busy processes on every core, a 2-thread run gives in
+    its log the threads and the cores they obtain, and says that it is
+    starved or goes down to one thread (adaptThreads, the default:
+    "Threads: 2 -> 1"; it stays on two where one is not 10 % faster)."""
 import os
 import re
 import shutil
@@ -156,7 +158,9 @@ finally:
     for b in busy:
         b.kill()
 log = load.log("sphFoam")
-m = re.findall(r"threads 2 \(([0-9.]+) cores\)", log)
+m = re.findall(r"threads ([12]) \(([0-9.]+) cores\)", log)
 c.check("under load: the log gives threads and the cores obtained", rc == 0 and len(m) >= 2, "(%s)" % m[:4])
-c.check("under load: the log says the run is starved", "Starved: 2 threads obtained" in log)
+c.check("under load: the run says it is starved or goes down to one thread",
+        "Starved: 2 threads obtained" in log or "Threads: 2 -> 1" in log,
+        "(%s)" % [l.strip()[:120] for l in log.splitlines() if "Threads:" in l or "Starved" in l][:3])
 c.finish()

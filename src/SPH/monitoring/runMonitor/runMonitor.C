@@ -204,8 +204,11 @@ void Foam::SPH::runMonitor::report(const snapshot& s, const bool force)
         Info<< "    Starved: " << nThreads_ << " threads obtained " << cores
             << " cores since the last report (" << rate
             << " particle-steps/s, best so far " << bestRate_
-            << "): another process competes for the cores; fewer threads"
-            << " (OMP_NUM_THREADS) run faster on a busy machine" << endl;
+            << "): another process competes for the cores; "
+            << (adapter_
+              ? "the thread count adapts (adaptThreads)"
+              : "fewer threads (OMP_NUM_THREADS) run faster on a busy machine")
+            << endl;
     }
 
     if (force)
