@@ -1,6 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 #include "adamiWall.H"
 #include "addToRunTimeSelectionTable.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -21,38 +22,20 @@ namespace wallBoundaries
 Foam::SPH::wallBoundaries::adamiWall::adamiWall(const dictionary& dict)
 :
     wallBoundary(dict),
-    noSlip_(true),
-    noTension_(dict.getOrDefault<bool>("noTension", false)),
-    mirror_(false),
-    guardCount_(0)
-{
-    const word slip(dict.getOrDefault<word>("slip", "noSlip"));
-    if (slip == "noSlip")
-    {
-        noSlip_ = true;
-    }
-    else if (slip == "freeSlip")
-    {
-        noSlip_ = false;
-    }
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'slip' must be noSlip or freeSlip, found " << slip
-            << exit(FatalIOError);
-    }
-    const word extrapolation
+    noSlip_
     (
-        dict.getOrDefault<word>("velocityExtrapolation", "shepard")
-    );
-    if (extrapolation != "shepard" && extrapolation != "mirror")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'velocityExtrapolation' must be shepard or mirror,"
-            << " found " << extrapolation << exit(FatalIOError);
-    }
-    mirror_ = extrapolation == "mirror";
-}
+        !dictionaryCheck::isAlternative(dict, "slip", "noSlip", "freeSlip")
+    ),
+    noTension_(dict.getOrDefault<bool>("noTension", false)),
+    mirror_
+    (
+        dictionaryCheck::isAlternative
+        (
+            dict, "velocityExtrapolation", "shepard", "mirror"
+        )
+    ),
+    guardCount_(0)
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -137,6 +137,25 @@ void Foam::SPH::dictionaryCheck::mustBeDict
 }
 
 
+bool Foam::SPH::dictionaryCheck::isAlternative
+(
+    const dictionary& dict,
+    const word& key,
+    const word& usual,
+    const word& alternative
+)
+{
+    const word value(dict.getOrDefault<word>(key, usual));
+    if (value != usual && value != alternative)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' must be " << usual << " or "
+            << alternative << ", found " << value << exit(FatalIOError);
+    }
+    return value == alternative;
+}
+
+
 bool Foam::SPH::dictionaryCheck::preRead
 (
     const fileName& file,

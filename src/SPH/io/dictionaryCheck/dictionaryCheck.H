@@ -51,6 +51,16 @@ void finiteScalars(const dictionary& dict);
 //  (a word where a block is expected, e.g. 'kernel wendlandC2;')
 void mustBeDict(const dictionary& dict, const word& name);
 
+//- Whether the word entry 'key' of dict (default: the usual choice) is the
+//  alternative; any other word is a FatalIOError naming the entry and file
+bool isAlternative
+(
+    const dictionary& dict,
+    const word& key,
+    const word& usual,
+    const word& alternative
+);
+
 //- Read a dictionary file with floating-point traps off (an overflowing
 //  number reads as inf instead of raising SIGFPE), then check that every
 //  number is finite.  Returns false if the file does not exist.

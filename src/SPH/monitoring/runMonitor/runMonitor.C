@@ -40,7 +40,6 @@ Foam::SPH::runMonitor::runMonitor(const Time& runTime, const label logInterval)
     lastReportCpu_(0),
     nThreads_(1),
     maxThreads_(1),
-    startThreads_(1),
     bestRate_(0),
     adapter_(),
     windowSteps_(1),
@@ -77,7 +76,6 @@ void Foam::SPH::runMonitor::setThreads
         omp_set_num_threads(nThreads_);
     }
     #endif
-    startThreads_ = nThreads_;
     if (adapt && nThreads_ > 1)
     {
         adapter_.reset(new threadAdapter(nThreads_));

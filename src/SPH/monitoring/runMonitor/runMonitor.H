@@ -76,8 +76,6 @@ private:
         scalar lastReportCpu_;
         int nThreads_;
         int maxThreads_;
-        //- Threads after setThreads (the most adaptation uses)
-        int startThreads_;
         //- Best throughput seen (particle-steps/s), for the starvation note
         scalar bestRate_;
         // Adaptive threads (null: off)

@@ -62,27 +62,6 @@ void probesMoved(const Foam::dictionary& dict)
         << exit(FatalIOError);
 }
 
-//- Whether the word entry 'key' (default: the usual choice) is the
-//  alternative; any other word is refused, naming the entry and the file
-bool isAlternative
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::word& usual,
-    const Foam::word& alternative
-)
-{
-    using namespace Foam;
-    const word value(dict.getOrDefault<word>(key, usual));
-    if (value != usual && value != alternative)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' must be " << usual << " or "
-            << alternative << ", found " << value << exit(FatalIOError);
-    }
-    return value == alternative;
-}
-
 } // End anonymous namespace
 
 
@@ -222,9 +201,15 @@ void Foam::SPH::sphSettings::readModels()
     tic_ = dict.getOrDefault<bool>("tensileInstabilityControl", false);
 
     summationDensity_ =
-        isAlternative(dict, "densityEquation", "continuity", "summation");
+        dictionaryCheck::isAlternative
+        (
+            dict, "densityEquation", "continuity", "summation"
+        );
     pressureDifference_ =
-        isAlternative(dict, "pressureGradient", "symmetric", "difference");
+        dictionaryCheck::isAlternative
+        (
+            dict, "pressureGradient", "symmetric", "difference"
+        );
     if (summationDensity_ && diffusion_->type() != "none")
     {
         FatalIOErrorInFunction(dict)
