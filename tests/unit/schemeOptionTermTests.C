@@ -721,6 +721,14 @@ void checkPressureDifference()
     const std::vector<int>& interior = d1.second;
     double maxLevel = 0, maxKC = 0, maxSymKC = 0, maxSurface = 0;
     label nInt = 0, nNear = 0;
+    // The symmetric form's sums are taken in SIMD lanes (another order
+    // than the difference form's one-by-one loop): the same to round-off
+    // of the largest acceleration there
+    double scaleNear = 0;
+    for (std::size_t i = 0; i < interior.size(); ++i)
+    {
+        if (near[i]) scaleNear = std::max(scaleNear, mag(s1.first[i]));
+    }
     limitedChecks lim;
     for (std::size_t i = 0; i < interior.size(); ++i)
     {
@@ -730,7 +738,7 @@ void checkPressureDifference()
             maxSurface = std::max(maxSurface, mag(d1.first[i] - s1.first[i]));
             lim([&]
             {
-                EXPECT_EQ(mag(d1.first[i] - s1.first[i]), 0.0)
+                EXPECT_LE(mag(d1.first[i] - s1.first[i]), 1e-14*scaleNear)
                     << D << "D near the free faces the symmetric form is kept";
             });
             continue;

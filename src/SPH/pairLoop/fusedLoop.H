@@ -6,9 +6,17 @@ Description
         for each owned i (OpenMP, guided):
             select(i) false: skip(i), next
             accumulators of every term value-initialised, begin(i)
-            scan(i) true: for each neighbour j != i within the support
-                r, F(r), F V_j (and W(r) when a term needs it) once,
-                then pair() of every term, in list order
+            scan(i) true:
+                every term has a lane form (pairLanes.H):
+                    the neighbours j != i within the support gathered into
+                    a compact list (neighbourGather.H), r, F, F V_j (and
+                    W) in one vectorised pass, then pairLanes() of every
+                    term on blocks of pairLanes pairs, reduceLanes()
+                    (compiled for generic x86-64, x86-64-v3 and v4, chosen
+                    by the CPU at load time)
+                otherwise: for each neighbour j != i within the support
+                    r, F(r), F V_j (and W(r)) once, then pair() of every
+                    term, in list order
             finish() of every term in list order into the rates,
             store(i, rates)
 
@@ -27,8 +35,13 @@ License
 
 #include "pairTerm.H"
 #include "cellList.H"
+#include "pairLanes.H"
+#include "neighbourGather.H"
+#include <tuple>
 #include <cmath>
 #include <utility>
+#include <vector>
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -95,11 +108,131 @@ inline void finishAll
 } // End namespace detail
 
 
+namespace detail
+{
+
+//- r, F(r), V_j, F V_j (and W(r)) of the gathered pairs [0, nb), the
+//  null pairs [nb, padded) zero
+template<int D, bool needsW, class Kernel>
+SPH_LANE_INLINE void kernelPass
+(
+    const Kernel& kern,
+    const double* __restrict__ V,
+    const label nb,
+    const label padded,
+    pairBuffer<D>& buf
+)
+{
+    const label* __restrict__ jb = buf.j.data();
+    const double* __restrict__ r2b = buf.r2.data();
+    double* __restrict__ rb = buf.r.data();
+    double* __restrict__ Fb = buf.F.data();
+    double* __restrict__ FVb = buf.FV.data();
+    double* __restrict__ Vb = buf.Vj.data();
+    double* __restrict__ Wb = buf.W.data();
+
+    #pragma omp simd
+    for (label q = 0; q < nb; ++q)
+    {
+        const double r = std::sqrt(r2b[q]);
+        const double F = kern.F(r);
+        const double Vj = V[jb[q]];
+        rb[q] = r;
+        Fb[q] = F;
+        Vb[q] = Vj;
+        FVb[q] = F*Vj;
+        if constexpr (needsW) Wb[q] = kern.W(r);
+    }
+    for (label q = nb; q < padded; ++q)
+    {
+        rb[q] = kern.R;
+        Fb[q] = 0;
+        Vb[q] = 0;
+        FVb[q] = 0;
+        Wb[q] = 0;
+    }
+}
+
+
+template<int D, class Sums, class LaneSums, class... Terms, std::size_t... I>
+SPH_LANE_INLINE void pairLanesAll
+(
+    LaneSums& lanes,
+    const Sums& sums,
+    const laneGeometry<D>& g,
+    std::index_sequence<I...>,
+    const Terms&... terms
+)
+{
+    (terms.pairLanes(std::get<I>(lanes), sums.template at<I>(), g), ...);
+}
+
+template<class Sums, class LaneSums, class... Terms, std::size_t... I>
+SPH_LANE_INLINE void reduceLanesAll
+(
+    Sums& sums,
+    const LaneSums& lanes,
+    std::index_sequence<I...>,
+    const Terms&... terms
+)
+{
+    (terms.reduceLanes(sums.template at<I>(), std::get<I>(lanes)), ...);
+}
+
+//- The lanes of one particle: gather, kernel pass, blocks, reduction.
+//  Compiled for the generic x86-64 and for x86-64-v3 (AVX2, FMA) and v4
+//  (AVX-512), the loader choosing by the CPU (the distributed library
+//  runs on any x86-64).
+template<int D, class Kernel, class Sums, class... Terms>
+__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+void particleLanes
+(
+    const cellList<D>& cells,
+    const Vec<D>* __restrict__ p,
+    const double* __restrict__ V,
+    const label i,
+    const Kernel& kern,
+    pairBuffer<D>& buf,
+    Sums& sums,
+    const Terms&... terms
+)
+{
+    constexpr bool needsW = (false || ... || Terms::needsW);
+
+    label padded = 0;
+    const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
+    kernelPass<D, needsW>(kern, V, nb, padded, buf);
+
+    std::tuple<typename Terms::laneAccumulator...> lanes{};
+    const auto seq = std::index_sequence_for<Terms...>();
+
+    for (label q = 0; q < padded; q += pairLanes)
+    {
+        laneGeometry<D> g;
+        g.j = buf.j.data() + q;
+        for (int d = 0; d < D; ++d) g.rij[d] = laneLoad(buf.rij[d].data() + q);
+        g.r2 = laneLoad(buf.r2.data() + q);
+        g.r = laneLoad(buf.r.data() + q);
+        g.F = laneLoad(buf.F.data() + q);
+        g.FV = laneLoad(buf.FV.data() + q);
+        g.Vj = laneLoad(buf.Vj.data() + q);
+        if constexpr (needsW) g.W = laneLoad(buf.W.data() + q);
+        pairLanesAll<D>(lanes, sums, g, seq, terms...);
+    }
+    reduceLanesAll(sums, lanes, seq, terms...);
+}
+
+} // End namespace detail
+
+
 //- The fused loop over the owned particles [0, n).
 //  select(i): compute particle i; scan(i): visit its neighbours (else the
 //  terms finish on empty sums); skip(i): for an unselected particle;
 //  store(i, rates): the rates of a finished one; init(i): the rates'
 //  start value (body forces).
+//  Where every term has a lane form (pairLanes.H) the neighbours are
+//  gathered into a compact list and evaluated in blocks of pairLanes;
+//  otherwise one by one in the cells' order.
 template
 <
     int D, class Kernel,
@@ -123,46 +256,64 @@ void fusedLoop
 {
     typedef termSums<Terms...> sumsType;
     constexpr bool needsW = (false || ... || Terms::needsW);
+    constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
     const auto seq = std::index_sequence_for<Terms...>();
+    const Vec<D>* __restrict__ p = x.data();
 
-    #pragma omp parallel for schedule(guided, 64)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel
     {
-        if (!select(i))
-        {
-            skip(i);
-            continue;
-        }
-        sumsType sums;
-        detail::beginAll<D>(i, sums, seq, terms...);
+        // One list per thread, kept between loops
+        static thread_local pairBuffer<D> buf;
 
-        if (scan(i))
+        #pragma omp for schedule(guided, 64)
+        for (label i = 0; i < n; ++i)
         {
-            cells.forNeighbours
-            (
-                x[i], x,
-                [&](const label j, const Vec<D>& rij, const double r2)
-                __attribute__((always_inline))
+            if (!select(i))
+            {
+                skip(i);
+                continue;
+            }
+            sumsType sums;
+            detail::beginAll<D>(i, sums, seq, terms...);
+
+            if (scan(i))
+            {
+                if constexpr (lanes)
                 {
-                    if (j == i) return;
-                    pairGeometry<D> g;
-                    g.j = j;
-                    g.rij = rij;
-                    g.r2 = r2;
-                    g.r = std::sqrt(r2);
-                    g.F = kern.F(g.r);
-                    g.Vj = V[j];
-                    g.FV = g.F*g.Vj;
-                    if constexpr (needsW) g.W = kern.W(g.r);
-                    detail::pairAll<D>(sums, g, seq, terms...);
+                    detail::particleLanes<D>
+                    (
+                        cells, p, V, i, kern, buf, sums, terms...
+                    );
                 }
-            );
-        }
+                else
+                {
+                    cells.forNeighbours
+                    (
+                        x[i], x,
+                        [&](const label j, const Vec<D>& rij, const double r2)
+                        __attribute__((always_inline))
+                        {
+                            if (j == i) return;
+                            pairGeometry<D> g;
+                            g.j = j;
+                            g.rij = rij;
+                            g.r2 = r2;
+                            g.r = std::sqrt(r2);
+                            g.F = kern.F(g.r);
+                            g.Vj = V[j];
+                            g.FV = g.F*g.Vj;
+                            if constexpr (needsW) g.W = kern.W(g.r);
+                            detail::pairAll<D>(sums, g, seq, terms...);
+                        }
+                    );
+                }
+            }
 
-        particleRates<D> out;
-        init(i, out);
-        detail::finishAll<D>(i, sums, out, seq, terms...);
-        store(i, out);
+            particleRates<D> out;
+            init(i, out);
+            detail::finishAll<D>(i, sums, out, seq, terms...);
+            store(i, out);
+        }
     }
 }
 

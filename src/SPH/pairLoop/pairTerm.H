@@ -44,6 +44,10 @@ Description
     };
     \endverbatim
 
+    A term may also have a lane form (hasLanes, laneAccumulator,
+    pairLanes, reduceLanes: pairLanes.H), the same formula on a block of
+    pairs; the loop vectorises the lists whose terms all have it.
+
     Terms are finished in list order, so a term that reads another's sums
     (the kernel correction reads the renormalisation matrix) comes after it.
     grad_i W_ij = F_ij x_ij, x_ij = x_i - x_j, V_j = m_j/rho_j.
@@ -58,6 +62,7 @@ License
 
 #include "sphVector.H"
 #include "label.H"
+#include "pairLanes.H"
 #include <tuple>
 #include <type_traits>
 
@@ -129,6 +134,9 @@ public:
     template<std::size_t I>
     auto& at() { return std::get<I>(acc_); }
 
+    template<std::size_t I>
+    const auto& at() const { return std::get<I>(acc_); }
+
     //- The accumulator of term T, nullptr (of type const void*) when T is
     //  not in the list: use under 'if constexpr (Sums::template has<T>())'
     template<class T>
@@ -153,9 +161,21 @@ struct emptyTerm
     static constexpr bool needsW = false;
     template<class... Args>
     explicit emptyTerm(const Args&...) {}
+    static constexpr bool hasLanes = true;
     struct accumulator {};
+    struct laneAccumulator {};
     inline void begin(const label, accumulator&) const {}
     inline void pair(accumulator&, const pairGeometry<D>&) const {}
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator&, const accumulator&, const laneGeometry<D>&
+    ) const
+    {}
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator&, const laneAccumulator&
+    ) const
+    {}
     template<class Sums>
     inline void finish
     (

@@ -49,12 +49,18 @@ class densityDiffusionTerm
 public:
 
     static constexpr bool needsW = false;
+    static constexpr bool hasLanes = hasLaneForm<Correction>::value;
 
     struct accumulator
     {
         double rhoi;
         double diff;
         typename Correction::iValues ci;
+    };
+
+    struct laneAccumulator
+    {
+        lanePack diff;
     };
 
     template<class Model>
@@ -87,6 +93,30 @@ public:
         acc.diff += (type_[g.j] == fluidParticle) ? psi*g.FV : 0.0;
     }
 
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        lanePack psi = -2.0*(laneGather(rho_, g.j) - acc.rhoi);
+        if constexpr (Correction::corrects)
+        {
+            psi -= correction_.valueLanes(acc.ci, g);
+        }
+        la.diff += psi*g.FV*laneIs(type_, g.j, fluidParticle);
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        acc.diff += laneSum(la.diff);
+    }
+
     template<class Sums>
     inline void finish
     (
@@ -116,6 +146,7 @@ template<int D>
 struct noDiffusionCorrection
 {
     static constexpr bool corrects = false;
+    static constexpr bool hasLanes = true;
     struct iValues {};
     template<class Model>
     noDiffusionCorrection(const Model&, const evaluationState<D>&) {}

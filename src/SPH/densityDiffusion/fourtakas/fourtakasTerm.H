@@ -38,6 +38,7 @@ class fourtakas::correction
 public:
 
     static constexpr bool corrects = true;
+    static constexpr bool hasLanes = true;
     struct iValues {};
 
     correction(const fourtakas&, const evaluationState<D>& s)
@@ -50,6 +51,17 @@ public:
     inline double value(const iValues&, const pairGeometry<D>& g) const
     {
         return dot(gHydro_, g.rij);
+    }
+
+    SPH_LANE_INLINE lanePack valueLanes
+    (
+        const iValues&,
+        const laneGeometry<D>& g
+    ) const
+    {
+        lanePack s = {};
+        for (int d = 0; d < D; ++d) s += gHydro_[d]*g.rij[d];
+        return s;
     }
 };
 

@@ -65,6 +65,10 @@ private:
     std::vector<label> fill_;
     //- Marked points before sorted position k (countMarked)
     std::vector<label> markedBefore_;
+    //- The points' coordinates in sorted order (component d of point
+    //  order()[k] at [d][k]): the candidates of a row of cells are
+    //  contiguous there
+    std::vector<double> sorted_[D];
 
 public:
 
@@ -148,7 +152,17 @@ public:
         {
             order_[fill_[cellOf_[i]]++] = i;
         }
+        for (int d = 0; d < D; ++d) sorted_[d].resize(n);
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < n; ++k)
+        {
+            for (int d = 0; d < D; ++d) sorted_[d][k] = x[order_[k]][d];
+        }
     }
+
+    //- Component d of the points in sorted order, as they were at build()
+    //  (still so after the points are permuted with order())
+    const double* sortedCoord(const int d) const { return sorted_[d].data(); }
 
     //- Points in cell order: entry k of the sorted set is point order()[k]
     const std::vector<label>& order() const { return order_; }

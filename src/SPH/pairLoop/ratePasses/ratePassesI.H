@@ -245,6 +245,8 @@ void evaluatePasses
         models.shifting.consistent() && models.shifting.needsKernelSums();
 
     const continuityTerm<D> continuity(s, models.kgcContinuity);
+    // The trace only, where no matrix is formed
+    const continuityTerm<D, false> continuityTrace(s, false);
     const pressureGradientTerm<D> pressure
     (
         s, models.tic, models.kgcMomentum, models.pressureDifference
@@ -306,8 +308,8 @@ void evaluatePasses
                 (
                     kern, s, cells,
                     kernelSumsTerm<D>(s, kern.W0()),
-                    shifting, correction, continuity, viscous, diffusion,
-                    pressure
+                    shifting, correction, continuityTrace, viscous,
+                    diffusion, pressure
                 );
             }
             else
@@ -315,7 +317,7 @@ void evaluatePasses
                 detail::rateLoop<D>
                 (
                     kern, s, cells,
-                    shifting, continuity, viscous, diffusion, pressure
+                    shifting, continuityTrace, viscous, diffusion, pressure
                 );
             }
             if (models.summationDensity)

@@ -10,7 +10,8 @@ Description
 
     With the kernel correction (kernelCorrection { continuity yes; }) the
     divergence is L_i : T_i (renormalisationTerm before it in the list),
-    exact for linear velocity fields, where L_i is formed.  u_j is the
+    exact for linear velocity fields, where L_i is formed.  Without the
+    matrix in the list (Tensor false) only the diagonal of T_i is summed.  u_j is the
     particle velocity of wall neighbours too (the walls are at rest or move
     with it).
 
@@ -31,7 +32,7 @@ namespace Foam
 namespace SPH
 {
 
-template<int D>
+template<int D, bool Tensor = true>
 class continuityTerm
 {
     typedef Vec<D> vec;
@@ -43,11 +44,18 @@ class continuityTerm
 public:
 
     static constexpr bool needsW = false;
+    static constexpr bool hasLanes = true;
+    static constexpr int nB = Tensor ? D : 1;
 
     struct accumulator
     {
         vec ui;
-        double T[D][D];
+        double T[D][nB];
+    };
+
+    struct laneAccumulator
+    {
+        lanePack T[D][nB];
     };
 
     //- corrected: L_i : T_i where L_i is formed
@@ -62,7 +70,7 @@ public:
     {
         acc.ui = U_[i];
         for (int a = 0; a < D; ++a)
-            for (int b = 0; b < D; ++b)
+            for (int b = 0; b < (Tensor ? D : 1); ++b)
                 acc.T[a][b] = 0;
     }
 
@@ -70,8 +78,50 @@ public:
     {
         const vec uij = acc.ui - U_[g.j];
         for (int a = 0; a < D; ++a)
-            for (int b = 0; b < D; ++b)
-                acc.T[a][b] += uij[a]*g.FV*g.rij[b];
+        {
+            if constexpr (Tensor)
+            {
+                for (int b = 0; b < D; ++b)
+                    acc.T[a][b] += uij[a]*g.FV*g.rij[b];
+            }
+            else
+            {
+                acc.T[a][0] += uij[a]*g.FV*g.rij[a];
+            }
+        }
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        for (int a = 0; a < D; ++a)
+        {
+            const lanePack uij = acc.ui[a] - laneGather(U_, g.j, a);
+            if constexpr (Tensor)
+            {
+                for (int b = 0; b < D; ++b)
+                    la.T[a][b] += uij*g.FV*g.rij[b];
+            }
+            else
+            {
+                la.T[a][0] += uij*g.FV*g.rij[a];
+            }
+        }
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        for (int a = 0; a < D; ++a)
+            for (int b = 0; b < nB; ++b)
+                acc.T[a][b] += laneSum(la.T[a][b]);
     }
 
     template<class Sums>
@@ -85,7 +135,7 @@ public:
     {
         double div = 0;
         bool done = false;
-        if constexpr (Sums::template has<renormalisationTerm<D>>())
+        if constexpr (Tensor && Sums::template has<renormalisationTerm<D>>())
         {
             const auto* R = sums.template find<renormalisationTerm<D>>();
             if (corrected_ && R->corrected)
@@ -98,7 +148,7 @@ public:
         }
         if (!done)
         {
-            for (int a = 0; a < D; ++a) div += acc.T[a][a];
+            for (int a = 0; a < D; ++a) div += acc.T[a][Tensor ? a : 0];
         }
         out.dRhodt += rho_[i]*div;
     }

@@ -73,11 +73,17 @@ class pressureGradientTerm
 public:
 
     static constexpr bool needsW = false;
+    static constexpr bool hasLanes = true;
 
     struct accumulator
     {
         double pi;
         vec accP;
+    };
+
+    struct laneAccumulator
+    {
+        lanePack accP[D];
     };
 
     //- The pair sum (p_i + p_j) F V_j x_ij of i and j (sphForces uses it
@@ -120,6 +126,26 @@ public:
     inline void pair(accumulator& acc, const pairGeometry<D>& g) const
     {
         acc.accP += pairSum(acc.pi, p_[g.j], g.FV, g.rij);
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        const lanePack s = (acc.pi + laneGather(p_, g.j))*g.FV;
+        for (int d = 0; d < D; ++d) la.accP[d] += s*g.rij[d];
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        for (int d = 0; d < D; ++d) acc.accP[d] += laneSum(la.accP[d]);
     }
 
     template<class Sums>

@@ -48,6 +48,8 @@ class artificialViscosity::term
 
 public:
 
+    static constexpr bool hasLanes = true;
+
     term(const artificialViscosity& model, const evaluationState<D>& s)
     :
         base(s),
@@ -71,6 +73,27 @@ public:
         const double mPiF =
             m_[j]*alphaHc0_*vr*g.F/((g.r2 + eta2_)*0.5*(rhoi + rho_[j]));
         return mPiF*g.rij;
+    }
+
+    //- The same on a block of pairs
+    SPH_LANE_INLINE void pairAccelerationLanes
+    (
+        const vec& ui,
+        const double rhoi,
+        const laneGeometry<D>& g,
+        lanePack a[D]
+    ) const
+    {
+        lanePack vr = {};
+        for (int d = 0; d < D; ++d)
+        {
+            vr += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
+        }
+        vr = laneMin(vr, laneSplat(0.0));
+        const lanePack mPiF =
+            laneGather(m_, g.j)*alphaHc0_*vr*g.F
+           /((g.r2 + eta2_)*0.5*(rhoi + laneGather(rho_, g.j)));
+        for (int d = 0; d < D; ++d) a[d] = mPiF*g.rij[d];
     }
 };
 

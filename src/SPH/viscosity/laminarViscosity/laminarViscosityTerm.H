@@ -59,6 +59,15 @@ public:
         double N;
     };
 
+    static constexpr bool hasLanes = true;
+
+    struct laneAccumulator
+    :
+        public base::laneAccumulator
+    {
+        lanePack N;
+    };
+
     term(const laminarViscosity& model, const evaluationState<D>& s)
     :
         base(s),
@@ -77,6 +86,27 @@ public:
     {
         base::pair(acc, g);
         if (normalise_) acc.N -= g.F*g.r2*g.Vj;
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        base::pairLanes(la, acc, g);
+        if (normalise_) la.N -= g.F*g.r2*g.Vj;
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        base::reduceLanes(acc, la);
+        if (normalise_) acc.N += laneSum(la.N);
     }
 
     template<class Sums>
@@ -109,6 +139,25 @@ public:
         const double c =
             m_[j]*nu_*(rhoi + rho_[j])/(rhoi*rho_[j])*g.F*g.r2/(g.r2 + eta2_);
         return c*vij;
+    }
+
+    //- The same on a block of pairs
+    SPH_LANE_INLINE void pairAccelerationLanes
+    (
+        const vec& ui,
+        const double rhoi,
+        const laneGeometry<D>& g,
+        lanePack a[D]
+    ) const
+    {
+        const lanePack rhoj = laneGather(rho_, g.j);
+        const lanePack c =
+            laneGather(m_, g.j)*nu_*(rhoi + rhoj)/(rhoi*rhoj)*g.F*g.r2
+           /(g.r2 + eta2_);
+        for (int d = 0; d < D; ++d)
+        {
+            a[d] = c*(ui[d] - laneGather(Uw_, g.j, d));
+        }
     }
 };
 

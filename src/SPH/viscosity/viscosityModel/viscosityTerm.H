@@ -51,6 +51,12 @@ public:
         vec accV;
     };
 
+    //- For the derived terms with a lane form (pairAccelerationLanes)
+    struct laneAccumulator
+    {
+        lanePack accV[D];
+    };
+
     explicit viscosityTerm(const evaluationState<D>& s)
     :
         U_(s.ps.U.data()),
@@ -73,6 +79,32 @@ public:
         (
             acc.ui, acc.rhoi, g
         );
+    }
+
+    template<class LaneAccumulator, class Accumulator>
+    SPH_LANE_INLINE void pairLanes
+    (
+        LaneAccumulator& la,
+        const Accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        lanePack a[D];
+        static_cast<const Derived&>(*this).pairAccelerationLanes
+        (
+            acc.ui, acc.rhoi, g, a
+        );
+        for (int d = 0; d < D; ++d) la.accV[d] += a[d];
+    }
+
+    template<class Accumulator, class LaneAccumulator>
+    SPH_LANE_INLINE void reduceLanes
+    (
+        Accumulator& acc,
+        const LaneAccumulator& la
+    ) const
+    {
+        for (int d = 0; d < D; ++d) acc.accV[d] += laneSum(la.accV[d]);
     }
 
     template<class Sums>

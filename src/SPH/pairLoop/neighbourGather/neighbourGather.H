@@ -1,0 +1,113 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The compact neighbour list of one particle for the lanes of the fused
+    pair loop (pairLanes.H): the points j != i of the cells around x_i with
+    |x_i - x_j|^2 < R^2, in the cells' order, as j, x_ij and r^2 arrays,
+    padded with null pairs (j = i, x_ij = 0, r^2 = R^2) to a whole number
+    of blocks of pairLanes.
+
+    Two implementations give the same list:
+    - scalar: every candidate is written and kept by advancing the count
+      (no branch per candidate: the in/out pattern of a cell's candidates
+      is random, and a mispredicted branch costs more than the test);
+    - AVX-512 (where the CPU has AVX-512 F and VL): eight candidates at a
+      time from the cell list's sorted copy of the positions (contiguous:
+      no gather), the ones inside compressed into registers and stored
+      unaligned (a compressing store to memory is slow on some cores).
+    gatherNeighbours() takes the AVX-512 one where the CPU has it (decided
+    once); the library is built for generic x86-64 and runs on any.
+
+SourceFiles
+    neighbourGather.C
+
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_neighbourGather_H
+#define SPH_neighbourGather_H
+
+#include "cellList.H"
+#include "pairLanes.H"
+#include <vector>
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+//- One thread's neighbour list of the particle being computed, in
+//  structure-of-arrays form, padded to whole blocks of pairLanes
+template<int D>
+struct pairBuffer
+{
+    std::vector<label> j;
+    std::vector<double> rij[D];
+    std::vector<double> r2, r, F, FV, Vj, W;
+
+    //- Room for n candidates, a block of padding and a vector's overrun
+    //  (grows only)
+    inline void reserve(label n)
+    {
+        n += 2*pairLanes;
+        if (label(j.size()) >= n) return;
+        const label m = std::max<label>(n, 2*label(j.size()));
+        j.resize(m);
+        for (int d = 0; d < D; ++d) rij[d].resize(m);
+        r2.resize(m);
+        r.resize(m);
+        F.resize(m);
+        FV.resize(m);
+        Vj.resize(m);
+        W.resize(m);
+    }
+};
+
+
+//- The list of particle i (positions p, the cell list built on them);
+//  returns the count of neighbours, padded: the padded count
+template<int D>
+label gatherNeighbours
+(
+    const cellList<D>& cells,
+    const Vec<D>* p,
+    const label i,
+    pairBuffer<D>& buf,
+    label& padded
+);
+
+//- The scalar implementation
+template<int D>
+label gatherNeighboursScalar
+(
+    const cellList<D>& cells,
+    const Vec<D>* p,
+    const label i,
+    pairBuffer<D>& buf,
+    label& padded
+);
+
+//- The AVX-512 implementation (only where avx512Gather())
+template<int D>
+label gatherNeighboursAvx512
+(
+    const cellList<D>& cells,
+    const Vec<D>* p,
+    const label i,
+    pairBuffer<D>& buf,
+    label& padded
+);
+
+//- Whether this CPU runs the AVX-512 implementation
+bool avx512Gather();
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

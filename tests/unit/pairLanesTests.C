@@ -1,0 +1,241 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The lanes of the fused pair loop (pairLanes.H, neighbourGather.H):
+    - the AVX-512 and the scalar neighbour lists are the same, bit for bit,
+      and both are the brute-force neighbour set (in the cells' order);
+    - the rates of the lane form of every term with one (continuity,
+      pressure gradient, artificial and laminar viscosity, Fourtakas and
+      Molteni-Colagrossi diffusion) are those of the one-by-one loop over
+      the same neighbours, to round-off (the lanes sum in another order).
+
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "pairTermTestHelpers.H"
+#include "neighbourGather.H"
+#include "artificialViscosityTerm.H"
+#include "laminarViscosityTerm.H"
+#include "fourtakas.H"
+#include "molteniColagrossi.H"
+
+#include <gtest/gtest.h>
+#include <algorithm>
+
+using namespace sphTest;
+
+namespace
+{
+
+//- A term with no lane form: its presence makes the loop visit the
+//  neighbours one by one
+template<int D>
+struct oneByOne
+{
+    static constexpr bool needsW = false;
+    struct accumulator {};
+    inline void begin(const label, accumulator&) const {}
+    inline void pair(accumulator&, const pairGeometry<D>&) const {}
+    template<class Sums>
+    inline void finish
+    (
+        const label, accumulator&, const Sums&, particleRates<D>&
+    ) const
+    {}
+};
+
+
+//- A jittered block with a shear-and-rotation velocity, a density
+//  perturbation, the pressure of the linear EOS, and a layer of wall
+//  particles at the bottom (the diffusion skips wall neighbours)
+template<int D>
+std::array<int, D> lanesBlock()
+{
+    std::array<int, D> nn;
+    for (int d = 0; d < D; ++d) nn[d] = D == 2 ? 24 : 11;
+    return nn;
+}
+
+template<int D>
+void prepare(termLattice<D>& L)
+{
+    L.jitter(0.15);
+    const Vec<D> c = centre(L);
+    for (label i = 0; i < L.ps.nOwned; ++i)
+    {
+        const Vec<D> r = L.ps.x[i] - c;
+        L.ps.U[i] = rotation<D>(r);
+        L.ps.U[i][0] += 3.0*r[1];
+        L.ps.rho[i] = 1000.0*(1 + 0.01*std::sin(40*r[0]) + 0.004*r[1]);
+        L.ps.p[i] = 400.0*(L.ps.rho[i] - 1000.0);
+        if (L.ps.x[i][1] < 2.5*L.dx) L.ps.type[i] = wallParticle;
+    }
+    L.g[1] = -9.81;
+    L.update();
+}
+
+
+template<int D>
+double maxAbs(const std::vector<Vec<D>>& a)
+{
+    double m = 0;
+    for (const auto& v : a) m = std::max(m, mag(v));
+    return m;
+}
+
+
+//- The rates of the list with lanes and one by one; returns the largest
+//  differences over the largest rates
+template<int D, class... Terms>
+std::pair<double, double> lanesAgainstOneByOne
+(
+    termLattice<D>& L,
+    const Terms&... terms
+)
+{
+    static_assert((true && ... && hasLaneForm<Terms>::value), "lane forms");
+    const evaluationState<D> s(L.state());
+    std::vector<Vec<D>> a[2];
+    std::vector<double> r[2];
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        L.withKernel([&](const auto& K)
+        {
+            if (pass == 0) detail::rateLoop<D>(K, s, L.cells, terms...);
+            else detail::rateLoop<D>(K, s, L.cells, terms..., oneByOne<D>());
+        });
+        a[pass] = L.dUdt();
+        r[pass] = L.dRhodt();
+    }
+    double da = 0, dr = 0, ra = 0;
+    for (label i = 0; i < L.ps.nOwned; ++i)
+    {
+        da = std::max(da, mag(a[0][i] - a[1][i]));
+        dr = std::max(dr, std::abs(r[0][i] - r[1][i]));
+        ra = std::max(ra, std::abs(r[1][i]));
+    }
+    // The gravity is in both: the sums' scale is the rate less it
+    Vec<D> g = s.g;
+    std::vector<Vec<D>> sums(a[1]);
+    for (label i = 0; i < L.ps.nOwned; ++i)
+    {
+        if (L.ps.type[i] == fluidParticle) sums[i] -= g;
+    }
+    return {da/maxAbs<D>(sums), dr/ra};
+}
+
+
+template<int D>
+void gatherAgreement(const double hdx)
+{
+    termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
+    prepare(L);
+    const double R2 = L.R*L.R;
+    pairBuffer<D> b0, b1;
+    label nBrute = 0, nList = 0;
+    for (label i = 0; i < L.ps.nOwned; ++i)
+    {
+        label p0 = 0, p1 = 0;
+        const label n0 = gatherNeighboursScalar<D>(L.cells, L.ps.x.data(), i, b0, p0);
+        ASSERT_EQ(p0 % pairLanes, 0);
+        ASSERT_TRUE(p0 >= n0 && p0 < n0 + pairLanes);
+        for (label q = n0; q < p0; ++q)
+        {
+            ASSERT_EQ(b0.j[q], i);
+            ASSERT_EQ(b0.r2[q], R2);
+        }
+        // The brute-force set, same order as the cells'
+        std::vector<label> brute;
+        L.cells.forCandidates(L.ps.x[i], [&](const label j)
+        {
+            if (j != i && magSqr(L.ps.x[i] - L.ps.x[j]) < R2) brute.push_back(j);
+        });
+        ASSERT_EQ(label(brute.size()), n0) << "particle " << i;
+        for (label q = 0; q < n0; ++q)
+        {
+            ASSERT_EQ(b0.j[q], brute[q]);
+            ASSERT_EQ(b0.r2[q], magSqr(L.ps.x[i] - L.ps.x[b0.j[q]]));
+        }
+        nBrute += label(brute.size());
+        nList += n0;
+
+        if (!avx512Gather()) continue;
+        const label n1 = gatherNeighboursAvx512<D>(L.cells, L.ps.x.data(), i, b1, p1);
+        ASSERT_EQ(n1, n0);
+        ASSERT_EQ(p1, p0);
+        for (label q = 0; q < p0; ++q)
+        {
+            ASSERT_EQ(b1.j[q], b0.j[q]);
+            ASSERT_EQ(b1.r2[q], b0.r2[q]);
+            for (int d = 0; d < D; ++d) ASSERT_EQ(b1.rij[d][q], b0.rij[d][q]);
+        }
+    }
+    EXPECT_GT(nList, 10*L.ps.nOwned);
+    EXPECT_EQ(nList, nBrute);
+    std::cout << "    " << D << "D h/dx " << hdx << ": " << nList
+        << " pairs, AVX-512 list " << (avx512Gather() ? "compared" : "not on this CPU")
+        << std::endl;
+}
+
+
+template<int D>
+void termAgreement(const double hdx)
+{
+    termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
+    prepare(L);
+    const evaluationState<D> s(L.state());
+    const double tol = 1e-12;
+
+    modelEntries e;
+    e.viscosity = "type artificial; alpha 0.1;";
+    e.diffusion = "type fourtakas; delta 0.1;";
+    const caseModels m(e);
+    const auto& av =
+        dynamic_cast<const viscosityModels::artificialViscosity&>(m.viscosity());
+    const auto& ft =
+        dynamic_cast<const densityDiffusions::fourtakas&>(m.diffusion());
+
+    modelEntries e2;
+    e2.viscosity = "type laminar; nu 1e-3; normalise yes;";
+    e2.diffusion = "type molteniColagrossi; delta 0.1;";
+    const caseModels m2(e2);
+    const auto& lv =
+        dynamic_cast<const viscosityModels::laminarViscosity&>(m2.viscosity());
+    const auto& mc =
+        dynamic_cast<const densityDiffusions::molteniColagrossi&>(m2.diffusion());
+
+    const auto d1 = lanesAgainstOneByOne<D>
+    (
+        L, continuityTerm<D, false>(s, false),
+        viscosityModels::artificialViscosity::term<D>(av, s),
+        densityDiffusions::fourtakas::term<D>(ft, s),
+        pressureGradientTerm<D>(s, false, false)
+    );
+    EXPECT_LT(d1.first, tol) << "artificial viscosity + pressure, dU/dt";
+    EXPECT_LT(d1.second, tol) << "continuity + Fourtakas, drho/dt";
+
+    const auto d2 = lanesAgainstOneByOne<D>
+    (
+        L, continuityTerm<D, true>(s, false),
+        viscosityModels::laminarViscosity::term<D>(lv, s),
+        densityDiffusions::molteniColagrossi::term<D>(mc, s),
+        pressureGradientTerm<D>(s, false, false)
+    );
+    EXPECT_LT(d2.first, tol) << "laminar viscosity (normalised) + pressure";
+    EXPECT_LT(d2.second, tol) << "continuity (tensor) + Molteni-Colagrossi";
+
+    std::cout << "    " << D << "D h/dx " << hdx << ": lanes against one by one "
+        << d1.first << " " << d1.second << " " << d2.first << " " << d2.second
+        << " (relative)" << std::endl;
+}
+
+} // End anonymous namespace
+
+
+TEST(pairLanes, gatherImplementationsAgree2D) { gatherAgreement<2>(1.414); gatherAgreement<2>(3); }
+TEST(pairLanes, gatherImplementationsAgree3D) { gatherAgreement<3>(1.414); gatherAgreement<3>(2); }
+TEST(pairLanes, lanesMatchOneByOne2D) { termAgreement<2>(1.414); termAgreement<2>(3); }
+TEST(pairLanes, lanesMatchOneByOne3D) { termAgreement<3>(1.414); termAgreement<3>(2); }
+
+// ************************************************************************* //
