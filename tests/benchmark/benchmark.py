@@ -22,6 +22,12 @@ count's busy rate to the 1-thread busy rate: a 2-thread run on a machine
 whose second core is taken must not be much slower than a 1-thread run.
 SPH_BENCH_ENV="NAME=VALUE ..." adds environment entries to the runs (for
 example GOMP_SPINCOUNT=0 to compare OpenMP wait policies).
+
+--against DIR runs another build side by side (DIR holds its bin/sphFoam and
+lib/libSPH.so, for example a copy of platforms/$WM_OPTIONS made from an
+older commit): every run of this build is preceded by one of the other, and
+the ratios of the best rates are printed and written to
+against.md in the --out folder.
 """
 import argparse
 import math
@@ -49,6 +55,8 @@ ap.add_argument("--switches", action="store_true",
                 help="cost of each switch: the configuration with one option changed at a time")
 ap.add_argument("--busy", action="store_true",
                 help="each run also with a competing busy process (both reported)")
+ap.add_argument("--against", default="",
+                help="another build's platforms directory (bin/, lib/), run alternately with this one")
 ap.add_argument("--adapt-threads", default="yes", choices=["yes", "no"],
                 help="sphProperties adaptThreads (the thread count follows the cores obtained)")
 args = ap.parse_args()
@@ -126,18 +134,22 @@ def make_case(nFluid, dim, changes=None, tag=""):
     return case
 
 
-def run(case, threads, busy=False):
+def run(case, threads, busy=False, build=""):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    exe = "sphFoam"
+    if build:
+        exe = os.path.join(build, "bin", "sphFoam")
+        env["LD_LIBRARY_PATH"] = os.path.join(build, "lib") + ":" + env.get("LD_LIBRARY_PATH", "")
     for kv in os.environ.get("SPH_BENCH_ENV", "").split():
         k, v = kv.split("=", 1)
         env[k] = v
-    log = os.path.join(case.path, "log.sphFoam.%dt%s" % (threads, ".busy" if busy else ""))
+    log = os.path.join(case.path, "log.sphFoam.%dt%s%s" % (threads, ".busy" if busy else "", ".against" if build else ""))
     # The competitor: one busy loop on its own, as another user's job
     hog = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if busy else None
     try:
         t0 = time.time()
         with open(log, "w") as f:
-            proc = subprocess.Popen(["sphFoam", "-case", case.path], stdout=f, stderr=subprocess.STDOUT, env=env)
+            proc = subprocess.Popen([exe, "-case", case.path], stdout=f, stderr=subprocess.STDOUT, env=env)
             _, status, usage = os.wait4(proc.pid, 0)
         wall = time.time() - t0
     finally:
@@ -187,6 +199,7 @@ if args.switches:
     sys.exit(0)
 
 rows = []
+against = []
 baseline = {}
 for dim in [args.dim]:
     tiny = make_case(200, dim)
@@ -200,9 +213,14 @@ for dim in [args.dim]:
         threads = [int(t) for t in args.threads.split(",")]
         modes = [False, True] if args.busy else [False]
         best = {}
+        other = {}
         for r in range(args.repeat):
             for busy in modes:
                 for th in threads:
+                    if args.against:
+                        res = run(case, th, busy, args.against)
+                        if (th, busy) not in other or res[0] > other[th, busy][0]:
+                            other[th, busy] = res
                     res = run(case, th, busy)
                     if (th, busy) not in best or res[0] > best[th, busy][0]:
                         best[th, busy] = res
@@ -213,6 +231,11 @@ for dim in [args.dim]:
                 rows.append((dim, nf, ntot, th, rate, 1e9/rate, bpp, wall, busy))
                 print("%dD  fluid %8d  total %8d  threads %d  %.3e particle-steps/s  %6.1f ns/particle-step"
                       "  %5.0f bytes/particle  (%.1f s)%s" % (rows[-1][:8] + (" with a busy process" if busy else "",)))
+                if args.against:
+                    o = other[th, busy][0]
+                    against.append((dim, nf, th, busy, o, rate, rate/o))
+                    print("    against %s: %.3e particle-steps/s, this build %.2f times that"
+                          % (args.against, o, rate/o))
                 if busy and th != threads[0] and (threads[0], True) in best:
                     print("    %d threads against %d with the busy process: %.2f"
                           % (th, threads[0], rate/best[threads[0], True][0]))
@@ -230,3 +253,12 @@ with open(os.path.join(args.out, "benchmark.md"), "w") as f:
         f.write("| %dD | %d | %d | %d | %.3g | %.1f | %.0f |" % r[:7]
                 + ((" busy process |\n" if r[8] else " quiet |\n") if args.busy else "\n"))
 print("wrote", os.path.join(args.out, "benchmark.md"))
+if args.against:
+    with open(os.path.join(args.out, "against.md"), "w") as f:
+        f.write("Side by side with %s (alternating runs, best of %d)\n\n" % (args.against, args.repeat))
+        f.write("| dim | fluid particles | threads | machine | other build | this build | ratio |\n"
+                "|---|---|---|---|---|---|---|\n")
+        for dim, nf, th, busy, o, rate, ratio in against:
+            f.write("| %dD | %d | %d | %s | %.3g | %.3g | %.2f |\n"
+                    % (dim, nf, th, "busy process" if busy else "quiet", o, rate, ratio))
+    print("wrote", os.path.join(args.out, "against.md"))

@@ -5,7 +5,8 @@ Description
       and both are the brute-force neighbour set (in the cells' order);
     - the rates of the lane form of every term with one (continuity,
       pressure gradient, artificial and laminar viscosity, Fourtakas and
-      Molteni-Colagrossi diffusion) are those of the one-by-one loop over
+      Molteni-Colagrossi diffusion, kernel sums, delta-plus shifting) are
+      those of the one-by-one loop over
       the same neighbours, to round-off (the lanes sum in another order).
 
 License
@@ -19,6 +20,7 @@ License
 #include "laminarViscosityTerm.H"
 #include "fourtakas.H"
 #include "molteniColagrossi.H"
+#include "deltaPlusShiftingTerm.H"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -230,6 +232,59 @@ void termAgreement(const double hdx)
         << " (relative)" << std::endl;
 }
 
+//- The kernel sums and the delta-plus shifting sums (fields written by
+//  their finish()) with lanes and one by one
+template<int D>
+void shiftingSumsAgreement(const double hdx)
+{
+    termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
+    prepare(L);
+    const evaluationState<D> s(L.state());
+    modelEntries e;
+    e.shifting = "type deltaPlus; closePairRadius 0.8;";
+    const caseModels m(e);
+    const auto& dp =
+        dynamic_cast<const shiftingModels::deltaPlusShifting&>(m.shifting());
+
+    std::vector<double> Gamma[2];
+    std::vector<Vec<D>> grad[2], shift[2], close[2];
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        L.withKernel([&](const auto& K)
+        {
+            const kernelSumsTerm<D> sums(s, K.W0());
+            const shiftingModels::deltaPlusShifting::term<D> shifting(dp, s, K);
+            static_assert(hasLaneForm<decltype(shifting)>::value, "");
+            if (pass == 0) detail::rateLoop<D>(K, s, L.cells, sums, shifting);
+            else detail::rateLoop<D>(K, s, L.cells, sums, shifting, oneByOne<D>());
+        });
+        Gamma[pass] = L.ps.scalarField("Gamma");
+        grad[pass] = L.ps.vectorField("gradGamma");
+        shift[pass] = L.ps.vectorField("shiftGradient");
+        close[pass] = L.ps.vectorField("shiftCloseGradient");
+    }
+    double dG = 0, dg = 0, ds = 0, dc = 0;
+    for (label i = 0; i < L.ps.nOwned; ++i)
+    {
+        dG = std::max(dG, std::abs(Gamma[0][i] - Gamma[1][i]));
+        dg = std::max(dg, mag(grad[0][i] - grad[1][i]));
+        ds = std::max(ds, mag(shift[0][i] - shift[1][i]));
+        dc = std::max(dc, mag(close[0][i] - close[1][i]));
+    }
+    dG /= 1.0;
+    dg /= maxAbs<D>(grad[1]);
+    ds /= maxAbs<D>(shift[1]);
+    dc /= std::max(maxAbs<D>(close[1]), 1e-300);
+    EXPECT_GT(maxAbs<D>(close[1]), 0.0) << "close pairs exercised";
+    EXPECT_LT(dG, 1e-13) << "Gamma";
+    EXPECT_LT(dg, 1e-12) << "grad Gamma";
+    EXPECT_LT(ds, 1e-12) << "delta-plus shift gradient";
+    EXPECT_LT(dc, 1e-12) << "close-pair gradient";
+    std::cout << "    " << D << "D h/dx " << hdx << ": Gamma " << dG
+        << ", grad Gamma " << dg << ", shift " << ds << ", close " << dc
+        << std::endl;
+}
+
 } // End anonymous namespace
 
 
@@ -237,5 +292,7 @@ TEST(pairLanes, gatherImplementationsAgree2D) { gatherAgreement<2>(1.414); gathe
 TEST(pairLanes, gatherImplementationsAgree3D) { gatherAgreement<3>(1.414); gatherAgreement<3>(2); }
 TEST(pairLanes, lanesMatchOneByOne2D) { termAgreement<2>(1.414); termAgreement<2>(3); }
 TEST(pairLanes, lanesMatchOneByOne3D) { termAgreement<3>(1.414); termAgreement<3>(2); }
+TEST(pairLanes, shiftingSumsMatchOneByOne2D) { shiftingSumsAgreement<2>(1.414); shiftingSumsAgreement<2>(3); }
+TEST(pairLanes, shiftingSumsMatchOneByOne3D) { shiftingSumsAgreement<3>(2); }
 
 // ************************************************************************* //

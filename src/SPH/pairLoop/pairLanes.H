@@ -135,6 +135,11 @@ SPH_LANE_INLINE lanePack laneMin(const lanePack a, const lanePack b)
     return a < b ? a : b;
 }
 
+SPH_LANE_INLINE lanePack laneMax(const lanePack a, const lanePack b)
+{
+    return a > b ? a : b;
+}
+
 //- The lanes' sum, in lane order
 SPH_LANE_INLINE double laneSum(const lanePack v)
 {

@@ -46,11 +46,18 @@ class kernelSumsTerm
 public:
 
     static constexpr bool needsW = true;
+    static constexpr bool hasLanes = true;
 
     struct accumulator
     {
         vec gradGamma;
         double Gamma;
+    };
+
+    struct laneAccumulator
+    {
+        lanePack gradGamma[D];
+        lanePack Gamma;
     };
 
     //- W0: the kernel's W(0)
@@ -72,6 +79,27 @@ public:
     {
         acc.gradGamma += g.FV*g.rij;
         acc.Gamma += g.W*g.Vj;
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator&,
+        const laneGeometry<D>& g
+    ) const
+    {
+        for (int d = 0; d < D; ++d) la.gradGamma[d] += g.FV*g.rij[d];
+        la.Gamma += g.W*g.Vj;
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        for (int d = 0; d < D; ++d) acc.gradGamma[d] += laneSum(la.gradGamma[d]);
+        acc.Gamma += laneSum(la.Gamma);
     }
 
     template<class Sums>

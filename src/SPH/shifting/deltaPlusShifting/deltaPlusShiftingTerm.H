@@ -49,11 +49,18 @@ class deltaPlusShifting::term
 public:
 
     static constexpr bool needsW = true;
+    static constexpr bool hasLanes = true;
 
     struct accumulator
     {
         vec gC;
         vec gCc;
+    };
+
+    struct laneAccumulator
+    {
+        lanePack gC[D];
+        lanePack gCc[D];
     };
 
     template<class Kernel>
@@ -95,6 +102,36 @@ public:
         if (closeOn_)
         {
             acc.gCc += (std::max(w2*w2 - wc4_, 0.0)*g.FV)*g.rij;
+        }
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator&,
+        const laneGeometry<D>& g
+    ) const
+    {
+        const lanePack w2 = g.W*invWdx_*g.W*invWdx_;
+        const lanePack s = w2*w2*g.FV;
+        for (int d = 0; d < D; ++d) la.gC[d] += s*g.rij[d];
+        if (closeOn_)
+        {
+            const lanePack c = laneMax(w2*w2 - wc4_, laneSplat(0.0))*g.FV;
+            for (int d = 0; d < D; ++d) la.gCc[d] += c*g.rij[d];
+        }
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        for (int d = 0; d < D; ++d)
+        {
+            acc.gC[d] += laneSum(la.gC[d]);
+            acc.gCc[d] += laneSum(la.gCc[d]);
         }
     }
 
