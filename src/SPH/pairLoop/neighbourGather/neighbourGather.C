@@ -17,23 +17,37 @@ namespace SPH
 namespace
 {
 
-//- The candidate ranges of x_i and room for them
+//- The candidate ranges of x_i, room for them in the list, and the arrays
+//  both implementations read and write
 template<int D>
-inline int candidates
-(
-    const cellList<D>& cells,
-    const Vec<D>& xi,
-    label b[],
-    label e[],
-    pairBuffer<D>& buf
-)
+struct listView
 {
-    const int nr = cells.candidateRanges(xi, b, e);
-    label total = 0;
-    for (int r = 0; r < nr; ++r) total += e[r] - b[r];
-    buf.reserve(total);
-    return nr;
-}
+    label b[cellList<D>::maxRanges], e[cellList<D>::maxRanges];
+    int nr;
+    double R2;
+    const label* ord;
+    label* jb;
+    double* r2b;
+    double* rb[D];
+    const double* xs[D];
+
+    listView(const cellList<D>& cells, const Vec<D>& xi, pairBuffer<D>& buf)
+    {
+        nr = cells.candidateRanges(xi, b, e);
+        label total = 0;
+        for (int r = 0; r < nr; ++r) total += e[r] - b[r];
+        buf.reserve(total);
+        R2 = cells.R()*cells.R();
+        ord = cells.order().data();
+        jb = buf.j.data();
+        r2b = buf.r2.data();
+        for (int d = 0; d < D; ++d)
+        {
+            rb[d] = buf.rij[d].data();
+            xs[d] = cells.sortedCoord(d);
+        }
+    }
+};
 
 //- Null pairs from nb to the next whole block
 template<int D>
@@ -75,24 +89,19 @@ label gatherNeighboursScalar
     label& padded
 )
 {
-    label b[cellList<D>::maxRanges], e[cellList<D>::maxRanges];
     const Vec<D> xi = p[i];
-    const int nr = candidates(cells, xi, b, e, buf);
-
-    const double R2 = cells.R()*cells.R();
-    const label* __restrict__ ord = cells.order().data();
-    label* __restrict__ jb = buf.j.data();
-    double* __restrict__ r2b = buf.r2.data();
-    double* __restrict__ rb[D];
-    for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
-
-    const double* __restrict__ xs[D];
-    for (int d = 0; d < D; ++d) xs[d] = cells.sortedCoord(d);
+    const listView<D> v(cells, xi, buf);
+    const label* __restrict__ ord = v.ord;
+    label* __restrict__ jb = v.jb;
+    double* __restrict__ r2b = v.r2b;
+    double* const* rb = v.rb;
+    const double* const* xs = v.xs;
+    const double R2 = v.R2;
 
     label nb = 0;
-    for (int r = 0; r < nr; ++r)
+    for (int r = 0; r < v.nr; ++r)
     {
-        for (label k = b[r]; k < e[r]; ++k)
+        for (label k = v.b[r]; k < v.e[r]; ++k)
         {
             const label j = ord[k];
             Vec<D> rij;
@@ -128,18 +137,14 @@ label gatherNeighboursAvx512
 {
     static_assert(sizeof(label) == 4, "32-bit labels");
 
-    label b[cellList<D>::maxRanges], e[cellList<D>::maxRanges];
     const Vec<D> xi = p[i];
-    const int nr = candidates(cells, xi, b, e, buf);
-
-    const double R2 = cells.R()*cells.R();
-    const label* __restrict__ ord = cells.order().data();
-    label* __restrict__ jb = buf.j.data();
-    double* __restrict__ r2b = buf.r2.data();
-    double* __restrict__ rb[D];
-    for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
-    const double* __restrict__ xs[D];
-    for (int d = 0; d < D; ++d) xs[d] = cells.sortedCoord(d);
+    const listView<D> v(cells, xi, buf);
+    const label* __restrict__ ord = v.ord;
+    label* __restrict__ jb = v.jb;
+    double* __restrict__ r2b = v.r2b;
+    double* const* rb = v.rb;
+    const double* const* xs = v.xs;
+    const double R2 = v.R2;
 
     __m512d xiv[D];
     for (int d = 0; d < D; ++d) xiv[d] = _mm512_set1_pd(xi[d]);
@@ -147,11 +152,11 @@ label gatherNeighboursAvx512
     const __m256i iv = _mm256_set1_epi32(i);
 
     label nb = 0;
-    for (int r = 0; r < nr; ++r)
+    for (int r = 0; r < v.nr; ++r)
     {
-        for (label k = b[r]; k < e[r]; k += 8)
+        for (label k = v.b[r]; k < v.e[r]; k += 8)
         {
-            const label left = e[r] - k;
+            const label left = v.e[r] - k;
             const __mmask8 live =
                 left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1);
             const __m256i jv = _mm256_maskz_loadu_epi32(live, ord + k);
