@@ -271,7 +271,6 @@ void shiftingSumsAgreement(const double hdx)
         ds = std::max(ds, mag(shift[0][i] - shift[1][i]));
         dc = std::max(dc, mag(close[0][i] - close[1][i]));
     }
-    dG /= 1.0;
     dg /= maxAbs<D>(grad[1]);
     ds /= maxAbs<D>(shift[1]);
     dc /= std::max(maxAbs<D>(close[1]), 1e-300);
