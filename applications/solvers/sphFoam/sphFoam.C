@@ -94,11 +94,6 @@ int main(int argc, char *argv[])
     }
     #include "createFields.H"
 
-    // The pre-run check of the scene (as sphCheckCase prints it): the
-    // largest speed it can reach against c0, wall layers, particles that can
-    // leave the domain, the expected run time, the switches it needs
-    SPH::sphCaseCheck::report(runTime);
-
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())

@@ -291,6 +291,20 @@ void Foam::SPH::sphCaseCheck::readParticles
     cloudIO::readField(runTime_, instance_, cloudName, "U", U, n, false);
     forAll(type, i)
     {
+        bool finite = true;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            finite = finite && std::isfinite(x[i][d]) && std::isfinite(U[i][d]);
+        }
+        // The solver may call the check before its own checks of the
+        // particles: what the analysis cannot use is refused here
+        if (!finite || (type[i] != 0 && type[i] != 1))
+        {
+            FatalErrorInFunction
+                << "Particle " << i << " of " << cloudDir_ << " has x = "
+                << x[i] << ", U = " << U[i] << ", type " << type[i]
+                << exit(FatalError);
+        }
         if (type[i] == 0) ++nFluid_;
         else ++nWall_;
     }
@@ -1052,13 +1066,29 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
 
 Foam::label Foam::SPH::sphCaseCheck::report(const Time& runTime)
 {
+    const bool throwing = FatalError.throwExceptions(true);
+    const bool ioThrowing = FatalIOError.throwExceptions(true);
+    label nWarnings = 0;
+    try
     {
         const IOdictionary dict(sphSettings::propertiesIO(runTime));
-        if (!dict.getOrDefault<bool>("caseCheck", true)) return 0;
+        if (dict.getOrDefault<bool>("caseCheck", true))
+        {
+            const sphCaseCheck check(runTime);
+            check.write(Info);
+            nWarnings = check.nWarnings();
+        }
     }
-    const sphCaseCheck check(runTime);
-    check.write(Info);
-    return check.nWarnings();
+    catch (const Foam::error&)
+    {
+        // The solver reads the same input next and stops with its own
+        // message; the check's is not repeated
+        Info<< "Case check: not run (the input is checked next)" << nl
+            << endl;
+    }
+    FatalError.throwExceptions(throwing);
+    FatalIOError.throwExceptions(ioThrowing);
+    return nWarnings;
 }
 
 

@@ -80,7 +80,10 @@ Usage
     Utility: sphCheckCase [-case dir] [-time t] (exit status 1 when a
     WARNING was printed).
 
-    From a solver, after the system is initialised:
+    From a solver, after its settings are checked and before its particles
+    are read (the check's arrays are freed before the run's are taken, so
+    that the start-up peak of memory is the larger of the two, not their
+    sum):
     \verbatim
     #include "sphCaseCheck.H"
     ...
@@ -317,7 +320,9 @@ public:
         //- The one-line call of a solver: check the case at the current
         //  time and print the result to Info; returns the number of
         //  WARNINGs (0 without printing anything when sphProperties says
-        //  'caseCheck no')
+        //  'caseCheck no').  Input the check cannot read is left to the
+        //  solver's own reading, which names the entry and the file: the
+        //  check then prints one line saying that it did not run.
         static label report(const Time& runTime);
 };
 

@@ -188,6 +188,18 @@ public:
     }
 };
 
+
+//- Height of a cell's centre along up, computed where it is read (an array
+//  of them would be the largest of the check's per-cell arrays)
+template<int D>
+struct cellHeights
+{
+    const voxels<D>& vox;
+    const vector up;
+
+    double operator[](const label k) const { return vox.centre(k) & up; }
+};
+
 typedef SPH::sphCaseCheck::sceneData sceneData;
 
 
@@ -254,7 +266,7 @@ void findRim
 (
     sceneData& sd,
     const voxels<D>& vox,
-    const std::vector<double>& s
+    const cellHeights<D>& s
 )
 {
     typedef std::pair<double, label> item;
@@ -309,7 +321,7 @@ std::vector<std::uint8_t> findBasin
 (
     const sceneData& sd,
     const voxels<D>& vox,
-    const std::vector<double>& s
+    const cellHeights<D>& s
 )
 {
     std::vector<std::uint8_t> basin(vox.size, 0);
@@ -382,7 +394,7 @@ void findSpreading
 (
     sceneData& sd,
     const voxels<D>& vox,
-    const std::vector<double>& s,
+    const cellHeights<D>& s,
     const std::vector<std::uint8_t>& basin,
     const label nFluidCells
 )
@@ -556,8 +568,7 @@ sceneData analyseScene
     fluidHeights(sd, x, type, up, dx);
 
     // Height of each cell
-    std::vector<double> s(vox.size);
-    for (label k = 0; k < vox.size; ++k) s[k] = vox.centre(k) & up;
+    const cellHeights<D> s{vox, up};
 
     findRim(sd, vox, s);
     const std::vector<std::uint8_t> basin(findBasin(sd, vox, s));

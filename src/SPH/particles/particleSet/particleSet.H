@@ -41,6 +41,7 @@ License
 #include <vector>
 #include <map>
 #include <cstdint>
+#include <type_traits>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -55,6 +56,39 @@ enum particleType : std::uint8_t
     fluidParticle = 0,
     wallParticle = 1
 };
+
+
+namespace detail
+{
+
+//- Reorder the first order.size() entries of f: new entry k is old entry
+//  order[k].  Through one scratch buffer kept between calls and shared by
+//  every field type (its size is that of the largest field), so that
+//  reordering allocates nothing once the sizes are steady and holds one
+//  field's worth of memory, not one per type
+template<class T>
+void permuteField(std::vector<T>& f, const std::vector<label>& order)
+{
+    static_assert
+    (
+        std::is_trivially_copyable<T>::value
+     && alignof(T) <= alignof(double),
+        "fields are plain values"
+    );
+    static std::vector<double> scratch;
+    const label n = label(order.size());
+    const std::size_t words = (n*sizeof(T) + sizeof(double) - 1)/sizeof(double);
+    if (scratch.size() < words) scratch.resize(words);
+    T* __restrict__ g = reinterpret_cast<T*>(scratch.data());
+    T* __restrict__ d = f.data();
+    const label* __restrict__ o = order.data();
+    #pragma omp parallel for schedule(static)
+    for (label k = 0; k < n; ++k) g[k] = d[o[k]];
+    #pragma omp parallel for schedule(static)
+    for (label k = 0; k < n; ++k) d[k] = g[k];
+}
+
+} // End namespace detail
 
 
 template<int D>
@@ -205,44 +239,20 @@ public:
             }
         }
 
-        //- Copy of another set, field by field with OpenMP (an assignment
-        //  is one serial memmove per field: the blow-up backup is taken
-        //  every step)
-        void copyFrom(const particleSet& o)
-        {
-            copyField(x, o.x); copyField(U, o.U); copyField(Uw, o.Uw);
-            copyField(rho, o.rho); copyField(p, o.p); copyField(m, o.m);
-            copyField(type, o.type); copyField(id, o.id);
-            // Extras: same names as the source, unused ones dropped
-            for (auto it = scalars.begin(); it != scalars.end();)
-            {
-                if (!o.scalars.count(it->first)) it = scalars.erase(it);
-                else ++it;
-            }
-            for (auto it = vectors.begin(); it != vectors.end();)
-            {
-                if (!o.vectors.count(it->first)) it = vectors.erase(it);
-                else ++it;
-            }
-            for (const auto& f : o.scalars) copyField(scalars[f.first], f.second);
-            for (const auto& f : o.vectors) copyField(vectors[f.first], f.second);
-            nOwned = o.nOwned;
-            haloSource = o.haloSource;
-            haloShift = o.haloShift;
-        }
-
         //- Reorder the owned particles: new entry k is old entry order[k].
         //  Halos are dropped (rebuild them after).
         void permute(const std::vector<label>& order)
         {
             clearHalos();
-            permuteField(x, order); permuteField(U, order);
-            permuteField(Uw, order); permuteField(rho, order);
-            permuteField(p, order); permuteField(m, order);
-            permuteField(type, order); permuteField(id, order);
-            for (auto& f : scalars) permuteField(f.second, order);
-            for (auto& f : vectors) permuteField(f.second, order);
-            nOwned = label(order.size());
+            const label n = label(order.size());
+            detail::permuteField(x, order); detail::permuteField(U, order);
+            detail::permuteField(Uw, order); detail::permuteField(rho, order);
+            detail::permuteField(p, order); detail::permuteField(m, order);
+            detail::permuteField(type, order); detail::permuteField(id, order);
+            for (auto& f : scalars) detail::permuteField(f.second, order);
+            for (auto& f : vectors) detail::permuteField(f.second, order);
+            resize(n);
+            nOwned = n;
         }
 
         //- Keep only the owned entries with keep[i] true; returns the count
@@ -282,35 +292,6 @@ private:
                 << "' is registered (registered extra fields: " << known
                 << ")" << abort(FatalError);
             std::abort();
-        }
-
-        template<class T>
-        static void permuteField
-        (
-            std::vector<T>& f,
-            const std::vector<label>& order
-        )
-        {
-            // A scratch buffer kept between calls (it holds the previous
-            // storage of a field of the same type after the swap), so that
-            // reordering allocates nothing once the sizes are steady
-            static std::vector<T> g;
-            const label n = label(order.size());
-            g.resize(n);
-            #pragma omp parallel for schedule(static)
-            for (label k = 0; k < n; ++k) g[k] = f[order[k]];
-            f.swap(g);
-        }
-
-        template<class T>
-        static void copyField(std::vector<T>& f, const std::vector<T>& src)
-        {
-            const label n = label(src.size());
-            f.resize(n);
-            T* __restrict__ d = f.data();
-            const T* __restrict__ s = src.data();
-            #pragma omp parallel for schedule(static)
-            for (label k = 0; k < n; ++k) d[k] = s[k];
         }
 };
 

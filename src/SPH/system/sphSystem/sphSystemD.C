@@ -17,9 +17,10 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     h_(settings_.h()),
     g_(vec::zero()),
     zPlane_(0),
-    backupTime_(0),
     evaluations_(0),
     ratesFromRestart_(false),
+    umax_(0),
+    amax_(0),
     sampling_(settings_, ps_, g_),
     monitor_(runTime, settings_.logInterval()),
     startTimeName_(runTime.timeName()),
@@ -53,7 +54,11 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     ps_.clearHalos();
     cells_.build(ps_.x, ps_.nOwned, R);
     const bool reorder = (evaluations_++ % reorderInterval == 0);
-    if (reorder) ps_.permute(cells_.order());
+    if (reorder)
+    {
+        ps_.permute(cells_.order());
+        backup_.permute(cells_.order());
+    }
     if (box_.any())
     {
         makePeriodicHalos(ps_, box_, R);
@@ -207,6 +212,25 @@ Foam::scalar Foam::SPH::sphSystemD<D>::maxSpeed() const
 }
 
 
+template<int D>
+void Foam::SPH::sphSystemD<D>::updateMaxima()
+{
+    const std::vector<vec>& a = ps_.vectorField("dUdt");
+    double u2 = 0, a2 = 0;
+    #pragma omp parallel for schedule(static) reduction(max: u2, a2)
+    for (label i = 0; i < ps_.nOwned; ++i)
+    {
+        if (ps_.type[i] == fluidParticle)
+        {
+            u2 = std::max(u2, magSqr(ps_.U[i]));
+            a2 = std::max(a2, magSqr(a[i]));
+        }
+    }
+    umax_ = std::sqrt(u2);
+    amax_ = std::sqrt(a2);
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<int D>
@@ -242,6 +266,7 @@ void Foam::SPH::sphSystemD<D>::initialise()
         evaluate();
     }
 
+    updateMaxima();
     monitor_.start(sampling_.fluidMass());
 }
 
@@ -250,20 +275,11 @@ template<int D>
 Foam::scalar Foam::SPH::sphSystemD<D>::stableDeltaT() const
 {
     const double c0 = settings_.eos().c0();
-    const double umax = maxSpeed();
-    const std::vector<vec>& a = ps_.vectorField("dUdt");
-    double amax = 0;
-    for (label i = 0; i < ps_.nOwned; ++i)
-    {
-        if (ps_.type[i] == fluidParticle) amax = std::max(amax, magSqr(a[i]));
-    }
-    amax = std::sqrt(amax);
-
-    double dt = settings_.maxCo()*h_/(c0 + umax);
+    double dt = settings_.maxCo()*h_/(c0 + umax_);
     dt = std::min(dt, settings_.viscosity().maxDeltaT(h_));
-    if (amax > 0)
+    if (amax_ > 0)
     {
-        dt = std::min(dt, 0.25*std::sqrt(h_/amax));
+        dt = std::min(dt, 0.25*std::sqrt(h_/amax_));
     }
     return std::min(dt, settings_.maxDeltaT());
 }
@@ -274,8 +290,11 @@ void Foam::SPH::sphSystemD<D>::evolve()
 {
     const scalar dt = runTime_.deltaTValue();
 
-    backup_.copyFrom(ps_);
-    backupTime_ = runTime_.value() - dt;
+    backup_.take
+    (
+        ps_, runTime_.value() - dt, runTime_.timeIndex() - 1,
+        settings_.scheme().ratesInState()
+    );
 
     settings_.scheme().step
     (
@@ -298,11 +317,12 @@ void Foam::SPH::sphSystemD<D>::evolve()
     const label bad = checkState();
     if (bad >= 0)
     {
+        particleSet<D> lastGood(backup_.state(ps_));
         const string where
         (
             particleStateIO<D>(runTime_, settings_, dict_, ps_).keepLastGood
             (
-                backup_, zPlane_, backupTime_, runTime_.timeIndex() - 1, dt,
+                lastGood, zPlane_, backup_.time(), backup_.timeIndex(), dt,
                 startTimeName_, lastWriteIndex_
             )
         );
@@ -312,7 +332,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
             << ps_.id[bad] << " has rho = " << ps_.rho[bad] << ", U = ("
             << ps_.U[bad][0] << " " << ps_.U[bad][1] << "...), x = ("
             << ps_.x[bad][0] << " " << ps_.x[bad][1] << "...)" << nl
-            << "    The last good state (time " << backupTime_
+            << "    The last good state (time " << backup_.time()
             << ") " << where.c_str() << nl
             << "    Reduce maxCo or check the speed of sound." << nl
             << exit(FatalError);
@@ -321,7 +341,8 @@ void Foam::SPH::sphSystemD<D>::evolve()
     wallGuard();
     removeEscaped();
 
-    monitor_.checkMach(maxSpeed()/settings_.eos().c0());
+    updateMaxima();
+    monitor_.checkMach(umax_/settings_.eos().c0());
 }
 
 
@@ -380,7 +401,7 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
     (
         runMonitor::snapshot
         {
-            ps_.nOwned, maxSpeed(), settings_.eos().c0(), rmin, rmax,
+            ps_.nOwned, umax_, settings_.eos().c0(), rmin, rmax,
             settings_.walls().guardCorrections(), force ? sampling_.fluidMass() : 0
         },
         force

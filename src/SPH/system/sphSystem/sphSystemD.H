@@ -31,6 +31,7 @@ License
 #include "fluidSampling.H"
 #include "runMonitor.H"
 #include "cellList.H"
+#include "stepBackup.H"
 #include "periodicHalos.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -73,9 +74,9 @@ private:
 
         particleSet<D> ps_;
 
-        //- Copy of the state before the current step (written on blow-up)
-        particleSet<D> backup_;
-        scalar backupTime_;
+        //- The state before the current step (written on blow-up): what a
+        //  step changes, not a copy of every field
+        stepBackup<D> backup_;
 
         cellList<D> cells_;
 
@@ -85,6 +86,11 @@ private:
         static const label reorderInterval = 10;
 
         bool ratesFromRestart_;
+
+        //- Largest fluid speed and acceleration of the current state (one
+        //  pass after each step, for the time step and the Mach check)
+        scalar umax_;
+        scalar amax_;
 
 
     // Run
@@ -127,6 +133,9 @@ private:
         void wallGuard();
 
         scalar maxSpeed() const;
+
+        //- umax_ and amax_ of the current state
+        void updateMaxima();
 
         //- Gravity at the current time (ramped during gravityRampTime)
         vec gravityNow() const;

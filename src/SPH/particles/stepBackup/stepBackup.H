@@ -1,0 +1,165 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::stepBackup
+
+Description
+    The state of the owned particles before the current step, kept so that a
+    step that blows up can still write the last good state.  Only what a
+    step changes and the state writer writes is kept:
+
+        x, U, rho, p               always
+        dUdt, dRhodt               when the time scheme writes its rates
+                                   (kickDriftKick: an exact restart)
+
+    Mass, type and id do not change during a step; they are taken from the
+    particle set when the state is rebuilt (state()).  A reorder of the
+    particles during the step (the evaluation's cell order) is applied to
+    the backup as well (permute()), so that entry i of the backup is always
+    entry i of the particle set.
+
+    Against a copy of the whole particle set (every field and extra) this
+    halves the bytes copied per step and the memory held: in 2D with
+    kickDriftKick 76 bytes per particle instead of 133.
+
+SourceFiles
+    (header only)
+
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_stepBackup_H
+#define SPH_stepBackup_H
+
+#include "particleSet.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+template<int D>
+class stepBackup
+{
+public:
+
+    typedef Vec<D> vec;
+
+private:
+
+    std::vector<vec> x_, U_, dUdt_;
+    std::vector<double> rho_, p_, dRhodt_;
+
+    //- Owned particles in the backup; the rates are kept
+    label n_ = 0;
+    bool rates_ = false;
+
+    //- Time and time index of the state kept
+    scalar time_ = 0;
+    label timeIndex_ = -1;
+
+
+    template<class T>
+    static void copyOwned(std::vector<T>& to, const std::vector<T>& from, const label n)
+    {
+        to.resize(n);
+        T* __restrict__ d = to.data();
+        const T* __restrict__ s = from.data();
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < n; ++k) d[k] = s[k];
+    }
+
+
+public:
+
+    // Member Functions
+
+        //- Keep the owned state of ps (time t, index timeIndex); the rates
+        //  dUdt and dRhodt too when withRates
+        void take
+        (
+            const particleSet<D>& ps,
+            const scalar t,
+            const label timeIndex,
+            const bool withRates
+        )
+        {
+            n_ = ps.nOwned;
+            rates_ = withRates;
+            time_ = t;
+            timeIndex_ = timeIndex;
+            copyOwned(x_, ps.x, n_);
+            copyOwned(U_, ps.U, n_);
+            copyOwned(rho_, ps.rho, n_);
+            copyOwned(p_, ps.p, n_);
+            if (rates_)
+            {
+                copyOwned(dUdt_, ps.vectorField("dUdt"), n_);
+                copyOwned(dRhodt_, ps.scalarField("dRhodt"), n_);
+            }
+        }
+
+        //- The owned particles were reordered (new entry k is old entry
+        //  order[k], particleSet::permute): follow them
+        void permute(const std::vector<label>& order)
+        {
+            if (label(order.size()) != n_) return;
+            detail::permuteField(x_, order);
+            detail::permuteField(U_, order);
+            detail::permuteField(rho_, order);
+            detail::permuteField(p_, order);
+            if (rates_)
+            {
+                detail::permuteField(dUdt_, order);
+                detail::permuteField(dRhodt_, order);
+            }
+        }
+
+        scalar time() const { return time_; }
+        label timeIndex() const { return timeIndex_; }
+
+        //- The particle set of the state kept: this backup's fields, mass,
+        //  type and id of ps (unchanged by a step), no halos
+        particleSet<D> state(const particleSet<D>& ps) const
+        {
+            if (ps.nOwned != n_)
+            {
+                FatalErrorInFunction
+                    << "The backup holds " << n_ << " particles, the set "
+                    << ps.nOwned << abort(FatalError);
+            }
+            particleSet<D> s;
+            s.resize(n_);
+            s.nOwned = n_;
+            for (label i = 0; i < n_; ++i)
+            {
+                s.x[i] = x_[i];
+                s.U[i] = U_[i];
+                s.Uw[i] = U_[i];
+                s.rho[i] = rho_[i];
+                s.p[i] = p_[i];
+                s.m[i] = ps.m[i];
+                s.type[i] = ps.type[i];
+                s.id[i] = ps.id[i];
+            }
+            if (rates_)
+            {
+                s.addVector("dUdt") = dUdt_;
+                s.addScalar("dRhodt") = dRhodt_;
+            }
+            return s;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
