@@ -4,10 +4,13 @@ Description
     - the AVX-512 and the scalar neighbour lists are the same, bit for bit,
       and both are the brute-force neighbour set (in the cells' order);
     - the rates of the lane form of every term with one (continuity,
-      pressure gradient, artificial and laminar viscosity, Fourtakas and
-      Molteni-Colagrossi diffusion, kernel sums, delta-plus shifting) are
-      those of the one-by-one loop over
-      the same neighbours, to round-off (the lanes sum in another order).
+      pressure gradient, artificial and laminar viscosity, Fourtakas,
+      Molteni-Colagrossi and Antuono diffusion, kernel sums, delta-plus
+      shifting, the renormalisation matrix of the kernel corrections and
+      TIC) are those of the one-by-one loop over the same neighbours,
+      to round-off (the lanes sum in another order);
+    - so is the pre-pass with lanes: Antuono's renormalised density
+      gradient (the matrix M and the gradient sums in lanes).
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -21,6 +24,7 @@ License
 #include "fourtakas.H"
 #include "molteniColagrossi.H"
 #include "deltaPlusShiftingTerm.H"
+#include "antuonoTerm.H"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -227,8 +231,52 @@ void termAgreement(const double hdx)
     EXPECT_LT(d2.first, tol) << "laminar viscosity (normalised) + pressure";
     EXPECT_LT(d2.second, tol) << "continuity (tensor) + Molteni-Colagrossi";
 
+    // Antuono: its gradient from its pre-pass (one by one, the same for
+    // both loops below)
+    modelEntries e3;
+    e3.diffusion = "type antuono; delta 0.1;";
+    const caseModels m3(e3);
+    const auto& an =
+        dynamic_cast<const densityDiffusions::antuono&>(m3.diffusion());
+    L.withKernel([&](const auto& K)
+    {
+        const densityDiffusions::antuono::prePassTerm<D> pre(an, s);
+        fusedLoop<D>
+        (
+            L.cells, s.ps.x, s.V(), s.ps.nOwned, K,
+            [&](const label i) { return pre.selects(i); }, everyParticle(),
+            [](const label, particleRates<D>&) {}, noStore(),
+            [](const label) {}, pre, oneByOne<D>()
+        );
+    });
+    const auto d3 = lanesAgainstOneByOne<D>
+    (
+        L, continuityTerm<D, false>(s, false),
+        densityDiffusions::antuono::term<D>(an, s)
+    );
+    EXPECT_LT(d3.second, tol) << "continuity + Antuono, drho/dt";
+
+    // Kernel correction of continuity and momentum with TIC: the
+    // renormalisation matrix in lanes, read by the terms' finish().  The
+    // velocity above is free of divergence, which the corrected continuity
+    // gives exactly (drho/dt at round-off): an expansion makes its rates
+    // a scale to compare with
+    const Vec<D> c = centre(L);
+    for (label i = 0; i < L.ps.nOwned; ++i) L.ps.U[i] += 0.5*(L.ps.x[i] - c);
+    L.update();
+    const auto d4 = lanesAgainstOneByOne<D>
+    (
+        L, renormalisationTerm<D>(s, true), kernelSumsTerm<D>(s, 1.0),
+        continuityTerm<D, true>(s, true),
+        viscosityModels::artificialViscosity::term<D>(av, s),
+        pressureGradientTerm<D>(s, true, true)
+    );
+    EXPECT_LT(d4.first, tol) << "corrected pressure gradient with TIC";
+    EXPECT_LT(d4.second, tol) << "corrected continuity";
+
     std::cout << "    " << D << "D h/dx " << hdx << ": lanes against one by one "
         << d1.first << " " << d1.second << " " << d2.first << " " << d2.second
+        << " " << d3.second << " " << d4.first << " " << d4.second
         << " (relative)" << std::endl;
 }
 
@@ -284,6 +332,75 @@ void shiftingSumsAgreement(const double hdx)
         << std::endl;
 }
 
+//- A pre-pass term over the particles it selects, with lanes (pass 0) and
+//  one by one (pass 1)
+template<int D, class Term>
+void prePass(termLattice<D>& L, const Term& term, const int pass)
+{
+    static_assert(hasLaneForm<Term>::value, "lane form");
+    const evaluationState<D> s(L.state());
+    L.withKernel([&](const auto& K)
+    {
+        auto select = [&](const label i) { return term.selects(i); };
+        auto none = [](const label, particleRates<D>&) {};
+        auto skip = [](const label) {};
+        if (pass == 0)
+        {
+            fusedLoop<D>
+            (
+                L.cells, s.ps.x, s.V(), s.ps.nOwned, K, select,
+                everyParticle(), none, noStore(), skip, term
+            );
+        }
+        else
+        {
+            fusedLoop<D>
+            (
+                L.cells, s.ps.x, s.V(), s.ps.nOwned, K, select,
+                everyParticle(), none, noStore(), skip, term, oneByOne<D>()
+            );
+        }
+    });
+}
+
+
+template<int D>
+double maxDiff(const std::vector<Vec<D>>& a, const std::vector<Vec<D>>& b)
+{
+    double m = 0;
+    for (size_t i = 0; i < a.size(); ++i) m = std::max(m, mag(a[i] - b[i]));
+    return m;
+}
+
+
+template<int D>
+void prePassAgreement(const double hdx)
+{
+    termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
+    prepare(L);
+    const double tol = 1e-12;
+
+    // Antuono's renormalised density gradient
+    modelEntries e;
+    e.diffusion = "type antuono; delta 0.1;";
+    const caseModels m(e);
+    const auto& an =
+        dynamic_cast<const densityDiffusions::antuono&>(m.diffusion());
+    std::vector<Vec<D>> grad[2];
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        const evaluationState<D> s(L.state());
+        const densityDiffusions::antuono::prePassTerm<D> pre(an, s);
+        prePass(L, pre, pass);
+        grad[pass] = L.ps.vectorField("gradRho");
+    }
+    const double d = maxDiff(grad[0], grad[1])/maxAbs<D>(grad[1]);
+    EXPECT_GT(maxAbs<D>(grad[1]), 0.0);
+    EXPECT_LT(d, tol) << "Antuono gradient";
+    std::cout << "    " << D << "D h/dx " << hdx << ": Antuono gradient " << d
+        << " (relative)" << std::endl;
+}
+
 } // End anonymous namespace
 
 
@@ -293,5 +410,7 @@ TEST(pairLanes, lanesMatchOneByOne2D) { termAgreement<2>(1.414); termAgreement<2
 TEST(pairLanes, lanesMatchOneByOne3D) { termAgreement<3>(1.414); termAgreement<3>(2); }
 TEST(pairLanes, shiftingSumsMatchOneByOne2D) { shiftingSumsAgreement<2>(1.414); shiftingSumsAgreement<2>(3); }
 TEST(pairLanes, shiftingSumsMatchOneByOne3D) { shiftingSumsAgreement<3>(2); }
+TEST(pairLanes, prePassMatchesOneByOne2D) { prePassAgreement<2>(1.414); prePassAgreement<2>(3); }
+TEST(pairLanes, prePassMatchesOneByOne3D) { prePassAgreement<3>(2); }
 
 // ************************************************************************* //

@@ -49,6 +49,7 @@ class antuono::correction
 public:
 
     static constexpr bool corrects = true;
+    static constexpr bool hasLanes = true;
 
     struct iValues
     {
@@ -69,6 +70,20 @@ public:
     {
         return dot(v.gi + gradRho_[g.j], g.rij);
     }
+
+    SPH_LANE_INLINE lanePack valueLanes
+    (
+        const iValues& v,
+        const laneGeometry<D>& g
+    ) const
+    {
+        lanePack s = {};
+        for (int d = 0; d < D; ++d)
+        {
+            s += (v.gi[d] + laneGather(gradRho_, g.j, d))*g.rij[d];
+        }
+        return s;
+    }
 };
 
 
@@ -85,12 +100,20 @@ class antuono::prePassTerm
 public:
 
     static constexpr bool needsW = false;
+    static constexpr bool hasLanes = true;
 
     struct accumulator
     {
         double rhoi;
         matrix M;
         vec gr;
+    };
+
+    //- The gradient sums and the upper triangle of M (symmetric)
+    struct laneAccumulator
+    {
+        lanePack gr[D];
+        lanePack M[D*(D + 1)/2];
     };
 
     prePassTerm(const antuono&, const evaluationState<D>& s)
@@ -120,6 +143,44 @@ public:
         for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b)
                 acc.M(a, b) -= g.FV*g.rij[a]*g.rij[b];
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        // Fluid neighbours only: FV of the others set to zero
+        const lanePack FVf = g.FV*laneIs(type_, g.j, fluidParticle);
+        const lanePack dr = (laneGather(rho_, g.j) - acc.rhoi)*FVf;
+        for (int a = 0; a < D; ++a) la.gr[a] += dr*g.rij[a];
+        int k = 0;
+        for (int a = 0; a < D; ++a)
+        {
+            const lanePack Fa = FVf*g.rij[a];
+            for (int b = a; b < D; ++b) la.M[k++] -= Fa*g.rij[b];
+        }
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        for (int a = 0; a < D; ++a) acc.gr[a] += laneSum(la.gr[a]);
+        int k = 0;
+        for (int a = 0; a < D; ++a)
+        {
+            for (int b = a; b < D; ++b)
+            {
+                const double m = laneSum(la.M[k++]);
+                acc.M(a, b) += m;
+                if (b != a) acc.M(b, a) += m;
+            }
+        }
     }
 
     template<class Sums>

@@ -124,6 +124,13 @@ class renormalisationTerm
 public:
 
     static constexpr bool needsW = false;
+    static constexpr bool hasLanes = true;
+
+    //- The upper triangle of M (its pair products are symmetric)
+    struct laneAccumulator
+    {
+        lanePack M[D*(D + 1)/2];
+    };
 
     struct accumulator
     {
@@ -167,6 +174,39 @@ public:
         for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b)
                 acc.M[a][b] -= g.FV*g.rij[a]*g.rij[b];
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator&,
+        const laneGeometry<D>& g
+    ) const
+    {
+        int k = 0;
+        for (int a = 0; a < D; ++a)
+        {
+            const lanePack Fa = g.FV*g.rij[a];
+            for (int b = a; b < D; ++b) la.M[k++] -= Fa*g.rij[b];
+        }
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        int k = 0;
+        for (int a = 0; a < D; ++a)
+        {
+            for (int b = a; b < D; ++b)
+            {
+                const double m = laneSum(la.M[k++]);
+                acc.M[a][b] += m;
+                if (b != a) acc.M[b][a] += m;
+            }
+        }
     }
 
     template<class Sums>
