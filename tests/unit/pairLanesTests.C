@@ -4,13 +4,16 @@ Description
     - the AVX-512 and the scalar neighbour lists are the same, bit for bit,
       and both are the brute-force neighbour set (in the cells' order);
     - the rates of the lane form of every term with one (continuity,
-      pressure gradient, artificial and laminar viscosity, Fourtakas,
+      pressure gradient, artificial, laminar and the Monaghan
+      viscosities, Fourtakas,
       Molteni-Colagrossi and Antuono diffusion, kernel sums, delta-plus
       shifting, the renormalisation matrix of the kernel corrections and
       TIC) are those of the one-by-one loop over the same neighbours,
       to round-off (the lanes sum in another order);
-    - so is the pre-pass with lanes: Antuono's renormalised density
-      gradient (the matrix M and the gradient sums in lanes).
+    - so are the shifting sums written to fields (delta-plus, transport
+      velocity, the gradients of a consistent shift) and the pre-passes
+      with lanes: Antuono's renormalised density gradient (the matrix M and
+      the gradient sums in lanes), the density by summation.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -21,10 +24,15 @@ License
 #include "neighbourGather.H"
 #include "artificialViscosityTerm.H"
 #include "laminarViscosityTerm.H"
+#include "monaghanClearyViscosityTerm.H"
+#include "monaghanGingoldTerm.H"
 #include "fourtakas.H"
 #include "molteniColagrossi.H"
 #include "deltaPlusShiftingTerm.H"
 #include "antuonoTerm.H"
+#include "transportVelocityShiftingTerm.H"
+#include "shiftCorrectionTerm.H"
+#include "densitySummationTerm.H"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -87,6 +95,15 @@ double maxAbs(const std::vector<Vec<D>>& a)
 {
     double m = 0;
     for (const auto& v : a) m = std::max(m, mag(v));
+    return m;
+}
+
+
+template<int D>
+double maxDiff(const std::vector<Vec<D>>& a, const std::vector<Vec<D>>& b)
+{
+    double m = 0;
+    for (size_t i = 0; i < a.size(); ++i) m = std::max(m, mag(a[i] - b[i]));
     return m;
 }
 
@@ -231,6 +248,41 @@ void termAgreement(const double hdx)
     EXPECT_LT(d2.first, tol) << "laminar viscosity (normalised) + pressure";
     EXPECT_LT(d2.second, tol) << "continuity (tensor) + Molteni-Colagrossi";
 
+    // The Monaghan viscosities: Monaghan-Cleary (every pair) and
+    // Monaghan-Gingold (approaching pairs, linear and quadratic)
+    modelEntries e5;
+    e5.viscosity = "type monaghanCleary; nu 1e-3;";
+    const caseModels m5(e5);
+    const auto d5 = lanesAgainstOneByOne<D>
+    (
+        L, continuityTerm<D, false>(s, false),
+        viscosityModels::monaghanClearyViscosity::term<D>
+        (
+            dynamic_cast<const viscosityModels::monaghanClearyViscosity&>
+            (
+                m5.viscosity()
+            ),
+            s
+        )
+    );
+    EXPECT_LT(d5.first, tol) << "Monaghan-Cleary viscosity, dU/dt";
+    modelEntries e6;
+    e6.viscosity = "type monaghanGingold; alpha 0.1; beta 0.2;";
+    const caseModels m6(e6);
+    const auto d6 = lanesAgainstOneByOne<D>
+    (
+        L, continuityTerm<D, false>(s, false),
+        viscosityModels::monaghanGingold::term<D>
+        (
+            dynamic_cast<const viscosityModels::monaghanGingold&>
+            (
+                m6.viscosity()
+            ),
+            s
+        )
+    );
+    EXPECT_LT(d6.first, tol) << "Monaghan-Gingold viscosity, dU/dt";
+
     // Antuono: its gradient from its pre-pass (one by one, the same for
     // both loops below)
     modelEntries e3;
@@ -330,6 +382,64 @@ void shiftingSumsAgreement(const double hdx)
     std::cout << "    " << D << "D h/dx " << hdx << ": Gamma " << dG
         << ", grad Gamma " << dg << ", shift " << ds << ", close " << dc
         << std::endl;
+
+    // Transport velocity's background-pressure sum and the gradients of
+    // the consistent shift (shiftCorrectionTerm)
+    modelEntries e2;
+    e2.shifting = "type transportVelocity;";
+    const caseModels m2(e2);
+    const auto& tv =
+        dynamic_cast<const shiftingModels::transportVelocityShifting&>
+        (
+            m2.shifting()
+        );
+    std::vector<Vec<D>> tvShift[2], gradRho[2], gradU[2][D];
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        L.withKernel([&](const auto& K)
+        {
+            const kernelSumsTerm<D> sums(s, K.W0());
+            const shiftingModels::transportVelocityShifting::term<D> shifting
+            (
+                tv, s, K
+            );
+            const shiftCorrectionTerm<D> correction(tv, s, K);
+            static_assert(hasLaneForm<decltype(shifting)>::value, "");
+            static_assert(hasLaneForm<decltype(correction)>::value, "");
+            if (pass == 0)
+            {
+                detail::rateLoop<D>(K, s, L.cells, sums, shifting, correction);
+            }
+            else
+            {
+                detail::rateLoop<D>
+                (
+                    K, s, L.cells, sums, shifting, correction, oneByOne<D>()
+                );
+            }
+        });
+        tvShift[pass] = L.ps.vectorField("shiftGradient");
+        gradRho[pass] = L.ps.vectorField("shiftGradRho");
+        for (int k = 0; k < D; ++k)
+        {
+            gradU[pass][k] = L.ps.vectorField(shiftGradUName(k));
+        }
+    }
+    const double dt = maxDiff(tvShift[0], tvShift[1])/maxAbs<D>(tvShift[1]);
+    const double dr = maxDiff(gradRho[0], gradRho[1])/maxAbs<D>(gradRho[1]);
+    double du = 0;
+    for (int k = 0; k < D; ++k)
+    {
+        EXPECT_GT(maxAbs<D>(gradU[1][k]), 0.0);
+        du = std::max(du, maxDiff(gradU[0][k], gradU[1][k])/maxAbs<D>(gradU[1][k]));
+    }
+    EXPECT_GT(maxAbs<D>(tvShift[1]), 0.0);
+    EXPECT_GT(maxAbs<D>(gradRho[1]), 0.0);
+    EXPECT_LT(dt, 1e-12) << "transport-velocity shift gradient";
+    EXPECT_LT(dr, 1e-12) << "consistent shift: grad rho";
+    EXPECT_LT(du, 1e-12) << "consistent shift: grad u";
+    std::cout << "    " << D << "D h/dx " << hdx << ": transport velocity "
+        << dt << ", grad rho " << dr << ", grad u " << du << std::endl;
 }
 
 //- A pre-pass term over the particles it selects, with lanes (pass 0) and
@@ -365,15 +475,6 @@ void prePass(termLattice<D>& L, const Term& term, const int pass)
 
 
 template<int D>
-double maxDiff(const std::vector<Vec<D>>& a, const std::vector<Vec<D>>& b)
-{
-    double m = 0;
-    for (size_t i = 0; i < a.size(); ++i) m = std::max(m, mag(a[i] - b[i]));
-    return m;
-}
-
-
-template<int D>
 void prePassAgreement(const double hdx)
 {
     termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
@@ -399,6 +500,29 @@ void prePassAgreement(const double hdx)
     EXPECT_LT(d, tol) << "Antuono gradient";
     std::cout << "    " << D << "D h/dx " << hdx << ": Antuono gradient " << d
         << " (relative)" << std::endl;
+
+    // The density by summation
+    std::vector<double> rhoSum[2];
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        const evaluationState<D> s(L.state());
+        L.withKernel([&](const auto& K)
+        {
+            const densitySummationTerm<D> sum(s, K.W0());
+            prePass(L, sum, pass);
+        });
+        rhoSum[pass] = L.ps.scalarField("rhoSum");
+    }
+    double ds = 0;
+    for (label i = 0; i < L.ps.nOwned; ++i)
+    {
+        if (L.ps.type[i] != fluidParticle) continue;
+        EXPECT_GT(rhoSum[1][i], 0.0);
+        ds = std::max(ds, std::abs(rhoSum[0][i] - rhoSum[1][i])/rhoSum[1][i]);
+    }
+    EXPECT_LT(ds, 1e-14) << "density summation";
+    std::cout << "    " << D << "D h/dx " << hdx << ": density summation "
+        << ds << " (relative)" << std::endl;
 }
 
 } // End anonymous namespace

@@ -9,7 +9,7 @@ Description
         the rate loop with the term list the dispatch of ratePassesI.H
         assembles from the models and options), explicitly instantiated in
         libSPH;
-      - withKernel(fn): fn(K) with the inline kernel evaluator, to run
+      - withKernel(fn): fn(K) with the kernel as the loops see it, to run
         detail::rateLoop (the solver's fusedLoop call) over a given term
         list, for sums only the accumulators hold (renormalisationTerm's
         nearSurface()).
@@ -30,29 +30,22 @@ License
 #include <random>
 #include <string>
 
-// The passes are instantiated in libSPH (ratePasses_<kernel>_<D>D.C): not
-// again here (ratePassesI.H is included for detail::rateLoop)
+// The passes are instantiated in libSPH (ratePasses_<D>D.C): not again here
+// (ratePassesI.H is included for detail::rateLoop)
 namespace Foam
 {
 namespace SPH
 {
-#define sphTestExternPasses(Function, Dim)                                    \
-    extern template void evaluatePasses<Dim, kernelEval<Function, Dim>>       \
-    (                                                                         \
-        const kernelEval<Function, Dim>&, const schemeModels&,                \
-        const evaluationState<Dim>&, cellList<Dim>&, const bool               \
+    extern template void evaluatePasses<2>
+    (
+        const gatheredKernel<2>&, const schemeModels&,
+        const evaluationState<2>&, cellList<2>&, const bool
     );
-sphTestExternPasses(wendlandC2Function, 2)
-sphTestExternPasses(wendlandC2Function, 3)
-sphTestExternPasses(wendlandC4Function, 2)
-sphTestExternPasses(wendlandC4Function, 3)
-sphTestExternPasses(cubicSplineFunction, 2)
-sphTestExternPasses(cubicSplineFunction, 3)
-sphTestExternPasses(quinticSplineFunction, 2)
-sphTestExternPasses(quinticSplineFunction, 3)
-sphTestExternPasses(gaussianFunction, 2)
-sphTestExternPasses(gaussianFunction, 3)
-#undef sphTestExternPasses
+    extern template void evaluatePasses<3>
+    (
+        const gatheredKernel<3>&, const schemeModels&,
+        const evaluationState<3>&, cellList<3>&, const bool
+    );
 }
 }
 
@@ -241,11 +234,11 @@ struct termLattice
         this->cells.build(this->ps.x, this->ps.size(), this->R);
     }
 
-    //- fn(K) with the inline evaluator K of the block's kernel
+    //- fn(K) with the block's kernel as the pair loops see it
     template<class Fn>
     void withKernel(Fn&& fn) const
     {
-        visitKernel<D>(this->kern(), this->h, fn);
+        fn(gatheredKernel<D>(this->kern(), this->h));
     }
 
     //- The solver's passes (pre-passes and, with rates, the rate loop) for

@@ -7,21 +7,20 @@ Description
             select(i) false: skip(i), next
             accumulators of every term value-initialised, begin(i)
             scan(i) true:
+                the neighbours j != i within the support gathered into a
+                compact list (neighbourGather.H), r, F, F V_j (and W) in
+                one vectorised pass of the kernel (gatheredKernel.H), then
                 every term has a lane form (pairLanes.H):
-                    the neighbours j != i within the support gathered into
-                    a compact list (neighbourGather.H), r, F, F V_j (and
-                    W) in one vectorised pass, then pairLanes() of every
-                    term on blocks of pairLanes pairs, reduceLanes()
-                    (compiled for generic x86-64, x86-64-v3 and v4, chosen
-                    by the CPU at load time)
-                otherwise: for each neighbour j != i within the support
-                    r, F(r), F V_j (and W(r)) once, then pair() of every
-                    term, in list order
+                    pairLanes() of every term on blocks of pairLanes
+                    pairs, reduceLanes() (compiled for generic x86-64,
+                    x86-64-v3 and v4, chosen by the CPU at load time)
+                otherwise: pair() of every term for each pair of the
+                    list, in list order
             finish() of every term in list order into the rates,
             store(i, rates)
 
-    The neighbour lambda is forced inline (the compiler gives up on a pair
-    body this large, and a call per pair costs more than the sums).  The
+    The loop does not depend on the kernel (only the pass that fills the
+    list does), so it is compiled once per term list and dimension.  The
     instantiation has no virtual calls and no branches on options: a term
     that is off is not in the list.
 
@@ -37,6 +36,7 @@ License
 #include "cellList.H"
 #include "pairLanes.H"
 #include "neighbourGather.H"
+#include "gatheredKernel.H"
 #include <tuple>
 #include <cmath>
 #include <utility>
@@ -111,49 +111,6 @@ inline void finishAll
 namespace detail
 {
 
-//- r, F(r), V_j, F V_j (and W(r)) of the gathered pairs [0, nb), the
-//  null pairs [nb, padded) zero
-template<int D, bool needsW, class Kernel>
-SPH_LANE_INLINE void kernelPass
-(
-    const Kernel& kern,
-    const double* __restrict__ V,
-    const label nb,
-    const label padded,
-    pairBuffer<D>& buf
-)
-{
-    const label* __restrict__ jb = buf.j.data();
-    const double* __restrict__ r2b = buf.r2.data();
-    double* __restrict__ rb = buf.r.data();
-    double* __restrict__ Fb = buf.F.data();
-    double* __restrict__ FVb = buf.FV.data();
-    double* __restrict__ Vb = buf.Vj.data();
-    double* __restrict__ Wb = buf.W.data();
-
-    #pragma omp simd
-    for (label q = 0; q < nb; ++q)
-    {
-        const double r = std::sqrt(r2b[q]);
-        const double F = kern.F(r);
-        const double Vj = V[jb[q]];
-        rb[q] = r;
-        Fb[q] = F;
-        Vb[q] = Vj;
-        FVb[q] = F*Vj;
-        if constexpr (needsW) Wb[q] = kern.W(r);
-    }
-    for (label q = nb; q < padded; ++q)
-    {
-        rb[q] = kern.R;
-        Fb[q] = 0;
-        Vb[q] = 0;
-        FVb[q] = 0;
-        Wb[q] = 0;
-    }
-}
-
-
 template<int D, class Sums, class LaneSums, class... Terms, std::size_t... I>
 SPH_LANE_INLINE void pairLanesAll
 (
@@ -183,7 +140,7 @@ SPH_LANE_INLINE void reduceLanesAll
 //  Compiled for the generic x86-64 and for x86-64-v3 (AVX2, FMA) and v4
 //  (AVX-512), the loader choosing by the CPU (the distributed library
 //  runs on any x86-64).
-template<int D, class Kernel, class Sums, class... Terms>
+template<int D, class Sums, class... Terms>
 __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 void particleLanes
 (
@@ -191,7 +148,7 @@ void particleLanes
     const Vec<D>* __restrict__ p,
     const double* __restrict__ V,
     const label i,
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     pairBuffer<D>& buf,
     Sums& sums,
     const Terms&... terms
@@ -201,7 +158,7 @@ void particleLanes
 
     label padded = 0;
     const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
-    kernelPass<D, needsW>(kern, V, nb, padded, buf);
+    kern.template pass<needsW>(V, nb, padded, buf);
 
     std::tuple<typename Terms::laneAccumulator...> lanes{};
     const auto seq = std::index_sequence_for<Terms...>();
@@ -222,6 +179,44 @@ void particleLanes
     reduceLanesAll(sums, lanes, seq, terms...);
 }
 
+
+//- The pairs of one particle one by one, in the gathered list's order
+//  (the terms without a lane form)
+template<int D, class Sums, class... Terms>
+void particlePairs
+(
+    const cellList<D>& cells,
+    const Vec<D>* __restrict__ p,
+    const double* __restrict__ V,
+    const label i,
+    const gatheredKernel<D>& kern,
+    pairBuffer<D>& buf,
+    Sums& sums,
+    const Terms&... terms
+)
+{
+    constexpr bool needsW = (false || ... || Terms::needsW);
+    const auto seq = std::index_sequence_for<Terms...>();
+
+    label padded = 0;
+    const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
+    kern.template pass<needsW>(V, nb, padded, buf);
+
+    for (label q = 0; q < nb; ++q)
+    {
+        pairGeometry<D> g;
+        g.j = buf.j[q];
+        for (int d = 0; d < D; ++d) g.rij[d] = buf.rij[d][q];
+        g.r2 = buf.r2[q];
+        g.r = buf.r[q];
+        g.F = buf.F[q];
+        g.Vj = buf.Vj[q];
+        g.FV = buf.FV[q];
+        if constexpr (needsW) g.W = buf.W[q];
+        pairAll<D>(sums, g, seq, terms...);
+    }
+}
+
 } // End namespace detail
 
 
@@ -235,7 +230,7 @@ void particleLanes
 //  otherwise one by one in the cells' order.
 template
 <
-    int D, class Kernel,
+    int D,
     class Select, class Scan, class Init, class Store, class Skip,
     class... Terms
 >
@@ -245,7 +240,7 @@ void fusedLoop
     const std::vector<Vec<D>>& x,
     const double* __restrict__ V,
     const label n,
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const Select& select,
     const Scan& scan,
     const Init& init,
@@ -255,7 +250,6 @@ void fusedLoop
 )
 {
     typedef termSums<Terms...> sumsType;
-    constexpr bool needsW = (false || ... || Terms::needsW);
     constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
     const auto seq = std::index_sequence_for<Terms...>();
     const Vec<D>* __restrict__ p = x.data();
@@ -287,24 +281,9 @@ void fusedLoop
                 }
                 else
                 {
-                    cells.forNeighbours
+                    detail::particlePairs<D>
                     (
-                        x[i], x,
-                        [&](const label j, const Vec<D>& rij, const double r2)
-                        __attribute__((always_inline))
-                        {
-                            if (j == i) return;
-                            pairGeometry<D> g;
-                            g.j = j;
-                            g.rij = rij;
-                            g.r2 = r2;
-                            g.r = std::sqrt(r2);
-                            g.F = kern.F(g.r);
-                            g.Vj = V[j];
-                            g.FV = g.F*g.Vj;
-                            if constexpr (needsW) g.W = kern.W(g.r);
-                            detail::pairAll<D>(sums, g, seq, terms...);
-                        }
+                        cells, p, V, i, kern, buf, sums, terms...
                     );
                 }
             }

@@ -37,19 +37,42 @@ namespace Foam
 namespace SPH
 {
 
-template<class Function, int D>
-struct kernelEval
+//- The constants of a kernel at one smoothing length: h, 1/h, the support
+//  radius R and R^2, the prefactors of W and F
+struct kernelScale
 {
     double h, invH, R, R2, aW, aF;
+};
+
+
+template<class Function, int D>
+struct kernelEval
+:
+    public kernelScale
+{
+    static kernelScale scale(const double hh)
+    {
+        const double R = Function::qMax*hh;
+        return
+        {
+            hh,
+            1.0/hh,
+            R,
+            R*R,
+            Function::template sigma<D>()/std::pow(hh, D),
+            Function::template sigma<D>()/std::pow(hh, D + 2)
+        };
+    }
 
     explicit kernelEval(const double hh)
     :
-        h(hh),
-        invH(1.0/hh),
-        R(Function::qMax*hh),
-        R2(R*R),
-        aW(Function::template sigma<D>()/std::pow(hh, D)),
-        aF(Function::template sigma<D>()/std::pow(hh, D + 2))
+        kernelScale(scale(hh))
+    {}
+
+    //- From the constants of the same shape and dimension
+    explicit kernelEval(const kernelScale& s)
+    :
+        kernelScale(s)
     {}
 
     //- W(r)

@@ -1,9 +1,10 @@
 /*---------------------------------------------------------------------------*\
 Description
     The neighbour passes of one rate evaluation and the wall guard, for a
-    compile-time kernel and dimension (definitions in ratePassesI.H,
-    instantiated per kernel in ratePasses<Kernel>.C, so that they compile
-    in parallel):
+    compile-time dimension and the run's kernel (gatheredKernel.H: the
+    passes read the kernel only through the gathered neighbour lists, so
+    they are compiled once per dimension; definitions in ratePassesI.H,
+    instantiated in ratePasses_<D>D.C, which compile in parallel):
 
       evaluatePasses:
         0. with densityEquation summation, the fluid density from the
@@ -35,6 +36,7 @@ License
 
 #include "evaluationState.H"
 #include "cellList.H"
+#include "gatheredKernel.H"
 #include "equationOfState.H"
 #include "viscosityModel.H"
 #include "densityDiffusion.H"
@@ -71,10 +73,10 @@ struct schemeModels
 };
 
 
-template<int D, class Kernel>
+template<int D>
 void evaluatePasses
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const schemeModels& models,
     const evaluationState<D>& state,
     cellList<D>& cells,
@@ -82,10 +84,10 @@ void evaluatePasses
 );
 
 
-template<int D, class Kernel>
+template<int D>
 void wallGuardPass
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const schemeModels& models,
     particleSet<D>& ps,
     const cellList<D>& cells,

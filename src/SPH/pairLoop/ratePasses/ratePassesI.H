@@ -36,10 +36,10 @@ namespace detail
 {
 
 //- The rate loop over a given list of terms
-template<int D, class Kernel, class... Terms>
+template<int D, class... Terms>
 void rateLoop
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const evaluationState<D>& s,
     const cellList<D>& cells,
     const Terms&... terms
@@ -80,10 +80,10 @@ void rateLoop
 
 //- A pre-pass: the term over the particles it selects (scan: whether to
 //  visit the neighbours of a selected one)
-template<int D, class Kernel, class Term, class Scan>
+template<int D, class Term, class Scan>
 void prePassLoop
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const evaluationState<D>& s,
     const cellList<D>& cells,
     const Term& term,
@@ -104,10 +104,10 @@ void prePassLoop
 
 
 //- The models' pre-passes; returns whether any ran
-template<int D, class Kernel>
+template<int D>
 bool prePasses
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const schemeModels& models,
     const evaluationState<D>& s,
     cellList<D>& cells
@@ -142,7 +142,13 @@ bool prePasses
                         return cells.anyMarkedAround(ps.x[i]);
                     }
                 );
-                if (walls.mirror()) walls.mirrorVelocity(kern, s, cells);
+                if (walls.mirror())
+                {
+                    kern.visit
+                    (
+                        [&](const auto& K) { walls.mirrorVelocity(K, s, cells); }
+                    );
+                }
                 ran = true;
             }
         }
@@ -172,10 +178,10 @@ bool prePasses
 
 //- Density by summation of the fluid particles, with their pressure and
 //  volume (densityEquation summation)
-template<int D, class Kernel>
+template<int D>
 void densitySummation
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const schemeModels& models,
     const evaluationState<D>& s,
     const cellList<D>& cells
@@ -203,10 +209,10 @@ void densitySummation
 } // End namespace detail
 
 
-template<int D, class Kernel>
+template<int D>
 void evaluatePasses
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const schemeModels& models,
     const evaluationState<D>& s,
     cellList<D>& cells,
@@ -338,10 +344,10 @@ void evaluatePasses
 }
 
 
-template<int D, class Kernel>
+template<int D>
 void wallGuardPass
 (
-    const Kernel& kern,
+    const gatheredKernel<D>& kern,
     const schemeModels& models,
     particleSet<D>& ps,
     const cellList<D>& cells,
@@ -356,7 +362,10 @@ void wallGuardPass
             typedef std::decay_t<decltype(walls)> model;
             if constexpr (model::hasGuard)
             {
-                walls.guard(kern, ps, cells, dx);
+                kern.visit
+                (
+                    [&](const auto& K) { walls.guard(K, ps, cells, dx); }
+                );
             }
         }
     );

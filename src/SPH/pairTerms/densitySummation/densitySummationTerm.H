@@ -46,10 +46,16 @@ class densitySummationTerm
 public:
 
     static constexpr bool needsW = true;
+    static constexpr bool hasLanes = true;
 
     struct accumulator
     {
         double sum;
+    };
+
+    struct laneAccumulator
+    {
+        lanePack sum;
     };
 
     densitySummationTerm(const evaluationState<D>& s, const double W0)
@@ -73,6 +79,25 @@ public:
     inline void pair(accumulator& acc, const pairGeometry<D>& g) const
     {
         acc.sum += m_[g.j]*g.W;
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator&,
+        const laneGeometry<D>& g
+    ) const
+    {
+        la.sum += laneGather(m_, g.j)*g.W;
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        acc.sum += laneSum(la.sum);
     }
 
     template<class Sums>

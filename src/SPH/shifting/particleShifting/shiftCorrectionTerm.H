@@ -70,6 +70,7 @@ class shiftCorrectionTerm
 public:
 
     static constexpr bool needsW = false;
+    static constexpr bool hasLanes = true;
 
     struct accumulator
     {
@@ -77,6 +78,12 @@ public:
         double rhoi;
         std::array<vec, D> gradU;
         vec gradRho;
+    };
+
+    struct laneAccumulator
+    {
+        lanePack gradU[D][D];
+        lanePack gradRho[D];
     };
 
     template<class Model, class Kernel>
@@ -114,6 +121,37 @@ public:
         const vec du = Uw_[j] - acc.ui;
         for (int k = 0; k < D; ++k) acc.gradU[k] += du[k]*gW;
         acc.gradRho += (rho_[j] - acc.rhoi)*gW;
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        lanePack gW[D];
+        for (int d = 0; d < D; ++d) gW[d] = g.FV*g.rij[d];
+        for (int k = 0; k < D; ++k)
+        {
+            const lanePack du = laneGather(Uw_, g.j, k) - acc.ui[k];
+            for (int d = 0; d < D; ++d) la.gradU[k][d] += du*gW[d];
+        }
+        const lanePack dRho = laneGather(rho_, g.j) - acc.rhoi;
+        for (int d = 0; d < D; ++d) la.gradRho[d] += dRho*gW[d];
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        for (int k = 0; k < D; ++k)
+        {
+            for (int d = 0; d < D; ++d) acc.gradU[k][d] += laneSum(la.gradU[k][d]);
+        }
+        for (int d = 0; d < D; ++d) acc.gradRho[d] += laneSum(la.gradRho[d]);
     }
 
     template<class Sums>

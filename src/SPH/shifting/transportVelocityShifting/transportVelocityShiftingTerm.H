@@ -44,11 +44,17 @@ class transportVelocityShifting::term
 public:
 
     static constexpr bool needsW = false;
+    static constexpr bool hasLanes = true;
 
     struct accumulator
     {
         double Vi2;
         vec sum;
+    };
+
+    struct laneAccumulator
+    {
+        lanePack sum[D];
     };
 
     template<class Kernel>
@@ -74,6 +80,26 @@ public:
     inline void pair(accumulator& acc, const pairGeometry<D>& g) const
     {
         acc.sum += ((acc.Vi2 + g.Vj*g.Vj)*g.F)*g.rij;
+    }
+
+    SPH_LANE_INLINE void pairLanes
+    (
+        laneAccumulator& la,
+        const accumulator& acc,
+        const laneGeometry<D>& g
+    ) const
+    {
+        const lanePack c = (acc.Vi2 + g.Vj*g.Vj)*g.F;
+        for (int d = 0; d < D; ++d) la.sum[d] += c*g.rij[d];
+    }
+
+    SPH_LANE_INLINE void reduceLanes
+    (
+        accumulator& acc,
+        const laneAccumulator& la
+    ) const
+    {
+        for (int d = 0; d < D; ++d) acc.sum[d] += laneSum(la.sum[d]);
     }
 
     template<class Sums>

@@ -3,7 +3,6 @@
 #include "particleStateIO.H"
 #include "startChecks.H"
 #include "vtkCloudWriter.H"
-#include "kernelDispatch.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -98,10 +97,9 @@ void Foam::SPH::sphSystemD<D>::passes(const bool rates)
         gravityNow(), settings_.walls().evolvesDensity()
     };
     const schemeModels mod(settings_.models());
-    visitKernel<D>
+    evaluatePasses<D>
     (
-        settings_.kern(), h_,
-        [&](const auto& K) { evaluatePasses<D>(K, mod, s, cells_, rates); }
+        gatheredKernel<D>(settings_.kern(), h_), mod, s, cells_, rates
     );
 }
 
@@ -142,10 +140,9 @@ template<int D>
 void Foam::SPH::sphSystemD<D>::wallGuard()
 {
     const schemeModels mod(settings_.models());
-    visitKernel<D>
+    wallGuardPass<D>
     (
-        settings_.kern(), h_,
-        [&](const auto& K) { wallGuardPass<D>(K, mod, ps_, cells_, dx_); }
+        gatheredKernel<D>(settings_.kern(), h_), mod, ps_, cells_, dx_
     );
 }
 

@@ -49,6 +49,8 @@ class monaghanClearyViscosity::term
 
 public:
 
+    static constexpr bool hasLanes = true;
+
     term(const monaghanClearyViscosity& model, const evaluationState<D>& s)
     :
         base(s),
@@ -68,6 +70,26 @@ public:
         const double uDotX = dot(ui - Uw_[j], g.rij);
         return
             (c_*m_[j]/(rhoi + rho_[j])*uDotX/(g.r2 + eta2_)*g.F)*g.rij;
+    }
+
+    //- The same on a block of pairs
+    SPH_LANE_INLINE void pairAccelerationLanes
+    (
+        const vec& ui,
+        const double rhoi,
+        const laneGeometry<D>& g,
+        lanePack a[D]
+    ) const
+    {
+        lanePack uDotX = {};
+        for (int d = 0; d < D; ++d)
+        {
+            uDotX += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
+        }
+        const lanePack s =
+            c_*laneGather(m_, g.j)/(rhoi + laneGather(rho_, g.j))*uDotX
+           /(g.r2 + eta2_)*g.F;
+        for (int d = 0; d < D; ++d) a[d] = s*g.rij[d];
     }
 };
 

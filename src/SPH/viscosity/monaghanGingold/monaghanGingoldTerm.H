@@ -49,6 +49,8 @@ class monaghanGingold::term
 
 public:
 
+    static constexpr bool hasLanes = true;
+
     term(const monaghanGingold& model, const evaluationState<D>& s)
     :
         base(s),
@@ -73,6 +75,27 @@ public:
         const double Pi =
             (-alphaC0_*mu + beta_*mu*mu)/(0.5*(rhoi + rho_[j]));
         return (-m_[j]*Pi*g.F)*g.rij;
+    }
+
+    //- The same on a block of pairs
+    SPH_LANE_INLINE void pairAccelerationLanes
+    (
+        const vec& ui,
+        const double rhoi,
+        const laneGeometry<D>& g,
+        lanePack a[D]
+    ) const
+    {
+        lanePack vr = {};
+        for (int d = 0; d < D; ++d)
+        {
+            vr += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
+        }
+        const lanePack mu = h_*laneMin(vr, laneSplat(0.0))/(g.r2 + eta2_);
+        const lanePack Pi =
+            (-alphaC0_*mu + beta_*mu*mu)/(0.5*(rhoi + laneGather(rho_, g.j)));
+        const lanePack s = -laneGather(m_, g.j)*Pi*g.F;
+        for (int d = 0; d < D; ++d) a[d] = s*g.rij[d];
     }
 };
 
