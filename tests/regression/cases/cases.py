@@ -323,6 +323,15 @@ def all_cases():
                 [("shifting", {"type": "deltaPlus", "A": 3, "R": 0.3, "velocity": "local",
                                "closePairRadius": 0}),
                  ("timeScheme/type", "predictorCorrector")]))
+    C.append(db("dbMonaghanCleary", "monaghanCleary viscosity",
+                [("fluid/viscosity", {"type": "monaghanCleary", "nu": 1e-4})]))
+    C.append(db("dbMonaghanGingold", "monaghanGingold viscosity (linear and quadratic)",
+                [("fluid/viscosity", {"type": "monaghanGingold", "alpha": 0.05, "beta": 0.1})]))
+    C.append(db("dbTransportVelocity", "transportVelocity shifting (consistent: the shift's gradients)",
+                [("shifting", {"type": "transportVelocity"})]))
+    C.append(db("dbSummationDifference", "densityEquation summation, pressureGradient difference",
+                [("densityEquation", "summation"), ("densityDiffusion", {"type": "none"}),
+                 ("pressureGradient", "difference")]))
     C.append(db("dbKernelCorrContinuity", "kernelCorrection continuity",
                 [("kernelCorrection", {"continuity": True, "momentum": False})]))
     C.append(db("dbKernelCorrMomentum", "kernelCorrection momentum",
