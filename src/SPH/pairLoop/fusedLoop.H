@@ -136,29 +136,21 @@ SPH_LANE_INLINE void reduceLanesAll
     (terms.reduceLanes(sums.template at<I>(), std::get<I>(lanes)), ...);
 }
 
-//- The lanes of one particle: gather, kernel pass, blocks, reduction.
-//  Compiled for the generic x86-64 and for x86-64-v3 (AVX2, FMA) and v4
-//  (AVX-512), the loader choosing by the CPU (the distributed library
-//  runs on any x86-64).
+//- The lanes of one particle's gathered list [0, padded): blocks,
+//  reduction.  Compiled for the generic x86-64 and for x86-64-v3 (AVX2,
+//  FMA) and v4 (AVX-512), the loader choosing by the CPU (the distributed
+//  library runs on any x86-64).
 template<int D, class Sums, class... Terms>
 __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 void particleLanes
 (
-    const cellList<D>& cells,
-    const Vec<D>* __restrict__ p,
-    const double* __restrict__ V,
-    const label i,
-    const gatheredKernel<D>& kern,
-    pairBuffer<D>& buf,
+    const pairBuffer<D>& buf,
+    const label padded,
     Sums& sums,
     const Terms&... terms
 )
 {
     constexpr bool needsW = (false || ... || Terms::needsW);
-
-    label padded = 0;
-    const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
-    kern.template pass<needsW>(V, nb, padded, buf);
 
     std::tuple<typename Terms::laneAccumulator...> lanes{};
     const auto seq = std::index_sequence_for<Terms...>();
@@ -180,27 +172,19 @@ void particleLanes
 }
 
 
-//- The pairs of one particle one by one, in the gathered list's order
-//  (the terms without a lane form)
+//- The pairs [0, nb) of one particle's gathered list one by one, in the
+//  list's order (the terms without a lane form)
 template<int D, class Sums, class... Terms>
 void particlePairs
 (
-    const cellList<D>& cells,
-    const Vec<D>* __restrict__ p,
-    const double* __restrict__ V,
-    const label i,
-    const gatheredKernel<D>& kern,
-    pairBuffer<D>& buf,
+    const pairBuffer<D>& buf,
+    const label nb,
     Sums& sums,
     const Terms&... terms
 )
 {
     constexpr bool needsW = (false || ... || Terms::needsW);
     const auto seq = std::index_sequence_for<Terms...>();
-
-    label padded = 0;
-    const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
-    kern.template pass<needsW>(V, nb, padded, buf);
 
     for (label q = 0; q < nb; ++q)
     {
@@ -250,6 +234,7 @@ void fusedLoop
 )
 {
     typedef termSums<Terms...> sumsType;
+    constexpr bool needsW = (false || ... || Terms::needsW);
     constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
     const auto seq = std::index_sequence_for<Terms...>();
     const Vec<D>* __restrict__ p = x.data();
@@ -272,19 +257,16 @@ void fusedLoop
 
             if (scan(i))
             {
+                label padded = 0;
+                const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
+                kern.template pass<needsW>(V, nb, padded, buf);
                 if constexpr (lanes)
                 {
-                    detail::particleLanes<D>
-                    (
-                        cells, p, V, i, kern, buf, sums, terms...
-                    );
+                    detail::particleLanes<D>(buf, padded, sums, terms...);
                 }
                 else
                 {
-                    detail::particlePairs<D>
-                    (
-                        cells, p, V, i, kern, buf, sums, terms...
-                    );
+                    detail::particlePairs<D>(buf, nb, sums, terms...);
                 }
             }
 

@@ -84,12 +84,7 @@ public:
         lanePack a[D]
     ) const
     {
-        lanePack vr = {};
-        for (int d = 0; d < D; ++d)
-        {
-            vr += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
-        }
-        vr = laneMin(vr, laneSplat(0.0));
+        const lanePack vr = laneMin(this->uDotXLanes(ui, g), laneSplat(0.0));
         const lanePack mPiF =
             laneGather(m_, g.j)*alphaHc0_*vr*g.F
            /((g.r2 + eta2_)*0.5*(rhoi + laneGather(rho_, g.j)));

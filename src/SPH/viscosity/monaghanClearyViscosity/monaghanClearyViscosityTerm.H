@@ -81,11 +81,7 @@ public:
         lanePack a[D]
     ) const
     {
-        lanePack uDotX = {};
-        for (int d = 0; d < D; ++d)
-        {
-            uDotX += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
-        }
+        const lanePack uDotX = this->uDotXLanes(ui, g);
         const lanePack s =
             c_*laneGather(m_, g.j)/(rhoi + laneGather(rho_, g.j))*uDotX
            /(g.r2 + eta2_)*g.F;

@@ -86,11 +86,7 @@ public:
         lanePack a[D]
     ) const
     {
-        lanePack vr = {};
-        for (int d = 0; d < D; ++d)
-        {
-            vr += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
-        }
+        const lanePack vr = this->uDotXLanes(ui, g);
         const lanePack mu = h_*laneMin(vr, laneSplat(0.0))/(g.r2 + eta2_);
         const lanePack Pi =
             (-alphaC0_*mu + beta_*mu*mu)/(0.5*(rhoi + laneGather(rho_, g.j)));

@@ -66,6 +66,21 @@ public:
         type_(s.ps.type.data())
     {}
 
+    //- (u_i - u_j) . x_ij on a block of pairs (u_j: Uw)
+    SPH_LANE_INLINE lanePack uDotXLanes
+    (
+        const vec& ui,
+        const laneGeometry<D>& g
+    ) const
+    {
+        lanePack s = {};
+        for (int d = 0; d < D; ++d)
+        {
+            s += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
+        }
+        return s;
+    }
+
     inline void begin(const label i, accumulator& acc) const
     {
         acc.ui = U_[i];
