@@ -29,6 +29,12 @@ def expect(name, case, app, patterns, files_written_ok=False):
 drop, setv = drop_entry, set_entry
 
 
+def piston_shape(x0=0.2286):
+    """A prescribed moving wall around the right wall of the small dam break
+    (x0 = 4a), without its motion; x0 far away: a shape with no particle"""
+    return {"type": "prescribed", "shape": {"type": "box", "min": (x0, -0.02, 0), "max": (x0 + 0.02, 0.2, 0)}}
+
+
 # errors in constant/sphProperties, seen by sphFoam after a good set-up
 cases = [
     ("missing entry dx", drop("dx"), [r"Entry 'dx' not found", r"sphProperties"]),
@@ -45,6 +51,30 @@ cases = [
      [r"Entry 'closePairRadius'", r"\[0, 1\)", r"sphProperties"]),
     ("surfaceFade out of order", setv(["densityDiffusion"], {"type": "fourtakas", "surfaceFade": (0.99, 0.95)}),
      [r"Entry 'surfaceFade'", r"0 < G0 < G1 <= 1", r"sphProperties"]),
+    # moving walls and damping zones
+    ("moving wall with no particle", setv(["movingWalls"], {"piston": dict(piston_shape(1.0), translation=(0.01, 0, 0))}),
+     [r"moving wall 'piston' has no wall particle inside its shape", r"sphProperties"]),
+    ("motion table shorter than the run",
+     setv(["movingWalls"], {"piston": dict(piston_shape(), translation="table ((0 (0 0 0)) (0.02 (0.001 0 0)))")}),
+     [r"Entry 'translation' of the moving wall 'piston'", r"covers t = 0 to 0.02", r"endTime"]),
+    ("2D rotation about x", setv(["movingWalls"], {"flap": dict(piston_shape(), rotation={"origin": (0.23, 0, 0), "axis": (1, 0, 0), "angle": 0.1})}),
+     [r"Entry 'axis' of the moving wall 'flap'", r"rotates about z"]),
+    ("rotation with angle and omega", setv(["movingWalls"], {"flap": dict(piston_shape(), rotation={"origin": (0.23, 0, 0), "axis": (0, 0, 1), "angle": 0.1, "omega": 1})}),
+     [r"exactly one of 'angle'", r"flap"]),
+    ("omega that cannot be integrated", setv(["movingWalls"], {"flap": dict(piston_shape(), rotation={"origin": (0.23, 0, 0), "axis": (0, 0, 1), "omega": "sine", "omegaCoeffs": {"frequency": 1, "amplitude": 1, "scale": 1, "level": 0}})}),
+     [r"Entry 'omega' of the moving wall 'flap'", r"cannot be integrated"]),
+    ("moving wall leaving the domain", setv(["movingWalls"], {"piston": dict(piston_shape(), translation="table ((0 (0 0 0)) (0.04 (5 0 0)))")}),
+     [r"moving wall 'piston' takes its particle", r"outside the domain"]),
+    ("misspelled moving-wall entry", setv(["movingWalls"], {"piston": dict(piston_shape(), translaton=(0.01, 0, 0))}),
+     [r"translaton", r"sphProperties"]),
+    ("moving wall without a motion", setv(["movingWalls"], {"piston": piston_shape()}),
+     [r"has neither 'translation' nor 'rotation'"]),
+    ("unknown body motion", setv(["movingWalls"], {"piston": dict(piston_shape(), type="floatingg")}),
+     [r"Unknown bodyMotion type floatingg", r"prescribed"]),
+    ("damping zone with negative beta", setv(["dampingZones"], {"beach": {"start": (0.1, 0, 0), "end": (0.2, 0, 0), "beta": -1}}),
+     [r"Entry 'beta' of damping zone 'beach'", r"positive"]),
+    ("damping zone of no length", setv(["dampingZones"], {"beach": {"start": (0.1, 0, 0), "end": (0.1, 0, 0), "beta": 5}}),
+     [r"Damping zone 'beach'", r"coincide"]),
 ]
 for name, change, patterns in cases:
     good = small_dam_break("badInput_" + re.sub(r"\W+", "_", name))

@@ -4,15 +4,16 @@ Class
 
 Description
     The extrapolation of Adami et al. (2012) for each wall particle w from
-    its fluid neighbours f (formula in adamiWall.H), fixed walls (a_w = 0):
+    its fluid neighbours f (formula in adamiWall.H):
 
-        p_w  = (sum_f p_f W_wf + g.sum_f rho_f x_wf W_wf)/sum_f W_wf
+        p_w  = (sum_f p_f W_wf + (g - a_w).sum_f rho_f x_wf W_wf)/sum_f W_wf
                [clipped at p_b with noTension]
         rho_w = rho(p_w),  V_w = m_w/rho_w
         Uw_w = 2 u_w - u~_w (no slip) or u~_w (free slip),
         u~_w = sum_f u_f W_wf/sum_f W_wf
 
-    and, for a wall with no fluid in its support, p_b, rho0 and u_w.  The
+    (a_w the acceleration of a moving wall, field aWall, zero for a fixed
+    one) and, for a wall with no fluid in its support, p_b, rho0 and u_w.  The
     fluid neighbours of a wall are flagged (nearWall) for the guard.
 
     guard: see adamiWall::guard.
@@ -57,6 +58,9 @@ class adamiWall::prePassTerm
     double pb_;
     double rho0_;
     std::uint8_t* near_;
+
+    // Accelerations of the wall particles (moving walls; null: all fixed)
+    const vec* aw_;
     // Normals toward the fluid centroid (velocityExtrapolation mirror)
     double* normal_;
 
@@ -89,6 +93,10 @@ public:
         pb_(eos.backgroundPressure()),
         rho0_(eos.rho0()),
         near_(model.nearWall().data()),
+        aw_
+        (
+            s.ps.hasVector("aWall") ? s.ps.vectorField("aWall").data() : nullptr
+        ),
         normal_(model.mirror() ? model.normals().data() : nullptr)
     {}
 
@@ -136,7 +144,8 @@ public:
     {
         if (acc.sumW > 0)
         {
-            ps_.p[i] = (acc.sumPW + dot(g_, acc.sumRhoRW))/acc.sumW;
+            const vec gw = aw_ ? g_ - aw_[i] : g_;
+            ps_.p[i] = (acc.sumPW + dot(gw, acc.sumRhoRW))/acc.sumW;
             if (noTension_ && ps_.p[i] < pb_) ps_.p[i] = pb_;
             ps_.rho[i] = eos_.density(ps_.p[i]);
             const vec ut = (1.0/acc.sumW)*acc.sumUW;
@@ -311,7 +320,8 @@ void adamiWall::guard
         if (d < 0)
         {
             ps.x[i] = xi - d*nw;
-            const double un = dot(ps.U[i], nw);
+            // The velocity into the wall, relative to a moving one
+            const double un = dot(ps.U[i] - ps.U[jw], nw);
             if (un < 0) ps.U[i] -= un*nw;
             ++nFixed;
         }

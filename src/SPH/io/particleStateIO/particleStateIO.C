@@ -263,7 +263,16 @@ void Foam::SPH::particleStateIO<D>::write
             }
         }
 
-    cloudIO::writeTimeDict(runTime_, tmp, t, timeName, timeIndex, dt);
+        // The bodies of the moving walls' particles (movingWalls.H)
+        const auto ib = ps.scalars.find("body");
+        if (ib != ps.scalars.end())
+        {
+            labelField body(n);
+            for (label i = 0; i < n; ++i) body[i] = label(ib->second[i]);
+            cloudIO::writeField(runTime_, tmp, timeName, settings_.cloudName(), "body", body);
+        }
+
+        cloudIO::writeTimeDict(runTime_, tmp, t, timeName, timeIndex, dt);
     }
     catch (const Foam::error& err)
     {

@@ -88,7 +88,7 @@ void Foam::SPH::sphSettings::checkEntries() const
             "densityDiffusion", "walls", "timeScheme", "shifting",
             "kernelCorrection", "tensileInstabilityControl",
             "densityEquation", "pressureGradient", "gravityRampTime",
-            "domain", "caseCheck"
+            "domain", "caseCheck", "movingWalls", "dampingZones"
         }
     );
     for

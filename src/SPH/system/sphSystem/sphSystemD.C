@@ -16,10 +16,13 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     h_(settings_.h()),
     g_(vec::zero()),
     zPlane_(0),
+    movingWalls_(dict_, D, runTime.path()),
+    damping_(dict_, D),
     evaluations_(0),
     ratesFromRestart_(false),
     umax_(0),
     amax_(0),
+    wallSpeed_(0),
     sampling_(settings_, ps_, g_),
     monitor_(runTime, settings_.logInterval()),
     startTimeName_(runTime.timeName()),
@@ -225,6 +228,7 @@ void Foam::SPH::sphSystemD<D>::updateMaxima()
     }
     umax_ = std::sqrt(u2);
     amax_ = std::sqrt(a2);
+    wallSpeed_ = movingWalls_.maxSpeed(ps_);
 }
 
 
@@ -240,6 +244,12 @@ void Foam::SPH::sphSystemD<D>::initialise()
         ratesFromRestart_ = io.ratesRead();
     }
     startChecks<D>(runTime_, settings_, dict_, ps_, box_, g_).run();
+    // The bodies of the moving walls, placed at the start time
+    movingWalls_.initialise
+    (
+        runTime_, settings_.cloudName(), ps_, box_, runTime_.value(),
+        runTime_.endTime().value()
+    );
 
     monitor_.setThreads
     (
@@ -249,6 +259,10 @@ void Foam::SPH::sphSystemD<D>::initialise()
         << ps_.nFluid() << " fluid, " << ps_.nOwned - ps_.nFluid()
         << " wall)" << nl;
     settings_.describe(monitor_.nThreads(), monitor_.maxThreads());
+    if (damping_.active())
+    {
+        Info<< "    damping zones " << flatOutput(damping_.names()) << nl;
+    }
 
     // Rates of the initial state (the kickDriftKick scheme needs them)
     if (ratesFromRestart_)
@@ -272,7 +286,7 @@ template<int D>
 Foam::scalar Foam::SPH::sphSystemD<D>::stableDeltaT() const
 {
     const double c0 = settings_.eos().c0();
-    double dt = settings_.maxCo()*h_/(c0 + umax_);
+    double dt = settings_.maxCo()*h_/(c0 + std::max(umax_, wallSpeed_));
     dt = std::min(dt, settings_.viscosity().maxDeltaT(h_));
     if (amax_ > 0)
     {
@@ -293,10 +307,21 @@ void Foam::SPH::sphSystemD<D>::evolve()
         settings_.scheme().ratesInState()
     );
 
+    // Each evaluation at its stage time t0 + f dt: the moving walls there
+    const scalar t0 = runTime_.value() - dt;
     settings_.scheme().step
     (
-        ps_, [this]() { evaluate(); }, dt, settings_.walls().evolvesDensity()
+        ps_,
+        [this, t0, dt](const scalar f)
+        {
+            movingWalls_.move(ps_, t0 + f*dt, dt);
+            evaluate();
+        },
+        dt,
+        settings_.walls().evolvesDensity()
     );
+    // A scheme whose last evaluation is before the end (predictorCorrector)
+    movingWalls_.move(ps_, t0 + dt, dt);
 
     if (settings_.shifting().needsKernelSums())
     {
@@ -308,6 +333,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
         };
         settings_.shifting().shift(ps_, step);
     }
+    damping_.apply(ps_, dt);
 
     monitor_.stepDone(ps_.nFluid());
 

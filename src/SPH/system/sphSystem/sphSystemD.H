@@ -32,6 +32,8 @@ License
 #include "runMonitor.H"
 #include "cellList.H"
 #include "stepBackup.H"
+#include "movingWalls.H"
+#include "dampingZones.H"
 #include "periodicHalos.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -69,6 +71,12 @@ private:
         //- Third coordinate of a 2D case (written back unchanged)
         scalar zPlane_;
 
+        //- The wall regions that move (none: nothing is computed for them)
+        movingWalls movingWalls_;
+
+        //- Absorbing zones (velocity relaxation after each step)
+        dampingZones damping_;
+
 
     // State
 
@@ -91,6 +99,9 @@ private:
         //  pass after each step, for the time step and the Mach check)
         scalar umax_;
         scalar amax_;
+
+        //- Largest speed of a moving wall (for the time step)
+        scalar wallSpeed_;
 
 
     // Run

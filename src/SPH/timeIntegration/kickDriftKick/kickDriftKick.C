@@ -30,7 +30,7 @@ template<int D>
 void Foam::SPH::timeSchemes::kickDriftKick::advance
 (
     particleSet<D>& ps,
-    const std::function<void()>& evaluate,
+    const std::function<void(scalar)>& evaluate,
     const scalar dt,
     const bool wallDensity
 )
@@ -64,7 +64,7 @@ void Foam::SPH::timeSchemes::kickDriftKick::advance
         }
     }
 
-    evaluate();
+    evaluate(1);
 
     // Closing kick with the new rates (the evaluation may have reordered
     // the particles: the fields moved with them)

@@ -30,7 +30,7 @@ template<int D>
 void Foam::SPH::timeSchemes::predictorCorrector::advance
 (
     particleSet<D>& ps,
-    const std::function<void()>& evaluate,
+    const std::function<void(scalar)>& evaluate,
     const scalar dt,
     const bool wallDensity
 )
@@ -39,7 +39,7 @@ void Foam::SPH::timeSchemes::predictorCorrector::advance
 
     const double hdt = 0.5*dt;
 
-    evaluate();
+    evaluate(0);
 
     std::vector<vec>& a = ps.vectorField("dUdt");
     std::vector<double>& dr = ps.scalarField("dRhodt");
@@ -68,7 +68,7 @@ void Foam::SPH::timeSchemes::predictorCorrector::advance
         }
     }
 
-    evaluate();
+    evaluate(0.5);
 
     // Corrector: the full step with the rates of the half step
     n = ps.nOwned;

@@ -46,7 +46,7 @@ public:
     static void advance
     (
         particleSet<D>& ps,
-        const std::function<void()>& evaluate,
+        const std::function<void(scalar)>& evaluate,
         const scalar dt,
         const bool wallDensity
     );

@@ -82,13 +82,15 @@ public:
         //- Identity for the compile-time dispatch
         //- Advance the particles by dt: positions, velocities and densities
         //  of the fluid (and the densities of the walls when wallDensity),
-        //  calling evaluate() for the rates (dUdt, dRhodt) where the scheme
-        //  needs them; the rates of the start of the step are those of the
-        //  last evaluation
+        //  calling evaluate(f) for the rates (dUdt, dRhodt) where the scheme
+        //  needs them, f the fraction of the step at which the particles
+        //  then are (0 start, 1 end: moving walls are placed at t + f dt);
+        //  the rates of the start of the step are those of the last
+        //  evaluation
         virtual void step
         (
             particleSet<2>& ps,
-            const std::function<void()>& evaluate,
+            const std::function<void(scalar)>& evaluate,
             const scalar dt,
             const bool wallDensity
         ) const = 0;
@@ -96,7 +98,7 @@ public:
         virtual void step
         (
             particleSet<3>& ps,
-            const std::function<void()>& evaluate,
+            const std::function<void(scalar)>& evaluate,
             const scalar dt,
             const bool wallDensity
         ) const = 0;
@@ -137,7 +139,7 @@ public:
     virtual void step
     (
         particleSet<2>& ps,
-        const std::function<void()>& evaluate,
+        const std::function<void(scalar)>& evaluate,
         const scalar dt,
         const bool wallDensity
     ) const
@@ -148,7 +150,7 @@ public:
     virtual void step
     (
         particleSet<3>& ps,
-        const std::function<void()>& evaluate,
+        const std::function<void(scalar)>& evaluate,
         const scalar dt,
         const bool wallDensity
     ) const
