@@ -11,6 +11,9 @@ Description
         rho_w = rho(p_w),  V_w = m_w/rho_w
         Uw_w = 2 u_w - u~_w (no slip) or u~_w (free slip),
         u~_w = sum_f u_f W_wf/sum_f W_wf
+    (a turning wall adds omega x (x~_w - x_w) to the no-slip Uw_w, x~_w the
+    fluid centroid: a fluid turning with the wall sees no shear, see
+    wallSpin.H)
 
     (a_w the acceleration of a moving wall, field aWall, zero for a fixed
     one) and, for a wall with no fluid in its support, p_b, rho0 and u_w.  The
@@ -31,6 +34,7 @@ License
 #include "evaluationState.H"
 #include "pairTerm.H"
 #include "renormalisationTerm.H"
+#include "wallSpin.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -61,6 +65,9 @@ class adamiWall::prePassTerm
 
     // Accelerations of the wall particles (moving walls; null: all fixed)
     const vec* aw_;
+
+    // Rotation rates of the wall particles (moving walls; null: all fixed)
+    const double* spin_;
     // Normals toward the fluid centroid (velocityExtrapolation mirror)
     double* normal_;
 
@@ -97,6 +104,7 @@ public:
         (
             s.ps.hasVector("aWall") ? s.ps.vectorField("aWall").data() : nullptr
         ),
+        spin_(noSlip_ ? wallSpinData<D>(s.ps) : nullptr),
         normal_(model.mirror() ? model.normals().data() : nullptr)
     {}
 
@@ -130,7 +138,7 @@ public:
         acc.sumPW += ps_.p[j]*W;
         acc.sumRhoRW += (ps_.rho[j]*W)*g.rij;
         acc.sumUW += W*ps_.U[j];
-        if (normal_) acc.sumRW += W*g.rij;
+        if (normal_ || spin_) acc.sumRW += W*g.rij;
     }
 
     template<class Sums>
@@ -150,6 +158,12 @@ public:
             ps_.rho[i] = eos_.density(ps_.p[i]);
             const vec ut = (1.0/acc.sumW)*acc.sumUW;
             ps_.Uw[i] = noSlip_ ? 2.0*ps_.U[i] - ut : ut;
+            if (spin_)
+            {
+                // A turning wall: the body's velocity at the fluid
+                // centroid, x_f - x_w = -sumRW/sumW (wallSpin.H)
+                ps_.Uw[i] += wallSpin<D>(spin_, i, (-1.0/acc.sumW)*acc.sumRW);
+            }
             // rij = x_w - x_f: the centroid lies along -sumRW
             const double mr = mag(acc.sumRW);
             if (normal_ && mr > 0)
@@ -188,6 +202,7 @@ void adamiWall::mirrorVelocity
     const double* V = s.V();
     const double halfDx = 0.5*s.dx;
     const double lateral2 = halfDx*halfDx;
+    const double* spin = wallSpinData<D>(ps);
 
     #pragma omp parallel for schedule(dynamic, 64)
     for (label i = 0; i < n; ++i)
@@ -270,6 +285,11 @@ void adamiWall::mirrorVelocity
             }
         }
         ps.Uw[i] = noSlip_ ? 2.0*ps.U[i] - ufm : ufm;
+        if (noSlip_ && spin)
+        {
+            // A turning wall: the body's velocity at x_m (wallSpin.H)
+            ps.Uw[i] += wallSpin<D>(spin, i, xm - xw);
+        }
     }
 }
 

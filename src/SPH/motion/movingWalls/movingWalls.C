@@ -4,6 +4,7 @@
 #include "cloudIO.H"
 #include "dictionaryCheck.H"
 #include "labelField.H"
+#include "wallSpin.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -100,6 +101,8 @@ void Foam::SPH::movingWalls::initialise
     std::vector<double>& body = ps.addScalar(bodyField);
     std::vector<vec>& X = ps.addVector(referenceField);
     ps.addVector(accelerationField);
+    if (D == 2) ps.addScalar(wallSpinField());
+    else ps.addVector(wallSpinField());
 
     const word instance(runTime.timeName());
     const fileName file
@@ -224,7 +227,8 @@ void Foam::SPH::movingWalls::move
 (
     particleSet<D>& ps,
     const scalar t,
-    const scalar e
+    const scalar e,
+    const bool forEvaluation
 ) const
 {
     typedef Vec<D> vec;
@@ -238,6 +242,7 @@ void Foam::SPH::movingWalls::move
     const std::vector<double>& body = ps.scalarField(bodyField);
     const std::vector<vec>& X = ps.vectorField(referenceField);
     std::vector<vec>& aw = ps.vectorField(accelerationField);
+    double* spin = const_cast<double*>(wallSpinData<D>(ps));
     const label n = ps.nOwned;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -248,8 +253,10 @@ void Foam::SPH::movingWalls::move
         const point x(s.position(toPoint(X[i])));
         ps.x[i] = toVec<D>(x);
         ps.U[i] = toVec<D>(s.velocity(x));
-        ps.Uw[i] = ps.U[i];
+        if (forEvaluation) ps.Uw[i] = ps.U[i];
         aw[i] = toVec<D>(s.acceleration(x));
+        if (D == 2) spin[i] = s.omega.z();
+        else for (int d = 0; d < 3; ++d) spin[3*i + d] = s.omega[d];
     }
 }
 
@@ -293,7 +300,7 @@ Foam::labelList Foam::SPH::movingWalls::counts(const particleSet<D>& ps) const
     );                                                                         \
     template void Foam::SPH::movingWalls::move<D>                              \
     (                                                                          \
-        particleSet<D>&, const scalar, const scalar                            \
+        particleSet<D>&, const scalar, const scalar, const bool                \
     ) const;                                                                   \
     template Foam::scalar Foam::SPH::movingWalls::maxSpeed<D>                  \
     (                                                                          \

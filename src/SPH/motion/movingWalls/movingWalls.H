@@ -13,7 +13,9 @@ Description
     the rates, at the stage time t of the time scheme, they are placed at
     x(t), given the body's velocity u(t) (the wall velocity of the no-slip
     condition and of the continuity equation) and its acceleration a(t)
-    (field aWall: the Adami wall pressure extrapolates with g - a_w).
+    (field aWall: the Adami wall pressure extrapolates with g - a_w) and
+    rotation rate (field omegaWall: the no-slip ghost velocity of a turning
+    wall, wallSpin.H).
     Before the run the motion is checked over [start, endTime]: every
     table covers it, and no wall particle leaves the domain (it would be
     removed as a lost particle) at 1000 sampled times.
@@ -115,9 +117,19 @@ public:
         );
 
         //- Place the bodies' particles at time t, with their velocity and
-        //  acceleration (differences over e)
+        //  acceleration (differences over e); before an evaluation
+        //  (forEvaluation) their viscous velocity Uw too, which the wall
+        //  model may then replace (Adami: the no-slip ghost velocity).
+        //  After the step (not forEvaluation) Uw keeps the value of the
+        //  last evaluation, which the function objects use.
         template<int D>
-        void move(particleSet<D>& ps, const scalar t, const scalar e) const;
+        void move
+        (
+            particleSet<D>& ps,
+            const scalar t,
+            const scalar e,
+            const bool forEvaluation = true
+        ) const;
 
         //- Largest speed of a moving wall particle (for the time step)
         template<int D>

@@ -78,6 +78,9 @@ Usage
                      evaluation: no drift of the mean density in a
                      closed or periodic flow; no free surface)   | no  | continuity
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
+        movingWalls | wall bodies and their motions (see
+                     Foam::SPH::movingWalls, Foam::SPH::bodyMotion) | no | none
+        dampingZones | absorbing zones (see Foam::SPH::dampingZones) | no | none
     \endtable
 
     Probes, wave gauges, wall forces and the energy budget are function

@@ -320,8 +320,10 @@ void Foam::SPH::sphSystemD<D>::evolve()
         dt,
         settings_.walls().evolvesDensity()
     );
-    // A scheme whose last evaluation is before the end (predictorCorrector)
-    movingWalls_.move(ps_, t0 + dt, dt);
+    // A scheme whose last evaluation is before the end (predictorCorrector):
+    // the positions and velocities of the end, the viscous velocities of
+    // that evaluation
+    movingWalls_.move(ps_, t0 + dt, dt, false);
 
     if (settings_.shifting().needsKernelSums())
     {
