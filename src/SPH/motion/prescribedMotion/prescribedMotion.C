@@ -230,7 +230,13 @@ Foam::SPH::bodyMotions::prescribed::state
     {
         scalar w, dw, ddw;
         differences(*omega_, t, e, tMin, w, dw, ddw);
-        s.R = quaternion(axis_, omega_->integrate(0, t)).R();
+        // theta = int_0^t omega (OpenFOAM's table integration writes past
+        // its weights for the empty interval at a table's first time)
+        const scalar theta =
+            t > 0 ? omega_->integrate(0, t)
+          : t < 0 ? -omega_->integrate(t, 0)
+          : 0;
+        s.R = quaternion(axis_, theta).R();
         s.omega = w*axis_;
         s.alpha = dw*axis_;
     }
