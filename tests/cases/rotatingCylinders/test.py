@@ -12,7 +12,7 @@ from sphcase import Case, Checks, np, ROOT, sphio
 src = os.path.join(ROOT, "tutorials", "rotatingCylinders")
 case = Case("rotatingCylinders")
 shutil.rmtree(case.path)
-shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("0", "[1-9]*", "log.*", "postProcessing"))
+shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("0", "[0-9].*", "[1-9]*", "log.*", "postProcessing"))
 r = subprocess.run([os.path.join(case.path, "Allrun")], capture_output=True, text=True)
 print(r.stdout[-1500:])
 c = Checks()

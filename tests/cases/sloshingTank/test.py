@@ -11,7 +11,7 @@ from sphcase import Case, Checks, np, ROOT
 src = os.path.join(ROOT, "tutorials", "sloshingTank")
 case = Case("sloshingTank")
 shutil.rmtree(case.path)
-shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("0", "[1-9]*", "log.*", "postProcessing"))
+shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("0", "[0-9].*", "[1-9]*", "log.*", "postProcessing"))
 r = subprocess.run([os.path.join(case.path, "Allrun")], capture_output=True, text=True)
 print(r.stdout[-1200:])
 c = Checks()

@@ -12,7 +12,7 @@ from sphcase import Case, Checks, np, ROOT
 src = os.path.join(ROOT, "tutorials", "wavemakerFlume")
 case = Case("wavemakerFlume")
 shutil.rmtree(case.path)
-shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("runs", "0", "log.*", "postProcessing"))
+shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("runs", "0", "[0-9].*", "[1-9]*", "log.*", "postProcessing"))
 r = subprocess.run([os.path.join(case.path, "Allrun"), "-test"], capture_output=True, text=True)
 print(r.stdout[-2500:])
 c = Checks()

@@ -4,6 +4,7 @@
 #include "OSspecific.H"
 #include "FlatOutput.H"
 #include "StringStream.H"
+#include "OFstream.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -199,7 +200,8 @@ void Foam::SPH::particleStateIO<D>::write
     const scalar t,
     const word& timeName,
     const label timeIndex,
-    const scalar dt
+    const scalar dt,
+    const dictionary& bodies
 ) const
 {
     const fileName tmp(cloudIO::writingDir(runTime_, timeName));
@@ -273,6 +275,23 @@ void Foam::SPH::particleStateIO<D>::write
         }
 
         cloudIO::writeTimeDict(runTime_, tmp, t, timeName, timeIndex, dt);
+
+        if (!bodies.empty())
+        {
+            const fileName file(runTime_.path()/tmp/"uniform"/"sphBodies");
+            OFstream os(file);
+            os.precision(17);
+            os  << "FoamFile\n{\n"
+                << "    version     2.0;\n"
+                << "    format      ascii;\n"
+                << "    class       dictionary;\n"
+                << "    location    \"" << timeName << "/uniform\";\n"
+                << "    object      sphBodies;\n"
+                << "}\n\n";
+            bodies.write(os, false);
+            os.flush();
+            if (!os.good()) cloudIO::writeFailed(file, fileName::null);
+        }
     }
     catch (const Foam::error& err)
     {
@@ -299,7 +318,8 @@ Foam::string Foam::SPH::particleStateIO<D>::keepLastGood
     const label backupIndex,
     const scalar dt,
     const word& startTimeName,
-    const label lastWriteIndex
+    const label lastWriteIndex,
+    const dictionary& bodies
 ) const
 {
     const word tn(runTime_.timeName(backupTime));
@@ -317,7 +337,7 @@ Foam::string Foam::SPH::particleStateIO<D>::keepLastGood
     else
     {
         backup.clearHalos();
-        write(backup, zPlane, backupTime, tn, backupIndex, dt);
+        write(backup, zPlane, backupTime, tn, backupIndex, dt, bodies);
         where << "was written to " << runTime_.path()/tn;
     }
     return where.str();

@@ -99,10 +99,13 @@ public:
             const label backupIndex,
             const scalar dt,
             const word& startTimeName,
-            const label lastWriteIndex
+            const label lastWriteIndex,
+            const dictionary& bodies = dictionary::null
         ) const;
 
-        //- Write ps (owned entries) as time timeName (atomic)
+        //- Write ps (owned entries) as time timeName (atomic), with the
+        //  floating bodies' states (uniform/sphBodies) when bodies holds
+        //  any
         void write
         (
             const particleSet<D>& ps,
@@ -110,7 +113,8 @@ public:
             const scalar t,
             const word& timeName,
             const label timeIndex,
-            const scalar dt
+            const scalar dt,
+            const dictionary& bodies = dictionary::null
         ) const;
 };
 

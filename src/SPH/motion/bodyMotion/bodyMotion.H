@@ -25,7 +25,7 @@ Usage
     (see Foam::SPH::movingWalls):
     \table
         Property | Description                              | Required | Default
-        type     | prescribed                               | yes |
+        type     | prescribed or floating                   | yes |
         shape    | the wall particles of the body (a shape, selected at the first start) | yes |
     \endtable
 
@@ -46,6 +46,8 @@ License
 #include "autoPtr.H"
 #include "tensor.H"
 #include "point.H"
+#include "Time.H"
+#include "List.H"
 #include "runTimeSelectionTables.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -154,6 +156,52 @@ public:
         //  (a table that stops before the run's end)
         virtual void checkTimes(const scalar tStart, const scalar tEnd) const
         {}
+
+        // Bodies moved by the fluid (Foam::SPH::bodyMotions::floating)
+
+            //- Is the body moved by the fluid (advance() each step)?
+            virtual bool floats() const { return false; }
+
+            //- At the start: the body's particles (positions at the start
+            //  time, the volume of one, the spacing) and the case (the
+            //  state of a restart in <time>/uniform/sphBodies)
+            virtual void start
+            (
+                const Time& runTime,
+                const List<point>& points,
+                const scalar particleVolume,
+                const scalar dx
+            )
+            {}
+
+            //- Does the body need the forces of the start (correct with
+            //  dt 0)?  Not after a restart, whose state holds the
+            //  accelerations the uninterrupted run had
+            virtual bool needsStartForces() const { return false; }
+
+            //- Mass [kg] (2D: per unit depth); 0 for a prescribed motion
+            virtual scalar mass() const { return 0; }
+
+            //- The point the fluid's moment is taken about
+            virtual point centreOfRotation() const { return Zero; }
+
+            //- The body's place at the end of the step dt, for the
+            //  evaluation there (state() gives it until correct())
+            virtual void predict(const scalar dt) {}
+
+            //- The step dt with the force and the moment (about
+            //  centreOfRotation()) of the evaluation at its end: dt 0 sets
+            //  the accelerations of the start
+            virtual void correct
+            (
+                const vector& force,
+                const vector& moment,
+                const scalar dt
+            )
+            {}
+
+            //- The body's constants and state, for a restart
+            virtual void writeState(dictionary& dict) const {}
 
         //- The entries its dictionary may hold
         virtual wordList entries() const;

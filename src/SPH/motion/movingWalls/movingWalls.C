@@ -50,6 +50,7 @@ Foam::SPH::movingWalls::movingWalls
     tStart_(0)
 {
     if (!sphDict.found("movingWalls")) return;
+    // (floating_ is filled below, after each body is read)
     dictionaryCheck::mustBeDict(sphDict, "movingWalls");
     const dictionary& walls = sphDict.subDict("movingWalls");
     for (const entry& e : walls)
@@ -70,6 +71,7 @@ Foam::SPH::movingWalls::movingWalls
         (
             shape::New(e.keyword(), bd.subDict("shape"), dim, caseDir)
         );
+        if (motions_.last().floats()) floating_.append(motions_.size() - 1);
     }
     if (names_.empty())
     {
@@ -90,7 +92,8 @@ void Foam::SPH::movingWalls::initialise
     particleSet<D>& ps,
     const periodicBox<D>& box,
     const scalar t0,
-    const scalar tEnd
+    const scalar tEnd,
+    const scalar dx
 )
 {
     typedef Vec<D> vec;
@@ -165,7 +168,20 @@ void Foam::SPH::movingWalls::initialise
                 << " particle inside its shape (its shape's bounds: "
                 << shapes_[k].bounds() << ")" << exit(FatalIOError);
         }
-        motions_[k].checkTimes(t0, tEnd);
+        if (motions_[k].floats())
+        {
+            List<point> pts(count[k]);
+            label m = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                if (label(body[i]) == k) pts[m++] = toPoint(ps.x[i]);
+            }
+            motions_[k].start(runTime, pts, std::pow(dx, D), dx);
+        }
+        else
+        {
+            motions_[k].checkTimes(t0, tEnd);
+        }
     }
 
     // Reference positions from those of the start time
@@ -185,7 +201,8 @@ void Foam::SPH::movingWalls::initialise
     const label nSamples = 1000;
     for (label k = 0; k < nBodies; ++k)
     {
-        for (label m = 0; m <= nSamples; ++m)
+        // (a floating body's path is not known before the run)
+        for (label m = 0; m <= (motions_[k].floats() ? -1 : nSamples); ++m)
         {
             const scalar t = t0 + (tEnd - t0)*m/nSamples;
             const bodyMotion::rigidState s(motions_[k].state(t, 0, t0));
@@ -261,6 +278,14 @@ void Foam::SPH::movingWalls::move
 }
 
 
+Foam::dictionary Foam::SPH::movingWalls::floatingState() const
+{
+    dictionary d;
+    for (const label k : floating_) motions_[k].writeState(d);
+    return d;
+}
+
+
 template<int D>
 Foam::scalar Foam::SPH::movingWalls::maxSpeed(const particleSet<D>& ps) const
 {
@@ -296,7 +321,7 @@ Foam::labelList Foam::SPH::movingWalls::counts(const particleSet<D>& ps) const
     template void Foam::SPH::movingWalls::initialise<D>                        \
     (                                                                          \
         const Time&, const word&, particleSet<D>&, const periodicBox<D>&,      \
-        const scalar, const scalar                                             \
+        const scalar, const scalar, const scalar                               \
     );                                                                         \
     template void Foam::SPH::movingWalls::move<D>                              \
     (                                                                          \

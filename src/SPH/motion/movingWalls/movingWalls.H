@@ -76,6 +76,9 @@ class movingWalls
         //- The run's start time (one-sided differences before it)
         scalar tStart_;
 
+        //- Indices of the floating bodies
+        labelList floating_;
+
 
 public:
 
@@ -103,8 +106,9 @@ public:
         const wordList& names() const { return names_; }
 
         //- At the start (time t0, particles read): the bodies of the wall
-        //  particles, their reference positions, the checks of the motion
-        //  over [t0, tEnd] in the domain box
+        //  particles, their reference positions, the checks of the
+        //  prescribed motions over [t0, tEnd] in the domain box, the mass
+        //  properties (or restart state) of the floating bodies
         template<int D>
         void initialise
         (
@@ -113,8 +117,20 @@ public:
             particleSet<D>& ps,
             const periodicBox<D>& box,
             const scalar t0,
-            const scalar tEnd
+            const scalar tEnd,
+            const scalar dx
         );
+
+        //- The indices of the floating bodies
+        const labelList& floating() const { return floating_; }
+
+        //- Body k's motion
+        bodyMotion& motion(const label k) { return motions_[k]; }
+        const bodyMotion& motion(const label k) const { return motions_[k]; }
+
+        //- The floating bodies' constants and states (a sub-dictionary per
+        //  body), written with the particles to uniform/sphBodies
+        dictionary floatingState() const;
 
         //- Place the bodies' particles at time t, with their velocity and
         //  acceleration (differences over e); before an evaluation

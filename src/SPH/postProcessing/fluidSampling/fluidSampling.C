@@ -33,11 +33,11 @@ void Foam::SPH::fluidSampling<D>::buildSearch(cellList<D>& cl) const
 
 
 template<int D>
-template<class K>
+template<class K, class Select>
 void Foam::SPH::fluidSampling<D>::wallForceLoop
 (
     const K& kern,
-    const boundBox& box,
+    const Select& select,
     const point& CofR,
     vector& Fp,
     vector& Fv,
@@ -69,7 +69,7 @@ void Foam::SPH::fluidSampling<D>::wallForceLoop
                 if (ps_.type[w] != wallParticle) continue;
                 point xw(Zero);
                 for (int d = 0; d < D; ++d) xw[d] = ps_.x[w][d];
-                if (!box.contains(xw)) continue;     // 2D: the box spans z = 0
+                if (!select(w, xw)) continue;
                 ++nWall;
 
                 const double pw = ps_.p[w];
@@ -217,11 +217,47 @@ Foam::label Foam::SPH::fluidSampling<D>::wallForce
         {
             this->wallForceLoop
             (
-                K, box, c, pressureForce, viscousForce,
+                K,
+                // 2D: the box spans z = 0
+                [&](const label, const point& xw) { return box.contains(xw); },
+                c, pressureForce, viscousForce,
                 pressureMoment, viscousMoment, nWall
             );
         }
     );
+    return nWall;
+}
+
+
+template<int D>
+Foam::label Foam::SPH::fluidSampling<D>::bodyForce
+(
+    const label k,
+    const point& CofR,
+    vector& force,
+    vector& moment
+) const
+{
+    vector Fp(Zero), Fv(Zero), Mp(Zero), Mv(Zero);
+    label nWall = 0;
+    point c(CofR);
+    if (D == 2) c.z() = 0;
+    const std::vector<double>& body = ps_.scalarField("body");
+    visitKernel<D>
+    (
+        settings_.kern(), h_,
+        [&](const auto& K)
+        {
+            this->wallForceLoop
+            (
+                K,
+                [&](const label w, const point&) { return label(body[w]) == k; },
+                c, Fp, Fv, Mp, Mv, nWall
+            );
+        }
+    );
+    force = Fp + Fv;
+    moment = Mp + Mv;
     return nWall;
 }
 

@@ -60,11 +60,13 @@ class fluidSampling
         //- Cell list of all entries (owned and halo) at their positions
         void buildSearch(cellList<D>& cl) const;
 
-        template<class K>
+        //- The loop of wallForce and bodyForce over the wall particles w
+        //  that select(w, x_w)
+        template<class K, class Select>
         void wallForceLoop
         (
             const K& kern,
-            const boundBox& box,
+            const Select& select,
             const point& CofR,
             vector& Fp,
             vector& Fv,
@@ -105,6 +107,17 @@ public:
             vector& viscousForce,
             vector& pressureMoment,
             vector& viscousMoment
+        ) const;
+
+        //- The force and moment (about CofR) of the fluid on the wall
+        //  particles whose entry of the field 'body' is k (a floating
+        //  body), pressure and viscous parts summed; returns their number
+        label bodyForce
+        (
+            const label k,
+            const point& CofR,
+            vector& force,
+            vector& moment
         ) const;
 
         virtual void fluidEnergies

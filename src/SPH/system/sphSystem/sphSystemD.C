@@ -197,6 +197,56 @@ Foam::SPH::sphSystemD<D>::gravityNow() const
 
 
 template<int D>
+void Foam::SPH::sphSystemD<D>::predictFloating(const scalar dt)
+{
+    const labelList& bodies = movingWalls_.floating();
+    if (bodies.empty()) return;
+    floatingBackup_ = movingWalls_.floatingState();
+    for (const label k : bodies) movingWalls_.motion(k).predict(dt);
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::floatingForces()
+{
+    const labelList& bodies = movingWalls_.floating();
+    floatingForce_.setSize(bodies.size());
+    floatingMoment_.setSize(bodies.size());
+    forAll(bodies, b)
+    {
+        sampling_.bodyForce
+        (
+            bodies[b], movingWalls_.motion(bodies[b]).centreOfRotation(),
+            floatingForce_[b], floatingMoment_[b]
+        );
+    }
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::correctFloating(const scalar dt)
+{
+    const vector g(settings_.gravityAt(runTime_.value()));
+    const labelList& bodies = movingWalls_.floating();
+    forAll(bodies, i)
+    {
+        bodyMotion& b = movingWalls_.motion(bodies[i]);
+        if (dt == 0 && !b.needsStartForces()) continue;
+        vector F(floatingForce_[i]), M(floatingMoment_[i]);
+        vector W(b.mass()*g);
+        if (D == 2)
+        {
+            F.z() = 0;
+            M.x() = 0;
+            M.y() = 0;
+            W.z() = 0;
+        }
+        b.correct(F + W, M, dt);
+    }
+}
+
+
+template<int D>
 Foam::scalar Foam::SPH::sphSystemD<D>::maxSpeed() const
 {
     double umax = 0;
@@ -248,8 +298,20 @@ void Foam::SPH::sphSystemD<D>::initialise()
     movingWalls_.initialise
     (
         runTime_, settings_.cloudName(), ps_, box_, runTime_.value(),
-        runTime_.endTime().value()
+        runTime_.endTime().value(), dx_
     );
+    if
+    (
+        movingWalls_.floating().size()
+     && settings_.scheme().type() != "kickDriftKick"
+    )
+    {
+        FatalIOErrorInFunction(settings_.scheme().dict())
+            << "Floating bodies need timeScheme kickDriftKick (a body is"
+            << " advanced once per step, to the time of the scheme's one"
+            << " evaluation); found " << settings_.scheme().type()
+            << exit(FatalIOError);
+    }
 
     monitor_.setThreads
     (
@@ -277,6 +339,12 @@ void Foam::SPH::sphSystemD<D>::initialise()
         evaluate();
     }
 
+    // The floating bodies' accelerations of the start
+    if (movingWalls_.floating().size())
+    {
+        floatingForces();
+        correctFloating(0);
+    }
     updateMaxima();
     monitor_.start(sampling_.fluidMass());
 }
@@ -307,7 +375,9 @@ void Foam::SPH::sphSystemD<D>::evolve()
         settings_.scheme().ratesInState()
     );
 
-    // Each evaluation at its stage time t0 + f dt: the moving walls there
+    // The floating bodies placed at the end of the step; each evaluation
+    // at its stage time t0 + f dt with the moving walls there
+    predictFloating(dt);
     const scalar t0 = runTime_.value() - dt;
     settings_.scheme().step
     (
@@ -316,13 +386,17 @@ void Foam::SPH::sphSystemD<D>::evolve()
         {
             movingWalls_.move(ps_, t0 + f*dt, dt);
             evaluate();
+            // (floating bodies: kickDriftKick, one evaluation, at f = 1)
+            if (movingWalls_.floating().size()) floatingForces();
         },
         dt,
         settings_.walls().evolvesDensity()
     );
-    // A scheme whose last evaluation is before the end (predictorCorrector):
-    // the positions and velocities of the end, the viscous velocities of
-    // that evaluation
+    // The floating bodies' closing kick with the forces at the end; a
+    // scheme whose last evaluation is before the end (predictorCorrector):
+    // the positions and velocities of the end.  The viscous velocities
+    // stay those of the last evaluation
+    correctFloating(dt);
     movingWalls_.move(ps_, t0 + dt, dt, false);
 
     if (settings_.shifting().needsKernelSums())
@@ -348,7 +422,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
             particleStateIO<D>(runTime_, settings_, dict_, ps_).keepLastGood
             (
                 lastGood, zPlane_, backup_.time(), backup_.timeIndex(), dt,
-                startTimeName_, lastWriteIndex_
+                startTimeName_, lastWriteIndex_, floatingBackup_
             )
         );
         FatalErrorInFunction
@@ -391,7 +465,8 @@ void Foam::SPH::sphSystemD<D>::writeParticles()
         runTime_.value(),
         runTime_.timeName(),
         runTime_.timeIndex(),
-        runTime_.deltaTValue()
+        runTime_.deltaTValue(),
+        movingWalls_.floatingState()
     );
     lastWriteIndex_ = runTime_.timeIndex();
     Info<< "Wrote " << ps_.nOwned << " particles to "

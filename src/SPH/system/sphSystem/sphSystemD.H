@@ -103,6 +103,10 @@ private:
         //- Largest speed of a moving wall (for the time step)
         scalar wallSpeed_;
 
+        //- The floating bodies' states before the current step (written
+        //  with the last good state on a blow-up)
+        dictionary floatingBackup_;
+
 
     // Run
 
@@ -150,6 +154,22 @@ private:
 
         //- Gravity at the current time (ramped during gravityRampTime)
         vec gravityNow() const;
+
+        //- The floating bodies' kick-drift-kick: placed at the end of the
+        //  step dt before the evaluation there (predictFloating), their
+        //  step completed with the fluid's force of that evaluation and
+        //  their weight after it (correctFloating; dt 0: the accelerations
+        //  of the start)
+        void predictFloating(const scalar dt);
+        void correctFloating(const scalar dt);
+
+        //- The fluid's force and moment on each floating body, from the
+        //  evaluation just made (before the kick changes U and rho)
+        void floatingForces();
+
+        //- Those forces and moments (one per floating body)
+        List<vector> floatingForce_;
+        List<vector> floatingMoment_;
 
 public:
 
