@@ -7,14 +7,9 @@ stopped at t = 2.5 s and restarted gives the uninterrupted run's body state
 and particles at t = 3 s (within 1e-9 m)."""
 import os, sys, shutil, subprocess, math, re
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, ROOT
+from sphcase import Case, Checks, np, ROOT, run_tutorial
 
-src = os.path.join(ROOT, "tutorials", "floatingBox")
-case = Case("floatingBox")
-shutil.rmtree(case.path)
-shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("0", "[0-9].*", "[1-9]*", "log.*", "postProcessing", "*.orig"))
-r = subprocess.run([os.path.join(case.path, "Allrun"), "-test"], capture_output=True, text=True)
-print(r.stdout[-1500:])
+case, r = run_tutorial("floatingBox", "-test", tail=1500)
 c = Checks()
 m = re.search(r"draft within 1 % of Archimedes' \(([-+0-9.]+) %\), heave settled \(range ([0-9.]+) %", r.stdout)
 c.check("Allrun -test: draft within 1 % of Archimedes', heave settled", r.returncode == 0 and m is not None,

@@ -7,14 +7,9 @@ within 2 % at the steady state, the inner wall particles on their circles
 at omega r, the fluid mass exact."""
 import os, sys, shutil, subprocess, math, re
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, ROOT, sphio
+from sphcase import Case, Checks, np, ROOT, run_tutorial, sphio
 
-src = os.path.join(ROOT, "tutorials", "rotatingCylinders")
-case = Case("rotatingCylinders")
-shutil.rmtree(case.path)
-shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("0", "[0-9].*", "[1-9]*", "log.*", "postProcessing"))
-r = subprocess.run([os.path.join(case.path, "Allrun")], capture_output=True, text=True)
-print(r.stdout[-1500:])
+case, r = run_tutorial("rotatingCylinders", tail=1500)
 c = Checks()
 mu = re.search(r"largest ([0-9.]+) %\), torque within 3 % \(([-+0-9.]+) %\)", r.stdout)
 c.check("Allrun: profile within 2 % and torque within 3 % of the analytic ones", r.returncode == 0 and mu is not None,

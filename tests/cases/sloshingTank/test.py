@@ -6,14 +6,9 @@ rest at the end (its wall particles where they started, to round-off of the
 integrated rotation), no water inside the walls, the fluid mass exact."""
 import os, sys, shutil, subprocess, math, re
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, ROOT
+from sphcase import Case, Checks, np, ROOT, run_tutorial
 
-src = os.path.join(ROOT, "tutorials", "sloshingTank")
-case = Case("sloshingTank")
-shutil.rmtree(case.path)
-shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("0", "[0-9].*", "[1-9]*", "log.*", "postProcessing"))
-r = subprocess.run([os.path.join(case.path, "Allrun")], capture_output=True, text=True)
-print(r.stdout[-1200:])
+case, r = run_tutorial("sloshingTank", tail=1200)
 c = Checks()
 m = re.search(r"period within 2 % of linear theory \(([-+0-9.]+) %\)", r.stdout)
 c.check("Allrun: free-decay period within 2 % of linear theory", r.returncode == 0 and m is not None,

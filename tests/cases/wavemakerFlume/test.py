@@ -7,14 +7,9 @@ within 5 % of Biesel's transfer function (the full three-kd validation with
 the reflection from the absorbing zone: the tutorial's Allrun)."""
 import os, sys, shutil, subprocess, math, re
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, ROOT
+from sphcase import Case, Checks, np, ROOT, run_tutorial
 
-src = os.path.join(ROOT, "tutorials", "wavemakerFlume")
-case = Case("wavemakerFlume")
-shutil.rmtree(case.path)
-shutil.copytree(src, case.path, ignore=shutil.ignore_patterns("runs", "0", "[0-9].*", "[1-9]*", "log.*", "postProcessing"))
-r = subprocess.run([os.path.join(case.path, "Allrun"), "-test"], capture_output=True, text=True)
-print(r.stdout[-2500:])
+case, r = run_tutorial("wavemakerFlume", "-test", tail=2500)
 c = Checks()
 m = re.search(r"first-harmonic height ([0-9.]+) m against Biesel ([0-9.]+) m: ([-+0-9.]+) %", r.stdout)
 c.check("Allrun -test: height at x = 2.5 d within 5 % of Biesel", r.returncode == 0 and m is not None,
