@@ -2,7 +2,9 @@
 """The floatingBox tutorial, short (Allrun -test: to t = 5 s): the box
 released 0.2 of its draft too high settles at Archimedes' draft within 1 %
 (its heave range over the last second below 25 % of the initial offset),
-stays upright and rigid, and the fluid mass is exact.  Restart: the run
+stays upright and rigid, and the fluid mass is exact; the function object
+sphBodies reports the body's centre and the fluid's force on it (the
+weight, at rest).  Restart: the run
 stopped at t = 2.5 s and restarted gives the uninterrupted run's body state
 and particles at t = 3 s (within 1e-9 m)."""
 import os, sys, shutil, subprocess, math, re
@@ -38,6 +40,22 @@ d0 = np.hypot(*(x0 - x0.mean(axis=0)).T)
 d1 = np.hypot(*(x1 - b5["centreOfRotation"][:2]).T)
 c.check("the box stays rigid", np.abs(d1 - d0).max() < 1e-9, "(%.1e m)" % np.abs(d1 - d0).max())
 c.check("fluid mass exact", math.fsum(cl0["mass"][cl0["type"] == 0]) == math.fsum(cl["mass"][cl["type"] == 0]))
+
+# the function object sphBodies: the body's centre as in its state, and
+# the fluid's force on it at rest the weight (within 2 % over the last second)
+rows = []
+for line in open(os.path.join(case.path, "postProcessing", "bodies", "0", "box.dat")):
+    if line.startswith("#") or not line.strip():
+        continue
+    rows.append([float(v) for v in line.replace("(", " ").replace(")", " ").split()])
+rows = np.array(rows)
+at5 = np.argmin(np.abs(rows[:, 0] - 5.0))
+dc = np.abs(rows[at5, 1:4] - b5["centreOfRotation"]).max()
+late = rows[:, 0] >= 4.0
+Fy = rows[late, 12].mean()
+weight = 500*0.4*0.2*9.81
+c.check("sphBodies: centre as the body's state, fluid force the weight at rest (within 2 %)",
+        dc < 1e-9 and abs(Fy/weight - 1) < 0.02, "(centre %.1e m, force %.2f N against %.2f N)" % (dc, Fy, weight))
 
 # restart from 2.5 s to 3 s
 rpath = os.path.join(os.path.dirname(case.path), "floatingBox_restart")

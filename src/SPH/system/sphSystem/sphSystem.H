@@ -42,6 +42,8 @@ License
 #include "regIOobject.H"
 #include "autoPtr.H"
 #include "particleSampling.H"
+#include "tensor.H"
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -128,6 +130,29 @@ public:
         //- Probes, wall forces, energies and the fluid mass of the current
         //  state (Foam::SPH::particleSampling)
         virtual const particleSampling& sampling() const = 0;
+
+        //- The state of a moving wall (Foam::SPH::movingWalls): its
+        //  reference point (the centre of mass of a floating body) and
+        //  rotation, their rates, and the force and moment (about the
+        //  reference point) of the fluid on its particles in the last
+        //  evaluation
+        struct bodyReport
+        {
+            word name;
+            word motion;
+            point centre;
+            tensor R;
+            vector velocity;
+            vector omega;
+            vector force;
+            vector moment;
+        };
+
+        //- The moving walls' states (none without moving walls)
+        virtual std::vector<bodyReport> bodies() const
+        {
+            return std::vector<bodyReport>();
+        }
 
 
     // regIOobject

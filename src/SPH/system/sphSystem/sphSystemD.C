@@ -197,6 +197,39 @@ Foam::SPH::sphSystemD<D>::gravityNow() const
 
 
 template<int D>
+std::vector<Foam::SPH::sphSystem::bodyReport>
+Foam::SPH::sphSystemD<D>::bodies() const
+{
+    std::vector<bodyReport> out;
+    const wordList& names = movingWalls_.names();
+    forAll(names, k)
+    {
+        const bodyMotion& m = movingWalls_.motion(k);
+        const bodyMotion::rigidState s
+        (
+            m.state(runTime_.value(), runTime_.deltaTValue(), runTime_.startTime().value())
+        );
+        bodyReport b;
+        b.name = names[k];
+        b.motion = m.type();
+        b.centre = s.origin + s.d;
+        b.R = s.R;
+        b.velocity = s.v;
+        b.omega = s.omega;
+        sampling_.bodyForce(k, b.centre, b.force, b.moment);
+        if (D == 2)
+        {
+            b.force.z() = 0;
+            b.moment.x() = 0;
+            b.moment.y() = 0;
+        }
+        out.push_back(b);
+    }
+    return out;
+}
+
+
+template<int D>
 void Foam::SPH::sphSystemD<D>::predictFloating(const scalar dt)
 {
     const labelList& bodies = movingWalls_.floating();

@@ -206,6 +206,8 @@ public:
         {
             return sampling_;
         }
+
+        virtual std::vector<bodyReport> bodies() const;
 };
 
 
