@@ -37,6 +37,7 @@ template<class K, class Select>
 void Foam::SPH::fluidSampling<D>::wallForceLoop
 (
     const K& kern,
+    const cellList<D>& cl,
     const Select& select,
     const point& CofR,
     vector& Fp,
@@ -46,8 +47,6 @@ void Foam::SPH::fluidSampling<D>::wallForceLoop
     label& nWall
 ) const
 {
-    cellList<D> cl;
-    buildSearch(cl);
 
     // The force of fluid f on wall w is minus m_f times the pair terms of
     // the momentum equation of f (the pressure term's symmetric sum, the
@@ -210,6 +209,8 @@ Foam::label Foam::SPH::fluidSampling<D>::wallForce
     label nWall = 0;
     point c(CofR);
     if (D == 2) c.z() = 0;
+    cellList<D> cl;
+    buildSearch(cl);
     visitKernel<D>
     (
         settings_.kern(), h_,
@@ -217,7 +218,7 @@ Foam::label Foam::SPH::fluidSampling<D>::wallForce
         {
             this->wallForceLoop
             (
-                K,
+                K, cl,
                 // 2D: the box spans z = 0
                 [&](const label, const point& xw) { return box.contains(xw); },
                 c, pressureForce, viscousForce,
@@ -235,7 +236,8 @@ Foam::label Foam::SPH::fluidSampling<D>::bodyForce
     const label k,
     const point& CofR,
     vector& force,
-    vector& moment
+    vector& moment,
+    const cellList<D>* cells
 ) const
 {
     vector Fp(Zero), Fv(Zero), Mp(Zero), Mv(Zero);
@@ -243,6 +245,9 @@ Foam::label Foam::SPH::fluidSampling<D>::bodyForce
     point c(CofR);
     if (D == 2) c.z() = 0;
     const std::vector<double>& body = ps_.scalarField("body");
+    cellList<D> own;
+    if (!cells) buildSearch(own);
+    const cellList<D>& cl = cells ? *cells : own;
     visitKernel<D>
     (
         settings_.kern(), h_,
@@ -250,7 +255,7 @@ Foam::label Foam::SPH::fluidSampling<D>::bodyForce
         {
             this->wallForceLoop
             (
-                K,
+                K, cl,
                 [&](const label w, const point&) { return label(body[w]) == k; },
                 c, Fp, Fv, Mp, Mv, nWall
             );

@@ -66,6 +66,7 @@ class fluidSampling
         void wallForceLoop
         (
             const K& kern,
+            const cellList<D>& cl,
             const Select& select,
             const point& CofR,
             vector& Fp,
@@ -112,12 +113,15 @@ public:
         //- The force and moment (about CofR) of the fluid on the wall
         //  particles whose entry of the field 'body' is k (a floating
         //  body), pressure and viscous parts summed; returns their number
+        //  Through cells, the cell list of the evaluation (the time step
+        //  loop's, current), else one built here
         label bodyForce
         (
             const label k,
             const point& CofR,
             vector& force,
-            vector& moment
+            vector& moment,
+            const cellList<D>* cells = nullptr
         ) const;
 
         virtual void fluidEnergies

@@ -247,10 +247,11 @@ void Foam::SPH::sphSystemD<D>::floatingForces()
     floatingMoment_.setSize(bodies.size());
     forAll(bodies, b)
     {
+        // (the evaluation's own cell list: no second one per step)
         sampling_.bodyForce
         (
             bodies[b], movingWalls_.motion(bodies[b]).centreOfRotation(),
-            floatingForce_[b], floatingMoment_[b]
+            floatingForce_[b], floatingMoment_[b], &cells_
         );
     }
 }
