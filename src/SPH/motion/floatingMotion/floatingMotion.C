@@ -299,7 +299,8 @@ Foam::wordList Foam::SPH::bodyMotions::floating::entries() const
         ({
             "density", "mass", "centreOfMass", "momentOfInertia",
             "orientation", "solver", "restraints", "constraints",
-            "accelerationRelaxation", "accelerationDamping", "report"
+            "accelerationRelaxation", "accelerationDamping", "report",
+            "contact", "velocity", "angularMomentum"
         })
     );
     return e;

@@ -254,6 +254,15 @@ void Foam::SPH::sphSystemD<D>::floatingForces()
             floatingForce_[b], floatingMoment_[b], &cells_
         );
     }
+    if (contact_)
+    {
+        List<point> centres(bodies.size());
+        forAll(bodies, b)
+        {
+            centres[b] = movingWalls_.motion(bodies[b]).centreOfRotation();
+        }
+        contact_->add(ps_, cells_, centres, floatingForce_, floatingMoment_);
+    }
 }
 
 
@@ -346,6 +355,17 @@ void Foam::SPH::sphSystemD<D>::initialise()
             << " evaluation); found " << settings_.scheme().type()
             << exit(FatalIOError);
     }
+    if (movingWalls_.floating().size())
+    {
+        contact_.reset
+        (
+            new bodyContact<D>
+            (
+                movingWalls_, settings_.kern(), h_,
+                dx_, settings_.eos().rho0(), settings_.eos().c0()
+            )
+        );
+    }
 
     monitor_.setThreads
     (
@@ -390,6 +410,7 @@ Foam::scalar Foam::SPH::sphSystemD<D>::stableDeltaT() const
     const double c0 = settings_.eos().c0();
     double dt = settings_.maxCo()*h_/(c0 + std::max(umax_, wallSpeed_));
     dt = std::min(dt, settings_.viscosity().maxDeltaT(h_));
+    if (contact_) dt = std::min(dt, contact_->maxDeltaT());
     if (amax_ > 0)
     {
         dt = std::min(dt, 0.25*std::sqrt(h_/amax_));

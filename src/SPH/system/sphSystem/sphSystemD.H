@@ -33,6 +33,7 @@ License
 #include "cellList.H"
 #include "stepBackup.H"
 #include "movingWalls.H"
+#include "bodyContact.H"
 #include "dampingZones.H"
 #include "periodicHalos.H"
 
@@ -73,6 +74,10 @@ private:
 
         //- The wall regions that move (none: nothing is computed for them)
         movingWalls movingWalls_;
+
+        //- The floating bodies' contact with the walls and each other
+        //  (made at the start, once the bodies' masses are known)
+        autoPtr<bodyContact<D>> contact_;
 
         //- Absorbing zones (velocity relaxation after each step)
         dampingZones damping_;
