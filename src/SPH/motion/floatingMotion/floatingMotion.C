@@ -4,6 +4,7 @@
 #include "IFstream.H"
 #include "messageStream.H"
 #include "addToRunTimeSelectionTable.H"
+#include <Eigen/Eigenvalues>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -162,21 +163,46 @@ void Foam::SPH::bodyMotions::floating::start
             // Per unit depth: only Izz acts; the others are set to it
             J = symmTensor(J.zz(), 0, 0, J.zz(), 0, J.zz());
         }
-        const scalar offDiag = max(max(mag(J.xy()), mag(J.xz())), mag(J.yz()));
-        if (!dict_.found("momentOfInertia") && offDiag > 1e-6*cmptMax(diag(J)))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "The floating body '" << name_ << "': its inertia tensor "
-                << J << " from the particles is not diagonal in the global"
-                << " axes; give 'momentOfInertia' (principal) and"
-                << " 'orientation'" << exit(FatalIOError);
-        }
         const fullPrecision exact;
         coeffs_.set("mass", M);
         coeffs_.set("centreOfMass", c);
         if (!dict_.found("momentOfInertia"))
         {
-            coeffs_.set("momentOfInertia", vector(J.xx(), J.yy(), J.zz()));
+            // The principal moments and axes: orientation Q0 has the axes
+            // as its columns (global = Q0 & body), J = Q0 diag(I) Q0^T
+            if (dict_.found("orientation"))
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "The floating body '" << name_ << "' gives"
+                    << " 'orientation' without 'momentOfInertia': the"
+                    << " principal axes computed from the particles would"
+                    << " replace it; give both or neither"
+                    << exit(FatalIOError);
+            }
+            tensor Q(tensor::I);
+            vector I(J.xx(), J.yy(), J.zz());
+            const scalar offDiag =
+                max(max(mag(J.xy()), mag(J.xz())), mag(J.yz()));
+            if (offDiag > 1e-12*cmptMax(diag(J)))
+            {
+                Eigen::Matrix3d A;
+                A << J.xx(), J.xy(), J.xz(),
+                     J.xy(), J.yy(), J.yz(),
+                     J.xz(), J.yz(), J.zz();
+                const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(A);
+                Eigen::Matrix3d E(es.eigenvectors());
+                if (E.determinant() < 0) E.col(2) *= -1;
+                for (int r = 0; r < 3; ++r)
+                {
+                    I[r] = es.eigenvalues()(r);
+                    for (int k = 0; k < 3; ++k) Q(r, k) = E(r, k);
+                }
+                coeffs_.set("orientation", Q);
+                Info<< "Floating body " << name_ << ": inertia tensor "
+                    << J << " about the centre of mass, principal axes "
+                    << "(columns of) " << Q << endl;
+            }
+            coeffs_.set("momentOfInertia", I);
         }
         Info<< "Floating body " << name_ << ": " << n << " particles, mass "
             << M << ", centre of mass " << c << ", moment of inertia "

@@ -22,10 +22,14 @@ Description
     Mass, centre of mass and moment of inertia are computed from the
     body's particles unless given: each particle carries the mass
     rho_b dx^D (density) or mass/N (mass) and the inertia of its square or
-    cube of side dx; the inertia tensor must then be diagonal in the global
-    axes (a body aligned with them; otherwise give momentOfInertia and
-    orientation).  In 2D the values are per unit depth and the motion stays
+    cube of side dx; the principal moments and axes of that inertia tensor
+    (Eigen's self-adjoint eigensolver) give momentOfInertia and the initial
+    orientation, whose columns are the principal axes (a body that is not
+    aligned with the global axes; momentOfInertia and orientation may be
+    given instead, both of them).  In 2D the values are per unit depth and the motion stays
     in the plane (the force has no z component, the moment only one).
+    Contact with the walls and the other floating bodies keeps it out of
+    them (Foam::SPH::bodyContact, entry contact).
     The body's constants and its state (centre of rotation, orientation,
     velocity, acceleration, angular momentum, torque) are written with the
     particles to <time>/uniform/sphBodies and read back on a restart.
@@ -52,8 +56,10 @@ Usage
         mass            | body mass [kg] (2D: per unit depth)  | density or mass |
         centreOfMass    | [m]                                  | no | from the particles
         momentOfInertia | diagonal, body axes [kg m^2]         | no | from the particles
-        orientation     | initial orientation tensor           | no | I
+        orientation     | principal axes (columns), with momentOfInertia | no | from the particles
         solver          | sixDoF solver (symplectic, Newmark, CrankNicolson) | no | symplectic
+        velocity, angularMomentum | initial state (angular momentum in the body's principal axes) | no | 0
+        contact         | contact with walls and bodies (Foam::SPH::bodyContact) | no | defaults
         restraints, constraints, accelerationRelaxation, accelerationDamping, report | as sixDoFRigidBodyMotion | no |
     \endtable
 
