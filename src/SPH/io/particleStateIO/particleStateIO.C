@@ -265,13 +265,15 @@ void Foam::SPH::particleStateIO<D>::write
             }
         }
 
-        // The bodies of the moving walls' particles (movingWalls.H)
-        const auto ib = ps.scalars.find("body");
-        if (ib != ps.scalars.end())
+        // The bodies of the moving walls' particles (movingWalls.H) and
+        // the open boundaries of the buffer particles (openBoundarySet.H)
+        for (const char* name : {"body", "openBoundary"})
         {
-            labelField body(n);
-            for (label i = 0; i < n; ++i) body[i] = label(ib->second[i]);
-            cloudIO::writeField(runTime_, tmp, timeName, settings_.cloudName(), "body", body);
+            const auto ib = ps.scalars.find(name);
+            if (ib == ps.scalars.end()) continue;
+            labelField index(n);
+            for (label i = 0; i < n; ++i) index[i] = label(ib->second[i]);
+            cloudIO::writeField(runTime_, tmp, timeName, settings_.cloudName(), name, index);
         }
 
         cloudIO::writeTimeDict(runTime_, tmp, t, timeName, timeIndex, dt);

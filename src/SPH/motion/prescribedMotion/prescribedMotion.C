@@ -1,7 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
 #include "prescribedMotion.H"
-#include "TableBase.H"
+#include "function1Coverage.H"
 #include "quaternion.H"
 #include "dictionaryCheck.H"
 #include "addToRunTimeSelectionTable.H"
@@ -64,45 +64,6 @@ void differences
 }
 
 } // End anonymous namespace
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class Type>
-void Foam::SPH::bodyMotions::prescribed::checkCovers
-(
-    const Function1<Type>& f,
-    const dictionary& dict,
-    const scalar t0,
-    const scalar t1
-) const
-{
-    const auto* table = dynamic_cast<const Function1Types::TableBase<Type>*>(&f);
-    if (!table) return;
-
-    // The coefficients: 'name { type table; ... }' or 'nameCoeffs'
-    const entry* ep = dict.findEntry(f.name(), keyType::LITERAL);
-    const dictionary* coeffs =
-        (ep && ep->isDict()) ? &ep->dict() : dict.findDict(f.name() + "Coeffs");
-    if (coeffs && coeffs->getOrDefault<word>("outOfBounds", "clamp") == "repeat")
-    {
-        return;
-    }
-
-    const scalarField x(table->x());
-    if (x.empty()) return;
-    const scalar tol = 1e-9*max(mag(t1 - t0), VSMALL);
-    if (t0 < x.first() - tol || t1 > x.last() + tol)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << f.name() << "' of the moving wall '" << name_
-            << "': its table covers t = " << x.first() << " to " << x.last()
-            << ", but the run goes from " << t0 << " to " << t1
-            << " (endTime): past its ends the wall would stop.  Extend the"
-            << " table, or set outOfBounds repeat for a periodic motion"
-            << exit(FatalIOError);
-    }
-}
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -252,7 +213,7 @@ void Foam::SPH::bodyMotions::prescribed::checkTimes
 {
     if (translation_)
     {
-        checkCovers(*translation_, dict_, tStart, tEnd);
+        checkCoverage(*translation_, dict_, owner(), tStart, tEnd);
         if (dim_ == 2)
         {
             // A translation out of the plane: sampled over the run
@@ -275,8 +236,8 @@ void Foam::SPH::bodyMotions::prescribed::checkTimes
     if (angle_ || omega_)
     {
         const dictionary& rd = dict_.subDict("rotation");
-        if (angle_) checkCovers(*angle_, rd, tStart, tEnd);
-        if (omega_) checkCovers(*omega_, rd, tStart, tEnd);
+        if (angle_) checkCoverage(*angle_, rd, owner(), tStart, tEnd);
+        if (omega_) checkCoverage(*omega_, rd, owner(), tStart, tEnd);
     }
 }
 

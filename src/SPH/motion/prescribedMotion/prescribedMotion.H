@@ -105,15 +105,11 @@ class prescribed
 
     // Private Member Functions
 
-        //- FatalIOError if f is a table that does not cover [t0, t1]
-        template<class Type>
-        void checkCovers
-        (
-            const Function1<Type>& f,
-            const dictionary& dict,
-            const scalar t0,
-            const scalar t1
-        ) const;
+        //- "the moving wall '<name>'", for the errors
+        string owner() const
+        {
+            return "the moving wall '" + name_ + "'";
+        }
 
 
 public:

@@ -88,7 +88,8 @@ void Foam::SPH::sphSettings::checkEntries() const
             "densityDiffusion", "walls", "timeScheme", "shifting",
             "kernelCorrection", "tensileInstabilityControl",
             "densityEquation", "pressureGradient", "gravityRampTime",
-            "domain", "caseCheck", "movingWalls", "dampingZones"
+            "domain", "caseCheck", "movingWalls", "dampingZones",
+            "openBoundaries"
         }
     );
     for

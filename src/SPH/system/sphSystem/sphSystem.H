@@ -154,6 +154,28 @@ public:
             return std::vector<bodyReport>();
         }
 
+        //- An open boundary (Foam::SPH::openBoundarySet): the mass that
+        //  entered the domain through it since the start of the run
+        //  (negative: left), and its buffer particles now
+        struct openBoundaryReport
+        {
+            word name;
+            word type;
+            scalar massIn;
+            label nBuffer;
+        };
+
+        //- The open boundaries (none without), and the fluid mass in the
+        //  domain (buffers excluded)
+        virtual std::vector<openBoundaryReport> openBoundaries
+        (
+            scalar& domainMass
+        ) const
+        {
+            domainMass = 0;
+            return std::vector<openBoundaryReport>();
+        }
+
 
     // regIOobject
 

@@ -18,6 +18,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     zPlane_(0),
     movingWalls_(dict_, D, runTime.path()),
     damping_(dict_, D),
+    openBoundaries_(dict_, D, dx_, settings_.kern().support(h_)),
     evaluations_(0),
     ratesFromRestart_(false),
     umax_(0),
@@ -113,6 +114,8 @@ void Foam::SPH::sphSystemD<D>::evaluate()
     updateNeighbours();
     updateState();
     passes(true);
+    // (buffer particles: values imposed, not integrated)
+    openBoundaries_.zeroRates(ps_);
 }
 
 
@@ -224,6 +227,27 @@ Foam::SPH::sphSystemD<D>::bodies() const
             b.moment.y() = 0;
         }
         out.push_back(b);
+    }
+    return out;
+}
+
+
+template<int D>
+std::vector<Foam::SPH::sphSystem::openBoundaryReport>
+Foam::SPH::sphSystemD<D>::openBoundaries(scalar& domainMass) const
+{
+    std::vector<openBoundaryReport> out;
+    const labelList n(openBoundaries_.counts(ps_, domainMass));
+    forAll(n, k)
+    {
+        out.push_back
+        (
+            openBoundaryReport
+            {
+                openBoundaries_.names()[k], openBoundaries_.boundary(k).type(),
+                openBoundaries_.massIn()[k], n[k]
+            }
+        );
     }
     return out;
 }
@@ -355,6 +379,19 @@ void Foam::SPH::sphSystemD<D>::initialise()
             << " evaluation); found " << settings_.scheme().type()
             << exit(FatalIOError);
     }
+    const bool buffersRead = openBoundaries_.initialise
+    (
+        runTime_, settings_.cloudName(), ps_, box_, runTime_.value(),
+        runTime_.endTime().value()
+    );
+    if (openBoundaries_.active() && settings_.summationDensity())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Open boundaries need densityEquation continuity: with"
+            << " summation the buffer particles' density, and so the"
+            << " outlet's pressure, would be the kernel sum's, not the"
+            << " imposed one" << exit(FatalIOError);
+    }
     if (movingWalls_.floating().size())
     {
         contact_.reset
@@ -391,6 +428,16 @@ void Foam::SPH::sphSystemD<D>::initialise()
     else
     {
         evaluate();
+        if (openBoundaries_.active() && !buffersRead)
+        {
+            // The buffers' values of the start, and the rates with them
+            openBoundaries_.impose
+            (
+                ps_, cells_, settings_.kern(), h_, settings_.eos(),
+                runTime_.value()
+            );
+            evaluate();
+        }
     }
 
     // The floating bodies' accelerations of the start
@@ -453,6 +500,10 @@ void Foam::SPH::sphSystemD<D>::evolve()
     // stay those of the last evaluation
     correctFloating(dt);
     movingWalls_.move(ps_, t0 + dt, dt, false);
+    openBoundaries_.impose
+    (
+        ps_, cells_, settings_.kern(), h_, settings_.eos(), runTime_.value()
+    );
 
     if (settings_.shifting().needsKernelSums())
     {
@@ -494,6 +545,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
 
     wallGuard();
     removeEscaped();
+    openBoundaries_.exchange(ps_);
 
     updateMaxima();
     monitor_.checkMach(umax_/settings_.eos().c0());
@@ -561,6 +613,19 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
         },
         force
     );
+    if (openBoundaries_.active())
+    {
+        scalar domainMass;
+        const labelList n(openBoundaries_.counts(ps_, domainMass));
+        Info<< "    open boundaries: " << openBoundaries_.created()
+            << " particles made, " << openBoundaries_.deleted()
+            << " deleted; buffers";
+        forAll(n, k)
+        {
+            Info<< ' ' << openBoundaries_.names()[k] << ' ' << n[k];
+        }
+        Info<< "; mass in the domain " << domainMass << endl;
+    }
 }
 
 

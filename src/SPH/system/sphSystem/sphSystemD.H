@@ -35,6 +35,7 @@ License
 #include "movingWalls.H"
 #include "bodyContact.H"
 #include "dampingZones.H"
+#include "openBoundarySet.H"
 #include "periodicHalos.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -81,6 +82,9 @@ private:
 
         //- Absorbing zones (velocity relaxation after each step)
         dampingZones damping_;
+
+        //- Inflow and outflow boundaries and their buffer particles
+        openBoundarySet openBoundaries_;
 
 
     // State
@@ -213,6 +217,11 @@ public:
         }
 
         virtual std::vector<bodyReport> bodies() const;
+
+        virtual std::vector<openBoundaryReport> openBoundaries
+        (
+            scalar& domainMass
+        ) const;
 };
 
 

@@ -1,0 +1,129 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+"""A plane Poiseuille channel driven by its ends (no periodic direction, no
+body force): a velocity inlet with the parabolic profile
+u = 6 U y (H - y)/H^2 (mean U = 1 m/s, H = 1 m) and a pressure outlet
+(p = 0), 2 H long, Re = U H/nu = 10, dx = H/20, no-slip Adami walls.
+After 4 s (the profile everywhere from the start; 2 flow-through times):
+  - the profile at mid-length within 2 % of the analytic one (RMS of the
+    particles' u over U_max);
+  - the pressure drop along the channel that of Poiseuille,
+    dp/dx = -12 rho nu U/H^2, within 5 %;
+  - the mass flux in equals the flux out within 0.5 % over the last 2 s
+    (function object sphOpenBoundaries), the particle count within 1 % of
+    its mean over the run;
+  - ids unique."""
+import os, sys, re, math
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+from sphcase import Case, Checks, np
+
+H, L, U, nu, rho0, c0 = 1.0, 2.0, 1.0, 0.1, 1000.0, 20.0
+n = int(os.environ.get("SPH_CHANNEL_N", "20"))
+dx = H/n
+layers = 4
+T = float(os.environ.get("SPH_CHANNEL_T", "4"))
+rest = os.environ.get("SPH_CHANNEL_REST", "0") == "1"
+profile = "\"vector(%.17g*y*(%.17g - y), 0, 0)\"" % (6*U/H**2, H)
+sph = {"dimension": 2, "dx": dx, "logInterval": 2000,
+       "kernel": {"type": "wendlandC2", "hdx": 2.0},
+       "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
+                 "viscosity": {"type": "laminar", "nu": nu}},
+       "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
+       "walls": {"type": "adami", "slip": "noSlip"},
+       "timeScheme": {"type": "kickDriftKick"},
+       "openBoundaries": {
+           "inlet": {"type": "velocityInlet", "origin": (0, 0, 0), "normal": (1, 0, 0), "layers": layers,
+                     "profile": profile},
+           "outlet": {"type": "pressureOutlet", "origin": (L, 0, 0), "normal": (-1, 0, 0), "layers": layers,
+                      "p": 0}},
+       "domain": {"min": (-(layers + 6)*dx, -(layers + 2)*dx, 0), "max": (L + (layers + 6)*dx, H + (layers + 2)*dx, 0)}}
+fo = {"fluxes": {"type": "sphOpenBoundaries", "libs": ("SPH",), "writeControl": "timeStep", "writeInterval": 20,
+                 "log": False}}
+case = Case("openChannel")
+ext = (layers + 4)*dx
+case.setup({"endTime": T, "writeInterval": 0.5, "maxCo": 0.25, "writeFormat": "binary", "functions": fo}, sph,
+           {"regions": {
+               "bottom": {"type": "wall", "min": (-ext, -layers*dx, 0), "max": (L + ext, 0, 0)},
+               "top": {"type": "wall", "min": (-ext, H, 0), "max": (L + ext, H + layers*dx, 0)},
+               "water": {"type": "fluid", "min": (-layers*dx, 0, 0), "max": (L + layers*dx, H, 0),
+                         "velocity": {"type": "expression", "U": profile if not rest else "\"vector(0, 0, 0)\""}}}},
+           g=(0, 0, 0))
+case.run("sphSetParticles")
+case.run("sphFoam")
+c = Checks()
+log = case.log()
+print("\n".join(l for l in log.split("\n") if "open boundar" in l.lower())[-600:])
+
+times = case.times()
+tn = times[-1][1]
+cl = case.cloud(tn, fields=("U", "p", "type", "origId", "mass", "openBoundary"))
+fl = (cl["type"] == 0) & (cl["openBoundary"] < 0)
+x, y = cl["positions"][:, 0], cl["positions"][:, 1]
+mid = fl & (np.abs(x - L/2) < 2*dx)
+ua = 6*U*y[mid]*(H - y[mid])/H**2
+err = math.sqrt(np.mean((cl["U"][mid, 0] - ua)**2))/(1.5*U)
+print("  profile at x = L/2: RMS %.4f of U_max over %d particles" % (err, mid.sum()))
+c.check("steady profile at mid-length within 2 % of Poiseuille's", err < 0.02, "(%.2f %%)" % (100*err))
+
+# pressure drop: a line fit of p over the fluid away from the ends
+core = fl & (x > 0.25*L) & (x < 0.75*L)
+slope = np.polyfit(x[core], cl["p"][core], 1)[0]
+theory = -12*rho0*nu*U/H**2
+print("  dp/dx %.2f Pa/m against %.2f (%+.2f %%)" % (slope, theory, 100*(slope/theory - 1)))
+c.check("pressure gradient that of Poiseuille within 5 %", abs(slope/theory - 1) < 0.05,
+        "(%+.2f %%)" % (100*(slope/theory - 1)))
+
+rows = []
+for line in open(os.path.join(case.path, "postProcessing", "fluxes", "0", "openBoundaries.dat")):
+    if line.startswith("#") or not line.strip():
+        continue
+    rows.append([float(v) for v in line.split()])
+rows = np.array(rows)
+late = rows[:, 0] >= T - 2
+t0, t1 = rows[late, 0][0], rows[late, 0][-1]
+fin = (rows[late, 2][-1] - rows[late, 2][0])/(t1 - t0)
+fout = -(rows[late, 5][-1] - rows[late, 5][0])/(t1 - t0)
+expect = rho0*U*H
+print("  mass flux in %.2f, out %.2f kg/s/m (rho U H = %.0f); in - out %.3f %%" % (fin, fout, expect,
+                                                                                  100*(fin - fout)/fin))
+c.check("mass flux in equals out within 0.5 % at steady state", abs(fin - fout) < 0.005*fin,
+        "(%.3f %%)" % (100*(fin - fout)/fin))
+c.check("mass flux in within 2 % of rho U H", abs(fin/expect - 1) < 0.02, "(%+.2f %%)" % (100*(fin/expect - 1)))
+counts = []
+for t, name in times:
+    cc = case.cloud(name, fields=("type",))
+    counts.append((cc["type"] == 0).sum())
+counts = np.array(counts)
+spread = np.abs(counts - counts.mean()).max()/counts.mean()
+print("  fluid particles (buffers included) %d..%d, mean %.1f" % (counts.min(), counts.max(), counts.mean()))
+c.check("particle count within 1 % of its mean", spread < 0.01, "(%.2f %%)" % (100*spread))
+c.check("ids unique", len(np.unique(cl["origId"])) == len(cl["origId"]))
+m = re.findall(r"open boundaries: (\d+) particles made, (\d+) deleted", log)
+c.check("particles made and deleted (counted in the log)", m and int(m[-1][0]) > 100 and int(m[-1][1]) > 100,
+        "(%s made, %s deleted)" % m[-1] if m else "")
+
+# restart at 2 s: the particles at 3 s (ids of the particles made
+# included) as the uninterrupted run's
+import shutil, subprocess
+rpath = os.path.join(os.path.dirname(case.path), "openChannel_restart")
+if os.path.isdir(rpath):
+    shutil.rmtree(rpath)
+keep = lambda d, names: [k for k in names if re.match(r"^[0-9.e+-]+$", k) and float(k) > 2 + 1e-9] + \
+    [k for k in names if k.startswith("log.") or k == "postProcessing"]
+shutil.copytree(case.path, rpath, ignore=keep)
+rc = Case("openChannel_restart", clean=False)
+subprocess.run(["foamDictionary", os.path.join(rpath, "system", "controlDict"), "-entry", "endTime", "-set", "3"],
+               capture_output=True)
+rc.run("sphFoam")
+ta = dict((round(t, 6), k) for t, k in case.times())[3.0]
+tb = dict((round(t, 6), k) for t, k in rc.times())[3.0]
+fa = case.cloud(ta, fields=("origId", "U", "openBoundary"))
+fb = rc.cloud(tb, fields=("origId", "U", "openBoundary"))
+oa, ob = np.argsort(fa["origId"]), np.argsort(fb["origId"])
+same_ids = len(oa) == len(ob) and (fa["origId"][oa] == fb["origId"][ob]).all()
+dp = np.abs(fa["positions"][oa] - fb["positions"][ob]).max() if same_ids else float("inf")
+dflag = (fa["openBoundary"][oa] != fb["openBoundary"][ob]).sum() if same_ids else -1
+print("  restart at 2 s: %d and %d particles at 3 s, same ids %s, positions within %.1e m, %d buffer flags differ"
+      % (len(oa), len(ob), same_ids, dp, dflag))
+c.check("restart at 2 s reproduces t = 3 s (the same ids, positions within 1e-9 m, the same buffers)",
+        same_ids and dp < 1e-9 and dflag == 0, "(%.1e m)" % dp)
+c.finish()
