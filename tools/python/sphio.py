@@ -92,6 +92,19 @@ def read_cloud(case, time_name, cloud="particles", fields=("U", "rho", "p", "mas
     return out
 
 
+def read_table(path):
+    """The rows of a function object's table (sphBodies, sphOpenBoundaries,
+    ...): '#' lines skipped, vectors' parentheses dropped, so that every
+    component is a column; an (n, columns) array."""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(v) for v in line.replace("(", " ").replace(")", " ").split()])
+    return np.array(rows)
+
+
 def read_samples(path):
     """Points (n, 3), times (m,) and values (m, n) of one probes or
     wave-gauge file; an incomplete last row (a running case) is skipped."""

@@ -17,7 +17,7 @@
     particle into the box)."""
 import os, sys, re, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np
+from sphcase import Case, Checks, np, sphio
 
 dx, rho0, c0 = 0.01, 1000.0, 40.0
 
@@ -40,12 +40,7 @@ def body_history(case, name):
 
 def bodies_dat(case, name):
     """t, centre (3), velocity (3) of a body from the function object"""
-    rows = []
-    for line in open(os.path.join(case.path, "postProcessing", "bodies", "0", name + ".dat")):
-        if line.startswith("#") or not line.strip():
-            continue
-        rows.append([float(v) for v in line.replace("(", " ").replace(")", " ").split()])
-    rows = np.array(rows)
+    rows = sphio.read_table(os.path.join(case.path, "postProcessing", "bodies", "0", name + ".dat"))
     return rows[:, [0, 1, 2, 3, 5, 6, 7]]
 
 

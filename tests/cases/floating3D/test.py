@@ -15,18 +15,13 @@
     and body is conserved within 1e-12."""
 import os, sys, re, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np
+from sphcase import Case, Checks, np, sphio
 
 dx, rho0, c0 = 0.02, 1000.0, 20.0
 
 
 def rows_of(case, name):
-    rows = []
-    for line in open(os.path.join(case.path, "postProcessing", "bodies", "0", name + ".dat")):
-        if line.startswith("#") or not line.strip():
-            continue
-        rows.append([float(v) for v in line.replace("(", " ").replace(")", " ").split()])
-    return np.array(rows)
+    return sphio.read_table(os.path.join(case.path, "postProcessing", "bodies", "0", name + ".dat"))
 
 
 def inertia(x, m):

@@ -9,7 +9,7 @@ stopped at t = 2.5 s and restarted gives the uninterrupted run's body state
 and particles at t = 3 s (within 1e-9 m)."""
 import os, sys, shutil, subprocess, math, re
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, ROOT, run_tutorial
+from sphcase import Case, Checks, np, ROOT, run_tutorial, sphio
 
 case, r = run_tutorial("floatingBox", "-test", tail=1500)
 c = Checks()
@@ -43,12 +43,7 @@ c.check("fluid mass exact", math.fsum(cl0["mass"][cl0["type"] == 0]) == math.fsu
 
 # the function object sphBodies: the body's centre as in its state, and
 # the fluid's force on it at rest the weight (within 2 % over the last second)
-rows = []
-for line in open(os.path.join(case.path, "postProcessing", "bodies", "0", "box.dat")):
-    if line.startswith("#") or not line.strip():
-        continue
-    rows.append([float(v) for v in line.replace("(", " ").replace(")", " ").split()])
-rows = np.array(rows)
+rows = sphio.read_table(os.path.join(case.path, "postProcessing", "bodies", "0", "box.dat"))
 at5 = np.argmin(np.abs(rows[:, 0] - 5.0))
 dc = np.abs(rows[at5, 1:4] - b5["centreOfRotation"]).max()
 late = rows[:, 0] >= 4.0

@@ -24,7 +24,7 @@ profile 1.7 %, dp/dx -1.9 %, and the particle count grows by 3 % while
 the flow starts (the lanes of the particles break up)."""
 import os, sys, re, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np
+from sphcase import Case, Checks, np, sphio
 
 H, L, U, nu, rho0, c0 = 1.0, 2.0, 1.0, 0.1, 1000.0, 20.0
 n = int(os.environ.get("SPH_CHANNEL_N", "20"))
@@ -82,12 +82,7 @@ print("  dp/dx %.2f Pa/m against %.2f (%+.2f %%)" % (slope, theory, 100*(slope/t
 c.check("pressure gradient that of Poiseuille within 5 %", abs(slope/theory - 1) < 0.05,
         "(%+.2f %%)" % (100*(slope/theory - 1)))
 
-rows = []
-for line in open(os.path.join(case.path, "postProcessing", "fluxes", "0", "openBoundaries.dat")):
-    if line.startswith("#") or not line.strip():
-        continue
-    rows.append([float(v) for v in line.split()])
-rows = np.array(rows)
+rows = sphio.read_table(os.path.join(case.path, "postProcessing", "fluxes", "0", "openBoundaries.dat"))
 late = rows[:, 0] >= T - 2
 t0, t1 = rows[late, 0][0], rows[late, 0][-1]
 fin = (rows[late, 2][-1] - rows[late, 2][0])/(t1 - t0)
@@ -162,9 +157,7 @@ fl = (cl["type"] == 0) & (cl["openBoundary"] < 0)
 x, y = cl["positions"][:, 0], cl["positions"][:, 1]
 mid = fl & (np.abs(x - L/2) < 2*dx3)
 err3 = math.sqrt(np.mean((cl["U"][mid, 0] - 6*U*y[mid]*(H - y[mid])/H**2)**2))/(1.5*U)
-rows = np.array([[float(v) for v in line.split()] for line in
-                 open(os.path.join(case3.path, "postProcessing", "fluxes", "0", "openBoundaries.dat"))
-                 if line.strip() and not line.startswith("#")])
+rows = sphio.read_table(os.path.join(case3.path, "postProcessing", "fluxes", "0", "openBoundaries.dat"))
 late = rows[:, 0] >= 0.5
 fin = (rows[late, 2][-1] - rows[late, 2][0])/(rows[late, 0][-1] - rows[late, 0][0])
 fout = -(rows[late, 5][-1] - rows[late, 5][0])/(rows[late, 0][-1] - rows[late, 0][0])

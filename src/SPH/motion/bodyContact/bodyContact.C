@@ -1,6 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
 #include "bodyContact.H"
+#include "sphPoint.H"
 #include "dictionaryCheck.H"
 #include "mathematicalConstants.H"
 
@@ -8,14 +9,6 @@
 
 namespace
 {
-
-template<int D>
-Foam::vector toVector(const Foam::SPH::Vec<D>& x)
-{
-    Foam::vector p(Foam::Zero);
-    for (int d = 0; d < D; ++d) p[d] = x[d];
-    return p;
-}
 
 //- The restitution of the linear spring-dashpot that does not pull
 //  (Schwager and Poeschel, Granular Matter 9, 2007) at damping ratio zeta:
@@ -268,7 +261,7 @@ void Foam::SPH::bodyContact<D>::add
         const label i = mine[a];
         point ci(centres[slot_[label(body[i])]]);
         if (D == 2) ci.z() = 0;
-        const point xi(toVector<D>(ps.x[i]));
+        const point xi(toPoint<D>(ps.x[i]));
         vector fi(Zero), mi(Zero);
         cells.forNeighbours
         (
@@ -282,9 +275,9 @@ void Foam::SPH::bodyContact<D>::add
                 const double w = V_*kernel_.W(r, h_);
                 if (c[i] > 0 && phiAll[i] > 0) fij += (w/phiAll[i])*Ft[i];
                 if (c[j] > 0 && phiAll[j] > 0) fij -= (w/phiAll[j])*Ft[j];
-                const vector fp(toVector<D>(fij));
+                const vector fp(toPoint<D>(fij));
                 fi += fp;
-                mi += ((xi - 0.5*toVector<D>(rij)) - ci) ^ fp;
+                mi += ((xi - 0.5*toPoint<D>(rij)) - ci) ^ fp;
             }
         );
         f[a] = fi;

@@ -1,6 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
 #include "movingWalls.H"
+#include "sphPoint.H"
 #include "cloudIO.H"
 #include "dictionaryCheck.H"
 #include "labelField.H"
@@ -11,30 +12,6 @@
 const Foam::word Foam::SPH::movingWalls::bodyField("body");
 const Foam::word Foam::SPH::movingWalls::referenceField("xBody");
 const Foam::word Foam::SPH::movingWalls::accelerationField("aWall");
-
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-template<int D>
-Foam::point toPoint(const Foam::SPH::Vec<D>& x)
-{
-    Foam::point p(Foam::Zero);
-    for (int d = 0; d < D; ++d) p[d] = x[d];
-    return p;
-}
-
-template<int D>
-Foam::SPH::Vec<D> toVec(const Foam::vector& p)
-{
-    Foam::SPH::Vec<D> x;
-    for (int d = 0; d < D; ++d) x[d] = p[d];
-    return x;
-}
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //

@@ -500,11 +500,6 @@ void Foam::SPH::sphSystemD<D>::evolve()
     // stay those of the last evaluation
     correctFloating(dt);
     movingWalls_.move(ps_, t0 + dt, dt, false);
-    openBoundaries_.impose
-    (
-        ps_, cells_, settings_.kern(), h_, settings_.eos(), runTime_.value()
-    );
-
     if (settings_.shifting().needsKernelSums())
     {
         const shiftingStep step
@@ -513,8 +508,17 @@ void Foam::SPH::sphSystemD<D>::evolve()
             settings_.shifting().globalVelocity() ? maxSpeed() : 0,
             settings_.eos().rho0(), settings_.eos().c0()
         };
+        // (buffer particles move with their imposed velocity only)
+        const auto held(openBoundaries_.hold(ps_));
         settings_.shifting().shift(ps_, step);
+        openBoundaries_.release(ps_, held);
     }
+    // The buffers' values of the end of the step (the cell list of its
+    // evaluation: a shift moves a particle by a tenth of dx at most)
+    openBoundaries_.impose
+    (
+        ps_, cells_, settings_.kern(), h_, settings_.eos(), runTime_.value()
+    );
     damping_.apply(ps_, dt);
 
     monitor_.stepDone(ps_.nFluid());

@@ -1,6 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
 #include "openBoundarySet.H"
+#include "sphPoint.H"
 #include "cloudIO.H"
 #include "setupChecks.H"
 #include "dictionaryCheck.H"
@@ -9,30 +10,6 @@
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 const Foam::word Foam::SPH::openBoundarySet::field("openBoundary");
-
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-template<int D>
-Foam::point toPoint(const Foam::SPH::Vec<D>& x)
-{
-    Foam::point p(Foam::Zero);
-    for (int d = 0; d < D; ++d) p[d] = x[d];
-    return p;
-}
-
-template<int D>
-Foam::SPH::Vec<D> toVec(const Foam::vector& p)
-{
-    Foam::SPH::Vec<D> x;
-    for (int d = 0; d < D; ++d) x[d] = p[d];
-    return x;
-}
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -327,6 +304,49 @@ void Foam::SPH::openBoundarySet::impose
 
 
 template<int D>
+std::vector<std::pair<Foam::label, std::array<double, 2*D + 1>>>
+Foam::SPH::openBoundarySet::hold(const particleSet<D>& ps) const
+{
+    std::vector<std::pair<label, std::array<double, 2*D + 1>>> held;
+    if (!active()) return held;
+    const std::vector<double>& flag = ps.scalarField(field);
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        if (flag[i] < 0) continue;
+        std::array<double, 2*D + 1> s;
+        for (int d = 0; d < D; ++d)
+        {
+            s[d] = ps.x[i][d];
+            s[D + d] = ps.U[i][d];
+        }
+        s[2*D] = ps.rho[i];
+        held.push_back({i, s});
+    }
+    return held;
+}
+
+
+template<int D>
+void Foam::SPH::openBoundarySet::release
+(
+    particleSet<D>& ps,
+    const std::vector<std::pair<label, std::array<double, 2*D + 1>>>& held
+) const
+{
+    for (const auto& h : held)
+    {
+        const label i = h.first;
+        for (int d = 0; d < D; ++d)
+        {
+            ps.x[i][d] = h.second[d];
+            ps.U[i][d] = h.second[D + d];
+        }
+        ps.rho[i] = h.second[2*D];
+    }
+}
+
+
+template<int D>
 void Foam::SPH::openBoundarySet::exchange(particleSet<D>& ps)
 {
     if (!active()) return;
@@ -435,6 +455,14 @@ Foam::labelList Foam::SPH::openBoundarySet::counts
         const equationOfState&, const scalar                                   \
     ) const;                                                                   \
     template void Foam::SPH::openBoundarySet::exchange<D>(particleSet<D>&);    \
+    template                                                                   \
+    std::vector<std::pair<Foam::label, std::array<double, 2*D + 1>>>           \
+    Foam::SPH::openBoundarySet::hold<D>(const particleSet<D>&) const;          \
+    template void Foam::SPH::openBoundarySet::release<D>                       \
+    (                                                                          \
+        particleSet<D>&,                                                       \
+        const std::vector<std::pair<label, std::array<double, 2*D + 1>>>&      \
+    ) const;                                                                   \
     template Foam::labelList Foam::SPH::openBoundarySet::counts<D>             \
     (                                                                          \
         const particleSet<D>&, scalar&                                         \

@@ -65,6 +65,7 @@ License
 #include "cellList.H"
 #include "kernel.H"
 #include "equationOfState.H"
+#include <array>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -147,6 +148,22 @@ public:
             const scalar h,
             const equationOfState& eos,
             const scalar t
+        ) const;
+
+        //- The buffer particles' indices and states (x, U, rho), held
+        //  across a shift of the particles (release puts them back: a
+        //  buffer particle moves with its imposed velocity only)
+        template<int D>
+        std::vector<std::pair<label, std::array<double, 2*D + 1>>> hold
+        (
+            const particleSet<D>& ps
+        ) const;
+
+        template<int D>
+        void release
+        (
+            particleSet<D>& ps,
+            const std::vector<std::pair<label, std::array<double, 2*D + 1>>>& held
         ) const;
 
         //- Particles across the planes change sides, made and deleted
