@@ -105,11 +105,11 @@ class Case:
         return sphio.read_cloud(self.path, time_name, fields=fields)
 
 
-def run_tutorial(name, *args, tail=2000):
-    """A copy of tutorials/<name> without results in tests/results/run/<name>,
-    its Allrun run with args; returns (Case, completed process), the end of
-    its output printed."""
-    case = Case(name)
+def run_tutorial(name, *args, tail=2000, case_name=None):
+    """A copy of tutorials/<name> without results in tests/results/run/<name>
+    (or <case_name>), its Allrun run with args; returns (Case, completed
+    process), the end of its output printed."""
+    case = Case(case_name or name)
     shutil.rmtree(case.path)
     shutil.copytree(os.path.join(ROOT, "tutorials", name), case.path,
                     ignore=shutil.ignore_patterns("runs", "0", "[0-9].*", "[1-9]*", "log.*", "postProcessing",
