@@ -7,9 +7,9 @@ sphBodies reports the body's centre and the fluid's force on it (the
 weight, at rest).  Restart: the run
 stopped at t = 2.5 s and restarted gives the uninterrupted run's body state
 and particles at t = 3 s (within 1e-9 m)."""
-import os, sys, shutil, subprocess, math, re
+import os, sys, math, re
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, ROOT, run_tutorial, sphio
+from sphcase import Case, Checks, np, ROOT, run_tutorial, sphio, restart_copy
 
 case, r = run_tutorial("floatingBox", "-test", tail=1500)
 c = Checks()
@@ -53,16 +53,8 @@ c.check("sphBodies: centre as the body's state, fluid force the weight at rest (
         dc < 1e-9 and abs(Fy/weight - 1) < 0.02, "(centre %.1e m, force %.2f N against %.2f N)" % (dc, Fy, weight))
 
 # restart from 2.5 s to 3 s
-rpath = os.path.join(os.path.dirname(case.path), "floatingBox_restart")
-if os.path.isdir(rpath):
-    shutil.rmtree(rpath)
-keep = lambda d, names: [n for n in names if re.match(r"^[0-9.e+-]+$", n) and float(n) > 2.5 + 1e-9] + \
-    [n for n in names if n.startswith("log.") or n == "postProcessing"]
-shutil.copytree(case.path, rpath, ignore=keep)
-rc = Case("floatingBox_restart", clean=False)
-subprocess.run(["foamDictionary", os.path.join(rpath, "system", "controlDict"), "-entry", "endTime", "-set", "3"],
-               capture_output=True)
-rc.run("sphFoam")
+rc = restart_copy(case, "floatingBox_restart", 2.5, 3.0)
+rpath = rc.path
 rt = dict((round(t, 6), n) for t, n in rc.times())
 ba, bb = body(case.path, times[3.0]), body(rpath, rt[3.0])
 db = max(np.abs(ba[k] - bb[k]).max() for k in ba)

@@ -119,6 +119,24 @@ def run_tutorial(name, *args, tail=2000, case_name=None):
     return case, r
 
 
+def restart_copy(case, name, t_restart, t_end):
+    """A copy of case in tests/results/run/<name> with the times up to
+    t_restart only (no logs, no postProcessing), endTime set to t_end, run
+    on from there; returns the new Case."""
+    import re
+    path = os.path.join(os.path.dirname(case.path), name)
+    if os.path.isdir(path):
+        shutil.rmtree(path)
+    keep = lambda d, names: [k for k in names if re.match(r"^[0-9.e+-]+$", k) and float(k) > t_restart + 1e-9] + \
+        [k for k in names if k.startswith("log.") or k == "postProcessing"]
+    shutil.copytree(case.path, path, ignore=keep)
+    rc = Case(name, clean=False)
+    subprocess.run(["foamDictionary", os.path.join(path, "system", "controlDict"), "-entry", "endTime",
+                    "-set", repr(t_end)], capture_output=True)
+    rc.run("sphFoam")
+    return rc
+
+
 class Checks:
     """Collects named pass/fail checks and prints a table."""
 

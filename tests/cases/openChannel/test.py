@@ -24,7 +24,7 @@ profile 1.7 %, dp/dx -1.9 %, and the particle count grows by 3 % while
 the flow starts (the lanes of the particles break up)."""
 import os, sys, re, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from sphcase import Case, Checks, np, sphio
+from sphcase import Case, Checks, np, sphio, restart_copy
 
 H, L, U, nu, rho0, c0 = 1.0, 2.0, 1.0, 0.1, 1000.0, 20.0
 n = int(os.environ.get("SPH_CHANNEL_N", "20"))
@@ -110,17 +110,7 @@ c.check("particles made and deleted (counted in the log)", m and int(m[-1][0]) >
 
 # restart at 2 s: the particles at 3 s (ids of the particles made
 # included) as the uninterrupted run's
-import shutil, subprocess
-rpath = os.path.join(os.path.dirname(case.path), "openChannel_restart")
-if os.path.isdir(rpath):
-    shutil.rmtree(rpath)
-keep = lambda d, names: [k for k in names if re.match(r"^[0-9.e+-]+$", k) and float(k) > 2 + 1e-9] + \
-    [k for k in names if k.startswith("log.") or k == "postProcessing"]
-shutil.copytree(case.path, rpath, ignore=keep)
-rc = Case("openChannel_restart", clean=False)
-subprocess.run(["foamDictionary", os.path.join(rpath, "system", "controlDict"), "-entry", "endTime", "-set", "3"],
-               capture_output=True)
-rc.run("sphFoam")
+rc = restart_copy(case, "openChannel_restart", 2.0, 3.0)
 ta = dict((round(t, 6), k) for t, k in case.times())[3.0]
 tb = dict((round(t, 6), k) for t, k in rc.times())[3.0]
 fa = case.cloud(ta, fields=("origId", "U", "openBoundary"))

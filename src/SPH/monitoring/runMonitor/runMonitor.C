@@ -38,6 +38,8 @@ Foam::SPH::runMonitor::runMonitor(const Time& runTime, const label logInterval)
     lastReportWall_(0),
     lastReportParticleSteps_(0),
     lastReportCpu_(0),
+    starveWall_(0),
+    starveCpu_(0),
     nThreads_(1),
     maxThreads_(1),
     bestRate_(0),
@@ -98,6 +100,8 @@ void Foam::SPH::runMonitor::start(const scalar fluidMass)
     startWall_ = clock_.elapsedTime();
     lastReportWall_ = startWall_;
     lastReportCpu_ = processCpuTime();
+    starveWall_ = startWall_;
+    starveCpu_ = lastReportCpu_;
     windowWall_ = startWall_;
     windowCpu_ = lastReportCpu_;
 }
@@ -178,8 +182,19 @@ void Foam::SPH::runMonitor::report(const snapshot& s, const bool force)
     const double cpu = processCpuTime();
     const double cores = (cpu - lastReportCpu_)/dtWall;
     lastReportCpu_ = cpu;
-    const bool starved =
-        nThreads_ > 1 && dtWall > 0.1 && cores < 0.75*nThreads_;
+    // Starvation over at least 0.1 s of wall time, the reports since the
+    // last check together (frequent reports of a fast run would otherwise
+    // each be too short to judge)
+    bool starved = false;
+    double starvedCores = cores;
+    const double dtStarve = now - starveWall_;
+    if (dtStarve >= 0.1)
+    {
+        starvedCores = (cpu - starveCpu_)/dtStarve;
+        starved = nThreads_ > 1 && starvedCores < 0.75*nThreads_;
+        starveWall_ = now;
+        starveCpu_ = cpu;
+    }
     bestRate_ = std::max(bestRate_, rate);
 
     Info<< "Time = " << runTime_.timeName()
@@ -199,8 +214,9 @@ void Foam::SPH::runMonitor::report(const snapshot& s, const bool force)
     Info<< endl;
     if (starved)
     {
-        Info<< "    Starved: " << nThreads_ << " threads obtained " << cores
-            << " cores since the last report (" << rate
+        Info<< "    Starved: " << nThreads_ << " threads obtained "
+            << starvedCores << " cores over the last " << dtStarve << " s ("
+            << rate
             << " particle-steps/s, best so far " << bestRate_
             << "): another process competes for the cores; "
             << (adapter_

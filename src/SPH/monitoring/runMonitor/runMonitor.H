@@ -74,6 +74,11 @@ private:
         label lastReportParticleSteps_;
         //- Process CPU time at the last report (the cores a run obtains)
         scalar lastReportCpu_;
+        //- Wall and CPU time where the starvation check's interval began:
+        //  reports closer than 0.1 s apart add up to one interval (a
+        //  short one is not timed reliably)
+        scalar starveWall_;
+        scalar starveCpu_;
         int nThreads_;
         int maxThreads_;
         //- Best throughput seen (particle-steps/s), for the starvation note
