@@ -355,8 +355,7 @@ void Foam::SPH::openBoundarySet::exchange(particleSet<D>& ps)
     const label n0 = ps.nOwned;
     std::vector<bool> keep(n0, true);
 
-    label nextId = 0;
-    for (label i = 0; i < n0; ++i) nextId = std::max(nextId, ps.id[i] + 1);
+    const label deletedBefore = deleted_;
 
     // The particles to make: (source, boundary)
     std::vector<std::pair<label, label>> births;
@@ -398,6 +397,11 @@ void Foam::SPH::openBoundarySet::exchange(particleSet<D>& ps)
     }
 
     // (every field grows: no reference into one is kept across)
+    label nextId = 0;
+    if (!births.empty())
+    {
+        for (label i = 0; i < n0; ++i) nextId = std::max(nextId, ps.id[i] + 1);
+    }
     for (const auto& bk : births)
     {
         const label i = bk.first;
@@ -412,7 +416,8 @@ void Foam::SPH::openBoundarySet::exchange(particleSet<D>& ps)
         keep.push_back(true);
         ++created_;
     }
-    ps.compact(keep);
+    // (most steps delete nothing: no reordering pass then)
+    if (deleted_ > deletedBefore) ps.compact(keep);
 }
 
 
