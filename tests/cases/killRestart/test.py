@@ -21,6 +21,15 @@ Hidden '.<time>.writing' directories left behind are allowed (OpenFOAM does
 not take them for time directories); they are listed, and the restart must
 not start from them (the start-time check above).
 
+--scene openStream: the same on a stream through a channel with a velocity
+inlet and a non-reflecting pressure outlet (tests/cases/lib/openStream.py;
+particles made and deleted every few steps, the outlet's invariants in
+uniform/sphOpenBoundaries): the particle count changes, so each time
+directory is checked for unique ids, the buffers' field openBoundary and a
+complete uniform/sphOpenBoundaries; and the run that was killed and
+restarted ends as an uninterrupted one (the same ids, positions within
+1e-9 m, the same buffers).
+
 Negative controls at the end: copies of a finished case with a time
 directory corrupted (U deleted, rho truncated, uniform/time deleted) and a
 restart log that starts from the wrong time must all be flagged.
@@ -156,8 +165,12 @@ class Validator:
     """Checks numbered time directories against the initial state 0; caches
     directories whose files have not changed since they were checked."""
 
-    def __init__(self, case, cloud="particles"):
+    def __init__(self, case, cloud="particles", open_boundaries=False, uniform_files=()):
         self.case, self.cloud = case, cloud
+        self.uniform_files = uniform_files
+        # open boundaries: the count changes, the ids of the particles
+        # made are new; each time has the buffers' field openBoundary
+        self.open = open_boundaries
         self.cache = {}
         ref = self._read_cloud("0", None)
         self.n = len(ref["positions"])
@@ -170,7 +183,8 @@ class Validator:
             with open(os.path.join(d, "positions"), "rb") as f:
                 n = int(re.search(rb"\}\s*(?://[^\n]*\n)?\s*(\d+)", f.read()).group(1))
         out = {}
-        for fld in FIELDS + (RATES if name != "0" else ()):
+        extra = RATES + (("openBoundary",) if self.open else ()) if name != "0" else ()
+        for fld in FIELDS + extra:
             p = os.path.join(d, fld)
             if not os.path.isfile(p):
                 raise ValueError("%s missing" % fld)
@@ -195,8 +209,14 @@ class Validator:
         if self.cache.get(name) == sig:
             return None
         try:
-            c = self._read_cloud(name, self.n)
-            if not np.array_equal(np.sort(c["origId"].astype(np.int64)), self.ids):
+            c = self._read_cloud(name, None if self.open else self.n)
+            ids = np.sort(c["origId"].astype(np.int64))
+            if self.open:
+                if len(np.unique(ids)) != len(ids):
+                    raise ValueError("origId not unique")
+                if name != "0" and not (np.all(c["openBoundary"] >= -1) and np.all(c["openBoundary"] <= 1)):
+                    raise ValueError("openBoundary not a boundary index")
+            elif not np.array_equal(ids, self.ids):
                 raise ValueError("origId not the initial particles")
             if not set(np.unique(c["type"]).tolist()) <= self.types:
                 raise ValueError("unknown particle types")
@@ -221,6 +241,10 @@ class Validator:
                     raise ValueError("uniform/time is for %s" % e["name"])
                 if not (np.isfinite(float(e["deltaT"])) and float(e["deltaT"]) > 0):
                     raise ValueError("uniform/time: bad deltaT")
+                for uf in self.uniform_files:
+                    with open(os.path.join(td, "uniform", uf)) as f:
+                        if not f.read().rstrip().endswith("}"):
+                            raise ValueError("uniform/%s incomplete" % uf)
             fop = os.path.join(td, "uniform", "functionObjects", "functionObjectProperties")
             if os.path.isfile(fop) and os.path.getsize(fop) > 0:
                 with open(fop, "rb") as f:
@@ -279,18 +303,36 @@ def validate_case_cli(case):
     return 1 if bad else 0
 
 
-def run_format(fmt, args, rng, checks, stats):
+def make_case(name, fmt, args):
+    """The scene's case, not run: the small dam break (a fixed set of
+    particles) or the stream through a channel with a velocity inlet and a
+    non-reflecting pressure outlet (particles made and deleted every few
+    steps; the outlet's own state in uniform/sphOpenBoundaries)."""
     from sphcase import Case  # noqa: F401  (environment check)
+    if args.scene == "openStream":
+        from openStream import open_stream
+        return open_stream(name, {"nonReflecting": True, "lInf": 40}, endTime=args.endTime,
+                           writeInterval=args.writeInterval,
+                           control_changes={"writeFormat": fmt}, log_interval=1)
     from smallDamBreak import small_dam_break
 
     def ch(s):
         s["logInterval"] = 1
-    case = small_dam_break("killRestart_" + fmt, n=40, endTime=args.endTime,
-                           writeInterval=args.writeInterval, sph_changes=ch,
+    return small_dam_break(name, n=40, endTime=args.endTime, writeInterval=args.writeInterval, sph_changes=ch,
                            control_changes={"writeFormat": fmt})
+
+
+def make_validator(path, args):
+    if args.scene == "openStream":
+        return Validator(path, open_boundaries=True, uniform_files=("sphOpenBoundaries",))
+    return Validator(path)
+
+
+def run_format(fmt, args, rng, checks, stats):
+    case = make_case("killRestart_" + fmt + ("" if args.scene == "damBreak" else "_" + args.scene), fmt, args)
     case.run("sphSetParticles")
     path = case.path
-    v = Validator(path)
+    v = make_validator(path, args)
     endName = None
     print("  %s: %d particles, endTime %g, writeInterval %g" % (fmt, v.n, args.endTime, args.writeInterval))
 
@@ -400,6 +442,8 @@ def run_format(fmt, args, rng, checks, stats):
             return path
     checks.check("%s: reached endTime" % fmt, abs(float(endName) - args.endTime) < 1e-9 and "\nEnd\n" in log,
                  "(latest %s)" % endName)
+    if args.scene == "openStream":
+        compare_uninterrupted(fmt, args, path, endName, checks)
     left = sorted(hidden_dirs(path))
     stats["leftover"][fmt] = (left, hidden_seen_max)
     print("  %s: hidden directories left at the end: %s (at most %d at once after a kill)"
@@ -407,7 +451,27 @@ def run_format(fmt, args, rng, checks, stats):
     return path
 
 
-def negative_controls(path, checks):
+def compare_uninterrupted(fmt, args, path, endName, checks):
+    """The killed and restarted run ends where an uninterrupted one does:
+    the same particles (the ids of those made included), positions within
+    1e-9 m (a restart reproduces the run to round-off)."""
+    import sphio
+    ref = make_case("killRestart_" + fmt + "_" + args.scene + "_uninterrupted", fmt, args)
+    ref.run("sphSetParticles")
+    ref.run("sphFoam")
+    a = sphio.read_cloud(path, endName, fields=("origId", "openBoundary"))
+    b = sphio.read_cloud(ref.path, endName, fields=("origId", "openBoundary"))
+    oa, ob = np.argsort(a["origId"]), np.argsort(b["origId"])
+    same = len(oa) == len(ob) and (a["origId"][oa] == b["origId"][ob]).all()
+    dx = np.abs(a["positions"][oa] - b["positions"][ob]).max() if same else float("inf")
+    made = int(a["origId"].max()) + 1 - Validator(path).n
+    checks.check("%s: the killed run ends as an uninterrupted one (the same %d particles, %d of them made;"
+                 " positions within 1e-9 m; the same buffers)" % (fmt, len(oa), made),
+                 same and dx < 1e-9 and (a["openBoundary"][oa] == b["openBoundary"][ob]).all() and made > 0,
+                 "(%.1e m)" % dx)
+
+
+def negative_controls(path, checks, args):
     """Corrupted copies of a finished case must be flagged."""
     dirs = [d for _, d in time_dirs(path) if d != "0"]
     logs = sorted(f for f in os.listdir(path) if f.startswith("log.sphFoam."))
@@ -426,7 +490,7 @@ def negative_controls(path, checks):
                 shutil.copytree(os.path.join(path, d), os.path.join(dst, d))
             return dst
         c = fresh_copy()
-        checks.check("negative control: intact copy passes", not Validator(c).check_all())
+        checks.check("negative control: intact copy passes", not make_validator(c, args).check_all())
         mutations = [
             ("U deleted", lambda c: os.remove(os.path.join(c, keep[-2], "lagrangian", "particles", "U"))),
             ("rho truncated", lambda c: _truncate(os.path.join(c, keep[-1], "lagrangian", "particles", "rho"))),
@@ -434,10 +498,17 @@ def negative_controls(path, checks):
             ("uniform/time deleted", lambda c: os.remove(os.path.join(c, keep[-1], "uniform", "time"))),
             ("empty time directory", lambda c: os.makedirs(os.path.join(c, "1"))),
         ]
+        if args.scene == "openStream":
+            mutations += [
+                ("openBoundary deleted",
+                 lambda c: os.remove(os.path.join(c, keep[-1], "lagrangian", "particles", "openBoundary"))),
+                ("uniform/sphOpenBoundaries truncated",
+                 lambda c: _truncate(os.path.join(c, keep[-1], "uniform", "sphOpenBoundaries"))),
+            ]
         for what, mut in mutations:
             c = fresh_copy()
             mut(c)
-            bad = Validator(c).check_all()
+            bad = make_validator(c, args).check_all()
             checks.check("negative control: %s is flagged" % what, bool(bad),
                          "; ".join("%s: %s" % x for x in bad))
         # a restart log that started from another time than expected
@@ -481,6 +552,7 @@ def main():
     ap.add_argument("--stepsPerWrite", type=int, default=24)
     ap.add_argument("--writeInterval", type=float, default=5e-4)
     ap.add_argument("--formats", default="ascii,binary")
+    ap.add_argument("--scene", default="damBreak", choices=("damBreak", "openStream"))
     args = ap.parse_args()
     if args.check_case:
         sys.exit(validate_case_cli(args.check_case))
@@ -498,7 +570,7 @@ def main():
         last = run_format(fmt, args, rng, checks, stats)
     checks.check("kills landed during writes", stats["hits"] > 0, "(%d)" % stats["hits"])
     if last:
-        negative_controls(last, checks)
+        negative_controls(last, checks, args)
     print("summary: %d kills, %d during writes, %d runs (%d restarts), %d checks, %d failed, %.1f s"
           % (stats["kills"], stats["hits"], stats["restarts"], stats["restarts"] - len(args.formats.split(",")),
              checks.n, len(checks.failed), time.time() - t0))

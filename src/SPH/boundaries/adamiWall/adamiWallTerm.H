@@ -311,11 +311,15 @@ void adamiWall::guard
     const std::vector<double>& V = ps.scalarField("V");
     const double halfDx = 0.5*dx;
     label nFixed = 0;
+    // Open boundaries' buffer particles move as their boundary imposes
+    const std::vector<double>* buffer =
+        ps.hasScalar("openBoundary") ? &ps.scalarField("openBoundary") : nullptr;
 
     #pragma omp parallel for schedule(dynamic, 64) reduction(+: nFixed)
     for (label i = 0; i < n; ++i)
     {
         if (!nearWall_[i] || type[i] != fluidParticle) continue;
+        if (buffer && (*buffer)[i] >= 0) continue;
         const vec xi = ps.x[i];
         vec gW = vec::zero();
         double best = GREAT;

@@ -201,7 +201,8 @@ void Foam::SPH::particleStateIO<D>::write
     const word& timeName,
     const label timeIndex,
     const scalar dt,
-    const dictionary& bodies
+    const dictionary& bodies,
+    const dictionary& openBoundaries
 ) const
 {
     const fileName tmp(cloudIO::writingDir(runTime_, timeName));
@@ -278,9 +279,15 @@ void Foam::SPH::particleStateIO<D>::write
 
         cloudIO::writeTimeDict(runTime_, tmp, t, timeName, timeIndex, dt);
 
-        if (!bodies.empty())
+        // The floating bodies' and the open boundaries' own states
+        const std::pair<const char*, const dictionary*> states[] =
         {
-            const fileName file(runTime_.path()/tmp/"uniform"/"sphBodies");
+            {"sphBodies", &bodies}, {"sphOpenBoundaries", &openBoundaries}
+        };
+        for (const auto& st : states)
+        {
+            if (st.second->empty()) continue;
+            const fileName file(runTime_.path()/tmp/"uniform"/st.first);
             OFstream os(file);
             os.precision(17);
             os  << "FoamFile\n{\n"
@@ -288,9 +295,9 @@ void Foam::SPH::particleStateIO<D>::write
                 << "    format      ascii;\n"
                 << "    class       dictionary;\n"
                 << "    location    \"" << timeName << "/uniform\";\n"
-                << "    object      sphBodies;\n"
+                << "    object      " << st.first << ";\n"
                 << "}\n\n";
-            bodies.write(os, false);
+            st.second->write(os, false);
             os.flush();
             if (!os.good()) cloudIO::writeFailed(file, fileName::null);
         }
@@ -321,7 +328,8 @@ Foam::string Foam::SPH::particleStateIO<D>::keepLastGood
     const scalar dt,
     const word& startTimeName,
     const label lastWriteIndex,
-    const dictionary& bodies
+    const dictionary& bodies,
+    const dictionary& openBoundaries
 ) const
 {
     const word tn(runTime_.timeName(backupTime));
@@ -339,7 +347,11 @@ Foam::string Foam::SPH::particleStateIO<D>::keepLastGood
     else
     {
         backup.clearHalos();
-        write(backup, zPlane, backupTime, tn, backupIndex, dt, bodies);
+        write
+        (
+            backup, zPlane, backupTime, tn, backupIndex, dt, bodies,
+            openBoundaries
+        );
         where << "was written to " << runTime_.path()/tn;
     }
     return where.str();

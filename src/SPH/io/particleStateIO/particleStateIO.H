@@ -100,12 +100,13 @@ public:
             const scalar dt,
             const word& startTimeName,
             const label lastWriteIndex,
-            const dictionary& bodies = dictionary::null
+            const dictionary& bodies = dictionary::null,
+            const dictionary& openBoundaries = dictionary::null
         ) const;
 
         //- Write ps (owned entries) as time timeName (atomic), with the
         //  floating bodies' states (uniform/sphBodies) when bodies holds
-        //  any
+        //  any, and the open boundaries' (uniform/sphOpenBoundaries)
         void write
         (
             const particleSet<D>& ps,
@@ -114,7 +115,8 @@ public:
             const word& timeName,
             const label timeIndex,
             const scalar dt,
-            const dictionary& bodies = dictionary::null
+            const dictionary& bodies = dictionary::null,
+            const dictionary& openBoundaries = dictionary::null
         ) const;
 };
 

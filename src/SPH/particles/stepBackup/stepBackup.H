@@ -150,6 +150,14 @@ public:
                 s.addVector("dUdt") = dUdt_;
                 s.addScalar("dRhodt") = dRhodt_;
             }
+            // The particles' bodies and open boundaries (they change only
+            // at the end of a step, after the state is checked)
+            for (const char* name : {"body", "openBoundary"})
+            {
+                if (!ps.hasScalar(name)) continue;
+                const std::vector<double>& f = ps.scalarField(name);
+                s.addScalar(name) = std::vector<double>(f.begin(), f.begin() + n_);
+            }
             return s;
         }
 };

@@ -434,7 +434,7 @@ void Foam::SPH::sphSystemD<D>::initialise()
             openBoundaries_.impose
             (
                 ps_, cells_, settings_.kern(), h_, settings_.eos(),
-                runTime_.value()
+                runTime_.value(), 0
             );
             evaluate();
         }
@@ -476,6 +476,7 @@ void Foam::SPH::sphSystemD<D>::evolve()
         ps_, runTime_.value() - dt, runTime_.timeIndex() - 1,
         settings_.scheme().ratesInState()
     );
+    if (openBoundaries_.active()) openBoundaryBackup_ = openBoundaries_.state();
 
     // The floating bodies placed at the end of the step; each evaluation
     // at its stage time t0 + f dt with the moving walls there
@@ -517,7 +518,8 @@ void Foam::SPH::sphSystemD<D>::evolve()
     // evaluation: a shift moves a particle by a tenth of dx at most)
     openBoundaries_.impose
     (
-        ps_, cells_, settings_.kern(), h_, settings_.eos(), runTime_.value()
+        ps_, cells_, settings_.kern(), h_, settings_.eos(), runTime_.value(),
+        dt
     );
     damping_.apply(ps_, dt);
 
@@ -532,7 +534,8 @@ void Foam::SPH::sphSystemD<D>::evolve()
             particleStateIO<D>(runTime_, settings_, dict_, ps_).keepLastGood
             (
                 lastGood, zPlane_, backup_.time(), backup_.timeIndex(), dt,
-                startTimeName_, lastWriteIndex_, floatingBackup_
+                startTimeName_, lastWriteIndex_, floatingBackup_,
+                openBoundaryBackup_
             )
         );
         FatalErrorInFunction
@@ -577,7 +580,8 @@ void Foam::SPH::sphSystemD<D>::writeParticles()
         runTime_.timeName(),
         runTime_.timeIndex(),
         runTime_.deltaTValue(),
-        movingWalls_.floatingState()
+        movingWalls_.floatingState(),
+        openBoundaries_.state()
     );
     lastWriteIndex_ = runTime_.timeIndex();
     Info<< "Wrote " << ps_.nOwned << " particles to "

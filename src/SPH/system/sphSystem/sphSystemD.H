@@ -116,6 +116,9 @@ private:
         //  with the last good state on a blow-up)
         dictionary floatingBackup_;
 
+        //- The open boundaries' own states at the start of the step
+        dictionary openBoundaryBackup_;
+
 
     // Run
 

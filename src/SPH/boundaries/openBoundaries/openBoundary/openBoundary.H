@@ -185,15 +185,29 @@ public:
         virtual bool inflow() const = 0;
 
         //- The velocities and pressures of the buffer particles at x at
-        //  time t from the fluid's states at their mirror points
+        //  time t from the fluid's states at their mirror points; dt: the
+        //  step that ended at t (0 at the start: a model with a state of
+        //  its own does not advance it); rho0, c0: the fluid's density and
+        //  speed of sound
         virtual void impose
         (
             const UList<point>& x,
             const scalar t,
+            const scalar dt,
+            const scalar rho0,
+            const scalar c0,
             const UList<mirrorState>& m,
             vectorField& U,
             scalarField& p
-        ) const = 0;
+        ) = 0;
+
+        //- A model's own state, written with the particles (in
+        //  uniform/sphOpenBoundaries) and read back on a restart
+        virtual void writeState(dictionary& dict) const
+        {}
+
+        virtual void readState(const dictionary& dict)
+        {}
 
         //- FatalIOError if the model's values are not defined over
         //  [tStart, tEnd] (a table shorter than the run)

@@ -1,6 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
 #include "openBoundarySet.H"
+#include "IFstream.H"
 #include "sphPoint.H"
 #include "cloudIO.H"
 #include "setupChecks.H"
@@ -85,6 +86,23 @@ bool Foam::SPH::openBoundarySet::initialise
         cloudIO::readField(runTime, instance, cloudName, field, f, n, false);
     if (restart)
     {
+        // The models' own states (a non-reflecting outlet's invariants)
+        const fileName stateFile
+        (
+            runTime.path()/instance/"uniform"/"sphOpenBoundaries"
+        );
+        if (isFile(stateFile))
+        {
+            IFstream is(stateFile);
+            const dictionary all(is);
+            forAll(bounds_, k)
+            {
+                if (all.found(names_[k]))
+                {
+                    bounds_[k].readState(all.subDict(names_[k]));
+                }
+            }
+        }
         for (label i = 0; i < n; ++i)
         {
             flag[i] = f[i];
@@ -181,8 +199,9 @@ void Foam::SPH::openBoundarySet::impose
     const kernel& kern,
     const scalar h,
     const equationOfState& eos,
-    const scalar t
-) const
+    const scalar t,
+    const scalar dt
+)
 {
     if (!active()) return;
     typedef Vec<D> vec;
@@ -209,6 +228,10 @@ void Foam::SPH::openBoundarySet::impose
         matrix A(matrix::Zero());
         rhs B(rhs::Zero());
         label nj = 0;
+        // The range of the neighbours' values (p, U)
+        Eigen::Matrix<double, 1, D + 1> lo, hi;
+        lo.setConstant(GREAT);
+        hi.setConstant(-GREAT);
         cells.forNeighbours
         (
             xv, ps.x,
@@ -233,6 +256,11 @@ void Foam::SPH::openBoundarySet::impose
                 f(0) = ps.p[j];
                 for (int d = 0; d < D; ++d) f(d + 1) = ps.U[j][d];
                 B += row*f.transpose();
+                if (W > 0)
+                {
+                    lo = lo.cwiseMin(f.transpose());
+                    hi = hi.cwiseMax(f.transpose());
+                }
                 ++nj;
             }
         );
@@ -245,11 +273,21 @@ void Foam::SPH::openBoundarySet::impose
         s.found = nj > 0;
         if (!nj) continue;
         Eigen::FullPivLU<matrix> lu(A);
-        const bool consistent =
+        bool consistent =
             nj >= 2*D && lu.isInvertible() && lu.rcond() > 1e-6;
+        rhs X;
         if (consistent)
         {
-            const rhs X(lu.solve(B));
+            // Bounded by the neighbours' values: where the fluid covers a
+            // fraction of the support only (a corner of a wall and the
+            // plane) the first-order fit extrapolates, and its noise
+            // would set a buffer particle's density far from rho0
+            X = lu.solve(B);
+            consistent = (X.row(0).array() >= lo.array()).all()
+                && (X.row(0).array() <= hi.array()).all();
+        }
+        if (consistent)
+        {
             s.p = X(0, 0);
             for (int d = 0; d < D; ++d)
             {
@@ -286,7 +324,7 @@ void Foam::SPH::openBoundarySet::impose
         if (idx.empty()) continue;
         vectorField U(idx.size());
         scalarField p(idx.size());
-        bounds_[k].impose(xs, t, ms, U, p);
+        bounds_[k].impose(xs, t, dt, eos.rho0(), eos.c0(), ms, U, p);
         forAll(idx, a)
         {
             const label i = idx[a];
@@ -388,8 +426,20 @@ void Foam::SPH::openBoundarySet::exchange(particleSet<D>& ps)
             {
                 if (bounds_[b].inBuffer(x))
                 {
-                    flag[i] = b;
+                    // Out of the domain: into an outflow's buffer; an
+                    // inflow's buffer is a fixed pattern that makes a
+                    // particle for each one that leaves it, and one more
+                    // there would be made twice: deleted
                     massIn_[b] -= ps.m[i];
+                    if (bounds_[b].inflow())
+                    {
+                        keep[i] = false;
+                        ++deleted_;
+                    }
+                    else
+                    {
+                        flag[i] = b;
+                    }
                     break;
                 }
             }
@@ -442,6 +492,19 @@ Foam::labelList Foam::SPH::openBoundarySet::counts
 }
 
 
+Foam::dictionary Foam::SPH::openBoundarySet::state() const
+{
+    dictionary all;
+    forAll(bounds_, k)
+    {
+        dictionary d;
+        bounds_[k].writeState(d);
+        if (!d.empty()) all.add(names_[k], d);
+    }
+    return all;
+}
+
+
 // * * * * * * * * * * * * * * Explicit Instantiation  * * * * * * * * * * //
 
 #define makeOpenBoundarySet(D)                                                 \
@@ -457,8 +520,8 @@ Foam::labelList Foam::SPH::openBoundarySet::counts
     template void Foam::SPH::openBoundarySet::impose<D>                        \
     (                                                                          \
         particleSet<D>&, const cellList<D>&, const kernel&, const scalar,      \
-        const equationOfState&, const scalar                                   \
-    ) const;                                                                   \
+        const equationOfState&, const scalar, const scalar                     \
+    );                                                                         \
     template void Foam::SPH::openBoundarySet::exchange<D>(particleSet<D>&);    \
     template                                                                   \
     std::vector<std::pair<Foam::label, std::array<double, 2*D + 1>>>           \

@@ -23,14 +23,20 @@ Description
 
         over the domain's fluid particles j near x_m (r = x_j - x_m,
         grad W = grad_m W(x_m - x_j)); Shepard's f = sum V f_j W/sum V W
-        where that matrix is near singular (fewer than 2 D neighbours);
+        where that matrix is near singular (fewer than 2 D neighbours) or
+        where the fit's values leave the range of the neighbours' values
+        (the mirror point of a corner between a wall and the plane, with
+        fluid on a fraction of its support);
       - exchange (at the end of the step): a buffer particle that crossed
         its plane into the domain becomes fluid, and at an inflow boundary
         a new buffer particle is made a buffer thickness behind it (the
         next id: one more than the largest id of the particles, so that a
         restart numbers them as the uninterrupted run); a fluid particle
-        that crossed into a buffer joins it; a buffer particle behind its
-        buffer is deleted.  The mass through each boundary (into the domain
+        that crossed into an outflow's buffer joins it, into an inflow's
+        buffer (a backflow along a wall) is deleted: the inflow's buffer is
+        a fixed pattern of particles, each made again behind it as it
+        leaves, and one more would be made twice; a buffer particle behind
+        its buffer is deleted.  The mass through each boundary (into the domain
         positive) is counted at the crossings.
     Checked at the start: every plane and the back of every buffer inside
     the domain, the buffer at least the kernel support thick
@@ -138,7 +144,8 @@ public:
         void zeroRates(particleSet<D>& ps) const;
 
         //- The buffer particles' velocity and pressure at time t from the
-        //  fluid at their mirror points (cells: the last evaluation's)
+        //  fluid at their mirror points (cells: the last evaluation's); dt
+        //  the step that ended at t (0 at the start)
         template<int D>
         void impose
         (
@@ -147,8 +154,14 @@ public:
             const kernel& kern,
             const scalar h,
             const equationOfState& eos,
-            const scalar t
-        ) const;
+            const scalar t,
+            const scalar dt
+        );
+
+        //- The models' own states, one sub-dictionary per boundary that
+        //  has one (written as uniform/sphOpenBoundaries; read back by
+        //  initialise on a restart)
+        dictionary state() const;
 
         //- The buffer particles' indices and states (x, U, rho), held
         //  across a shift of the particles (release puts them back: a

@@ -14,6 +14,31 @@ Description
     particle that crosses the plane joins the buffer; a buffer particle
     that leaves its back is deleted.
 
+    A fixed pressure reflects every pressure wave that reaches the outlet
+    (with the opposite sign).  With 'nonReflecting yes' the outlet imposes
+    the characteristics instead (Thompson, J. Comput. Phys. 68, 1987; in
+    SPH Lastiwka et al., Int. J. Numer. Meth. Fluids 61, 2009, and Negi et
+    al., Comput. Methods Appl. Mech. Eng. 367, 2020): with u_n the velocity
+    along the outflow direction -normal and Z = rho0 c0, the outgoing
+    invariant R+ = p + Z u_n is extrapolated from the fluid, linear from
+    the mirror point (R+_m + grad R+_m . (x - x_m): the value the outgoing
+    wave had at the plane a moment before),
+    and the incoming one R- = p - Z u_n is the outlet's own, held in bins
+    of dx across the plane and relaxed towards the pressure p_out
+    (Poinsot and Lele, J. Comput. Phys. 101, 1992):
+
+        dR-/dt = -K (p_plane - p_out),    K = c0/lInf,
+
+        p = (R+ + R-)/2,    u_n = (R+ - R-)/(2 Z),
+
+    with p_plane = (R+ + R-)/2 of R+ extrapolated to the plane (averaged
+    over the bin's particles), the tangential velocity as above.  A wave
+    of angular frequency omega returns with the fraction
+    K/sqrt(K^2 + 4 omega^2) of its amplitude;
+    the mean pressure at the outlet follows p_out with the time constant
+    2/K.  The invariants are written with the particles
+    (uniform/sphOpenBoundaries): a restart continues them.
+
 Usage
     \verbatim
     outlet
@@ -23,12 +48,16 @@ Usage
         normal      (-1 0 0);           // into the domain
         p           constant 0;         // [Pa], Function1 of time
         extrapolation zeroGradient;     // of U, or linear
+        nonReflecting yes;              // characteristics (default no)
+        lInf        20;                 // [m], relaxation length
     }
     \endverbatim
     \table
         Property      | Description                        | Required | Default
         p             | pressure, Function1 of time [Pa]    | no | 0
         extrapolation | of the velocity: zeroGradient or linear | no | zeroGradient
+        nonReflecting | characteristics instead of a fixed pressure | no | no
+        lInf          | relaxation length c0/K [m], about 10 domain lengths | with nonReflecting |
     \endtable
     and those of Foam::SPH::openBoundary.
 
@@ -45,6 +74,7 @@ License
 
 #include "openBoundary.H"
 #include "Function1.H"
+#include <map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -63,6 +93,24 @@ class pressureOutlet
 
         autoPtr<Function1<scalar>> p_;
         bool linear_;
+
+        //- Characteristics instead of a fixed pressure
+        bool nonReflecting_;
+
+        //- Relaxation length of the incoming invariant [m]
+        scalar lInf_;
+
+        //- Unit vectors across the plane
+        vector t1_, t2_;
+
+        //- The incoming invariant R- of each bin across the plane [Pa]
+        std::map<std::pair<label, label>, scalar> incoming_;
+
+
+    // Private Member Functions
+
+        //- The bin across the plane of x
+        std::pair<label, label> bin(const point& x) const;
 
 
 public:
@@ -90,10 +138,17 @@ public:
         (
             const UList<point>& x,
             const scalar t,
+            const scalar dt,
+            const scalar rho0,
+            const scalar c0,
             const UList<mirrorState>& m,
             vectorField& U,
             scalarField& p
-        ) const;
+        );
+
+        virtual void writeState(dictionary& dict) const;
+
+        virtual void readState(const dictionary& dict);
 
         virtual void checkTimes(const scalar tStart, const scalar tEnd) const;
 

@@ -76,10 +76,13 @@ void Foam::SPH::openBoundaries::velocityInlet::impose
 (
     const UList<point>& x,
     const scalar t,
+    const scalar,
+    const scalar,
+    const scalar,
     const UList<mirrorState>& m,
     vectorField& U,
     scalarField& p
-) const
+)
 {
     if (U_)
     {

@@ -99,10 +99,13 @@ public:
         (
             const UList<point>& x,
             const scalar t,
+            const scalar dt,
+            const scalar rho0,
+            const scalar c0,
             const UList<mirrorState>& m,
             vectorField& U,
             scalarField& p
-        ) const;
+        );
 
         //- Tables cover the run; in 2D no velocity out of the plane (the
         //  uniform velocity sampled over the run)

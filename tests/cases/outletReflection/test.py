@@ -1,0 +1,137 @@
+# This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+"""Pressure waves at a pressure outlet: fixed pressure against
+'nonReflecting yes' (pressureOutlet.H).
+
+1. An acoustic pulse in a uniform stream: a channel L = 4 m long, H = 0.2 m
+   wide (free-slip walls, dx = 0.02 m), water (rho0 = 1000, c0 = 20) moving
+   at U0 = 1 m/s from a velocity inlet to a pressure outlet (p = 0).  The
+   inlet adds a sin^2 pulse of 0.05 U0 lasting 0.05 s, a pressure wave of
+   rho0 c0 0.05 U0 = 1000 Pa (twice the dynamic pressure q = rho0 U0^2/2)
+   that runs down the channel at c0 + U0.  A probe at x = 1.5 m sees it
+   pass at t = 0.09..0.14 s and, after its reflection at the outlet,
+   again at 0.34..0.42 s (the reflection at the inlet comes back later);
+   each wave is measured against the level before it arrives.
+     - fixed pressure: the wave comes back inverted, |R| > 0.8 (the
+       reflection coefficient, reflected over incident amplitude);
+     - non-reflecting (lInf = 40 m): |R| < 0.05, the reflected wave below
+       5 % of the dynamic pressure (theory for this pulse: K/(2 omega),
+       about 0.005; the rest is the buffer's interpolation);
+     - a restart in the middle of the reflection (t = 0.25 s) reproduces
+       the uninterrupted run at 0.3 s (positions within 1e-9 m): the
+       outlet's invariants are written and read back.
+2. The Poiseuille channel of openChannel (Re = 10, n = 20, the profile
+   from the start, 6 s) with the non-reflecting outlet (lInf = 10 m,
+   K = c0/lInf = 2 /s, 6 time constants 2/K): the pressure of the fluid
+   at the outlet (the line fit of p over the middle half, at x = L) within
+   5 % of the channel's pressure drop of p_out (fixed pressure: 8.5 %,
+   the jump at the plane; no relaxation: the drop itself), the profile
+   within 2 % of the analytic one and dp/dx within 5 %.
+"""
+import os, sys, math
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+from sphcase import Case, Checks, np, sphio, restart_copy
+
+from openStream import open_stream, RHO0 as rho0, C0 as c0, U0
+
+c = Checks()
+dU = 0.05*U0
+q = 0.5*rho0*U0**2
+xProbe = 1.5
+
+
+def pulse_case(name, outlet):
+    case = open_stream(name, outlet, dU=dU, probes=[(xProbe, y, 0) for y in (0.05, 0.1, 0.15)])
+    case.run("sphSetParticles")
+    case.run("sphFoam")
+    pts, t, v = sphio.read_samples(sphio.sample_files(case.path, "probes", "p")[0])
+    p = v.mean(axis=1)
+    # each wave against the level before it arrives (the pulse leaves the
+    # stream's pressure a few Pa lower behind it, with either outlet)
+    base = p[t < 0.07].mean()
+    base2 = p[(t > 0.2) & (t < 0.3)].mean()
+    inc = (t > 0.08) & (t < 0.17)
+    ref = (t > 0.31) & (t < 0.43)
+    Ai = np.abs(p[inc] - base).max()
+    k = np.argmax(np.abs(p[ref] - base2))
+    Ar = (p[ref] - base2)[k]
+    return case, Ai, Ar
+
+
+fixed, Ai, Ar = pulse_case("outletReflectionFixed", {})
+R = Ar/Ai
+print("  fixed pressure: incident %.1f Pa (rho0 c0 dU = %.0f), reflected %+.1f Pa: R = %+.3f"
+      % (Ai, rho0*c0*dU, Ar, R))
+c.check("pulse: the incident wave at least 0.7 rho0 c0 dU (attenuated on its way)", Ai > 0.7*rho0*c0*dU,
+        "(%.1f Pa)" % Ai)
+c.check("fixed pressure: the wave comes back inverted, R < -0.6", R < -0.6, "(%+.3f)" % R)
+
+nr, Ai, Ar = pulse_case("outletReflection", {"nonReflecting": True, "lInf": 40})
+R = Ar/Ai
+print("  non-reflecting: incident %.1f Pa, reflected %+.1f Pa: R = %+.4f, %.2f %% of q"
+      % (Ai, Ar, R, 100*abs(Ar)/q))
+c.check("non-reflecting: |R| < 0.05 and the reflected wave below 5 % of the dynamic pressure",
+        abs(R) < 0.05 and abs(Ar) < 0.05*q, "(R = %+.4f, %.2f %% of q)" % (R, 100*abs(Ar)/q))
+
+rc = restart_copy(nr, "outletReflection_restart", 0.25, 0.3)
+ta = dict((round(tt, 6), kk) for tt, kk in nr.times())[0.3]
+tb = dict((round(tt, 6), kk) for tt, kk in rc.times())[0.3]
+fa = nr.cloud(ta, fields=("origId", "p"))
+fb = rc.cloud(tb, fields=("origId", "p"))
+oa, ob = np.argsort(fa["origId"]), np.argsort(fb["origId"])
+same = len(oa) == len(ob) and (fa["origId"][oa] == fb["origId"][ob]).all()
+dpos = np.abs(fa["positions"][oa] - fb["positions"][ob]).max() if same else float("inf")
+dp = np.abs(fa["p"][oa] - fb["p"][ob]).max() if same else float("inf")
+state = os.path.isfile(os.path.join(nr.path, "0.25", "uniform", "sphOpenBoundaries"))
+print("  restart at 0.25 s: same ids %s, positions within %.1e m, p within %.1e Pa; state file %s"
+      % (same, dpos, dp, state))
+c.check("restart in the reflection reproduces t = 0.3 s (positions within 1e-9 m; the outlet's invariants in"
+        " uniform/sphOpenBoundaries)", same and dpos < 1e-9 and state, "(%.1e m)" % dpos)
+
+# 2. The channel: the outlet's pressure relaxes to p_out
+Hc, Lc, Uc, nu, n, layers = 1.0, 2.0, 1.0, 0.1, 20, 4
+dxc = Hc/n
+lInf = 10.0
+Tc = 6.0
+profile = "\"vector(%.17g*y*(%.17g - y), 0, 0)\"" % (6*Uc/Hc**2, Hc)
+sph = {"dimension": 2, "dx": dxc, "logInterval": 5000,
+       "kernel": {"type": "wendlandC2", "hdx": 2.0},
+       "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
+                 "viscosity": {"type": "laminar", "nu": nu}},
+       "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
+       "walls": {"type": "adami", "slip": "noSlip"},
+       "timeScheme": {"type": "kickDriftKick"},
+       "openBoundaries": {
+           "inlet": {"type": "velocityInlet", "origin": (0, 0, 0), "normal": (1, 0, 0), "layers": layers,
+                     "profile": profile},
+           "outlet": {"type": "pressureOutlet", "origin": (Lc, 0, 0), "normal": (-1, 0, 0), "layers": layers,
+                      "p": 0, "nonReflecting": True, "lInf": lInf}},
+       "domain": {"min": (-(layers + 6)*dxc, -(layers + 2)*dxc, 0),
+                  "max": (Lc + (layers + 6)*dxc, Hc + (layers + 2)*dxc, 0)}}
+case = Case("outletReflectionChannel")
+ext = (layers + 4)*dxc
+case.setup({"endTime": Tc, "writeInterval": 1, "maxCo": 0.25}, sph,
+           {"regions": {
+               "bottom": {"type": "wall", "min": (-ext, -layers*dxc, 0), "max": (Lc + ext, 0, 0)},
+               "top": {"type": "wall", "min": (-ext, Hc, 0), "max": (Lc + ext, Hc + layers*dxc, 0)},
+               "water": {"type": "fluid", "min": (-layers*dxc, 0, 0), "max": (Lc + layers*dxc, Hc, 0),
+                         "velocity": {"type": "expression", "U": profile}}}},
+           g=(0, 0, 0))
+case.run("sphSetParticles")
+case.run("sphFoam")
+cl = case.cloud(case.times()[-1][1], fields=("U", "p", "type", "openBoundary"))
+fl = (cl["type"] == 0) & (cl["openBoundary"] < 0)
+x, y = cl["positions"][:, 0], cl["positions"][:, 1]
+mid = fl & (np.abs(x - Lc/2) < 2*dxc)
+err = math.sqrt(np.mean((cl["U"][mid, 0] - 6*Uc*y[mid]*(Hc - y[mid])/Hc**2)**2))/(1.5*Uc)
+core = fl & (x > 0.25*Lc) & (x < 0.75*Lc)
+slope, icpt = np.polyfit(x[core], cl["p"][core], 1)
+theory = -12*rho0*nu*Uc/Hc**2
+pOutlet = slope*Lc + icpt
+drop = -theory*Lc
+print("  channel: profile RMS %.4f of U_max, dp/dx %+.2f %%, p at the outlet %.2f Pa (%.2f %% of the drop %.0f Pa;"
+      " 2/K = %.1f s)" % (err, 100*(slope/theory - 1), pOutlet, 100*pOutlet/drop, drop, 2*lInf/c0))
+c.check("channel with the non-reflecting outlet: the outlet's pressure p_out within 5 % of the pressure drop,"
+        " profile within 2 %, dp/dx within 5 %",
+        abs(pOutlet) < 0.05*drop and err < 0.02 and abs(slope/theory - 1) < 0.05,
+        "(%.2f %%, %.2f %%, %+.2f %%)" % (100*pOutlet/drop, 100*err, 100*(slope/theory - 1)))
+c.finish()
