@@ -30,7 +30,17 @@ except ImportError:
     sys.exit("channel.py needs numpy: run it with Debian's /usr/bin/python3 (python3-numpy)")
 import sphio
 
-H, L, U, nu, rho0, dx = 1.0, 2.0, 1.0, 0.1, 1000.0, 0.05
+H, L, U, nu, rho0 = 1.0, 2.0, 1.0, 0.1, 1000.0
+
+
+def case_dx(case):
+    """dx of constant/sphProperties"""
+    import re
+    with open(os.path.join(case, "constant", "sphProperties")) as f:
+        m = re.search(r"^\s*dx\s+([0-9.eE+-]+)\s*;", f.read(), re.M)
+    if not m:
+        sys.exit("channel.py: no dx in %s/constant/sphProperties" % case)
+    return float(m.group(1))
 
 
 def main():
@@ -42,6 +52,8 @@ def main():
     # (at H/dx = 20 a column of particles across the channel is 2 % of them)
     ap.add_argument("--tol-count", type=float, default=0.015)
     a = ap.parse_args()
+    global dx
+    dx = case_dx(a.case)
     times = [(t, n) for t, n in sphio.times(a.case) if t > 0]
     tEnd = times[-1][0]
     t0 = a.t0 if a.t0 is not None else 0.5*tEnd
