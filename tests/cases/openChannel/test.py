@@ -15,7 +15,8 @@ After 4 s (the profile everywhere from the start; 2 flow-through times):
   - ids unique; particles made and deleted, counted in the log;
   - a restart at 2 s reproduces the run at 3 s: the same particles (the
     ids of those made since included), positions within 1e-9 m;
-  - 3D: the same channel between two plates, periodic across, n = 10:
+  - 3D: the same channel between two plates, periodic across, n = 10,
+    with the non-reflecting outlet:
     profile within 3 %, flux in equals out within 2 % (a cross-section
     is 90 particles: the domain's mass moves by a few of them), the
     inflow rho U H W within 2 %.
@@ -128,6 +129,9 @@ c.check("restart at 2 s reproduces t = 3 s (the same ids, positions within 1e-9 
 n3, W3 = 10, 0.9
 dx3 = H/n3
 sph3 = dict(sph)
+# (the 3D outlet is the non-reflecting one: its invariants in bins across a plane)
+sph3["openBoundaries"] = {"inlet": sph["openBoundaries"]["inlet"],
+                          "outlet": dict(sph["openBoundaries"]["outlet"], nonReflecting=True, lInf=10.0)}
 sph3.update({"dimension": 3, "dx": dx3,
              "domain": {"min": (-(layers + 6)*dx3, -(layers + 2)*dx3, 0),
                         "max": (L + (layers + 6)*dx3, H + (layers + 2)*dx3, W3), "periodic": ["z"]}})

@@ -26,6 +26,12 @@
    5 % of the channel's pressure drop of p_out (fixed pressure: 8.5 %,
    the jump at the plane; no relaxation: the drop itself), the profile
    within 2 % of the analytic one and dp/dx within 5 %.
+3. Still water 0.5 m deep in a tank closed on the left and open on the
+   right through a pressure outlet whose profile is the hydrostatic
+   pressure rho0 g (H - y) (gravity, a free surface), 2 s: the water
+   stays at rest (max |U| below 2 % of sqrt(g H), the domain's mass
+   within 0.5 %), with either outlet (fixed or non-reflecting); with a
+   uniform p = 0 instead it pours out.
 """
 import os, sys, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
@@ -134,4 +140,56 @@ c.check("channel with the non-reflecting outlet: the outlet's pressure p_out wit
         " profile within 2 %, dp/dx within 5 %",
         abs(pOutlet) < 0.05*drop and err < 0.02 and abs(slope/theory - 1) < 0.05,
         "(%.2f %%, %.2f %%, %+.2f %%)" % (100*pOutlet/drop, 100*err, 100*(slope/theory - 1)))
+
+# 3. Still water against a hydrostatic outlet
+def still_water(name, outlet):
+    Hs, Ls, dxs, g = 0.5, 1.0, 0.025, 9.81
+    sph = {"dimension": 2, "dx": dxs, "logInterval": 5000,
+           "kernel": {"type": "wendlandC2", "hdx": 2.0},
+           "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": 32},
+                     "viscosity": {"type": "artificial", "alpha": 0.02}},
+           "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
+           "walls": {"type": "adami", "slip": "noSlip"},
+           "timeScheme": {"type": "kickDriftKick"},
+           "openBoundaries": {"outlet": dict({"type": "pressureOutlet", "origin": (Ls, 0, 0),
+                                              "normal": (-1, 0, 0), "layers": layers}, **outlet)},
+           "domain": {"min": (-(layers + 2)*dxs, -(layers + 2)*dxs, 0),
+                      "max": (Ls + (layers + 6)*dxs, 2*Hs, 0)}}
+    case = Case(name)
+    ext = (layers + 4)*dxs
+    case.setup({"endTime": 2.0, "writeInterval": 0.5, "maxCo": 0.25}, sph,
+               {"hydrostatic": True,
+                "regions": {
+                    "bottom": {"type": "wall", "min": (-layers*dxs, -layers*dxs, 0), "max": (Ls + ext, 0, 0)},
+                    "left": {"type": "wall", "min": (-layers*dxs, 0, 0), "max": (0, 1.5*Hs, 0)},
+                    "water": {"type": "fluid", "min": (0, 0, 0), "max": (Ls + layers*dxs, Hs, 0)}}},
+               g=(0, -g, 0))
+    case.run("sphSetParticles")
+    case.run("sphFoam")
+    first, last = case.times()[0][1], case.times()[-1][1]
+    out = []
+    for tn in (first, last):
+        cl = case.cloud(tn, fields=("U", "type", "mass", "openBoundary") if tn != first else ("U", "type", "mass"))
+        fl = cl["type"] == 0
+        if "openBoundary" in cl:
+            fl = fl & (cl["openBoundary"] < 0)
+        else:
+            fl = fl & (cl["positions"][:, 0] < Ls)
+        out.append((cl["mass"][fl].sum(), np.abs(cl["U"][fl]).max()))
+    return out[1][0]/out[0][0] - 1, out[1][1]/math.sqrt(g*Hs)
+
+
+dm, umax = still_water("outletHydrostatic", {"p": 0, "profile": '"%.17g*(0.5 - y)"' % (rho0*9.81)})
+dmn, umaxn = still_water("outletHydrostaticNonReflecting", {"p": 0, "profile": '"%.17g*(0.5 - y)"' % (rho0*9.81),
+                                                            "nonReflecting": True, "lInf": 10})
+dm0, umax0 = still_water("outletHydrostaticUniform", {"p": 0})
+print("  still water against a hydrostatic outlet: domain mass %+.3f %%, max |U| %.4f sqrt(g H); non-reflecting"
+      " %+.3f %%, %.4f; with a uniform p = 0: %+.2f %%, %.3f sqrt(g H)"
+      % (100*dm, umax, 100*dmn, umaxn, 100*dm0, umax0))
+c.check("still water against a hydrostatic outlet stays still (max |U| < 0.02 sqrt(g H), mass within 0.5 %);"
+        " a uniform p = 0 lets it pour out (mass -5 % or more)",
+        umax < 0.02 and abs(dm) < 0.005 and dm0 < -0.05,
+        "(%.4f, %+.3f %%; %+.2f %%)" % (umax, 100*dm, 100*dm0))
+c.check("the same with the non-reflecting outlet", umaxn < 0.02 and abs(dmn) < 0.005,
+        "(%.4f, %+.3f %%)" % (umaxn, 100*dmn))
 c.finish()

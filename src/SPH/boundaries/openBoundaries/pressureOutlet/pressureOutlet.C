@@ -51,6 +51,17 @@ Foam::SPH::openBoundaries::pressureOutlet::pressureOutlet
     t1_(Zero),
     t2_(Zero)
 {
+    if (dict.found("profile"))
+    {
+        profile_.reset
+        (
+            new positionExpression
+            (
+                dict, "profile", false,
+                "the outlet pressure profile of open boundary " + name
+            )
+        );
+    }
     if (nonReflecting_)
     {
         if (!dict.found("lInf"))
@@ -125,12 +136,22 @@ void Foam::SPH::openBoundaries::pressureOutlet::impose
     scalarField& p
 )
 {
-    const scalar pOut = p_->value(t);
+    const scalar pt = p_->value(t);
     forAll(x, i)
     {
         const mirrorState& s = m[i];
         U[i] = s.U + (linear_ ? ((x[i] - s.x) & s.gradU) : vector::zero);
         if (dim_ == 2) U[i].z() = 0;
+    }
+    // The outlet's pressure at the particles and at their points of the
+    // plane
+    pointField xPlane(x.size());
+    forAll(x, i) xPlane[i] = x[i] - distance(x[i])*normal_;
+    scalarField pOut(x.size(), pt), pOutPlane(x.size(), pt);
+    if (profile_)
+    {
+        pOut += profile_->scalarValues(x);
+        pOutPlane += profile_->scalarValues(xPlane);
     }
     if (!nonReflecting_)
     {
@@ -142,7 +163,7 @@ void Foam::SPH::openBoundaries::pressureOutlet::impose
     // mean of the fluid's incoming one (a new bin starts from it)
     const vector nOut(-normal_);
     const scalar rhoC = rho0*c0;
-    struct sums { scalar outgoing = 0, incoming = 0; label n = 0; };
+    struct sums { scalar outgoing = 0, incoming = 0, target = 0; label n = 0; };
     std::map<std::pair<label, label>, sums> binSums;
     scalarField outgoing(x.size(), 0);
     forAll(x, i)
@@ -163,6 +184,7 @@ void Foam::SPH::openBoundaries::pressureOutlet::impose
         sums& b = binSums[bin(x[i])];
         b.outgoing += pp + rhoC*unp;
         b.incoming += pp - rhoC*unp;
+        b.target += pOutPlane[i];
         ++b.n;
     }
 
@@ -180,7 +202,8 @@ void Foam::SPH::openBoundaries::pressureOutlet::impose
         {
             const scalar meanOut = b.outgoing/b.n;
             it->second =
-                (it->second - Kdt*(0.5*meanOut - pOut))/(1 + 0.5*Kdt);
+                (it->second - Kdt*(0.5*meanOut - b.target/b.n))
+               /(1 + 0.5*Kdt);
         }
     }
 
@@ -188,7 +211,7 @@ void Foam::SPH::openBoundaries::pressureOutlet::impose
     {
         if (!m[i].found)
         {
-            p[i] = pOut;
+            p[i] = pOut[i];
             continue;
         }
         const scalar Rin = incoming_[bin(x[i])];
@@ -254,7 +277,10 @@ Foam::wordList Foam::SPH::openBoundaries::pressureOutlet::entries() const
     wordList e(openBoundary::entries());
     e.append
     (
-        wordList({"p", "pCoeffs", "extrapolation", "nonReflecting", "lInf"})
+        wordList
+        (
+            {"p", "pCoeffs", "profile", "extrapolation", "nonReflecting", "lInf"}
+        )
     );
     return e;
 }

@@ -5,14 +5,18 @@ Class
 Description
     Outflow with the pressure imposed: the buffer particles take
 
-        p = p_out(t),    U = U_m (zeroGradient, the default)
-                         or U = U_m + grad U_m . (x - x_m) (linear)
+        p = p_out(x, t) = p(t) + profile(x),
+        U = U_m (zeroGradient, the default)
+            or U = U_m + grad U_m . (x - x_m) (linear)
 
     with U_m the fluid's velocity at the particle's mirror point across the
     plane (first-order consistent interpolation, Tafuni et al., Comput.
     Methods Appl. Mech. Eng. 342, 2018), and move with it.  A fluid
     particle that crosses the plane joins the buffer; a buffer particle
-    that leaves its back is deleted.
+    that leaves its back is deleted.  The profile (an expression of x, y,
+    z, Foam::SPH::positionExpression; none: 0) gives an outlet under
+    gravity its hydrostatic pressure, e.g. "1000*9.81*(0.5 - y)" for water
+    0.5 m deep.
 
     A fixed pressure reflects every pressure wave that reaches the outlet
     (with the opposite sign).  With 'nonReflecting yes' the outlet imposes
@@ -47,6 +51,7 @@ Usage
         origin      (2 0 0);
         normal      (-1 0 0);           // into the domain
         p           constant 0;         // [Pa], Function1 of time
+        profile     "1000*9.81*(0.5 - y)";  // [Pa], added (optional)
         extrapolation zeroGradient;     // of U, or linear
         nonReflecting yes;              // characteristics (default no)
         lInf        20;                 // [m], relaxation length
@@ -55,6 +60,7 @@ Usage
     \table
         Property      | Description                        | Required | Default
         p             | pressure, Function1 of time [Pa]    | no | 0
+        profile       | pressure added, expression of x, y, z [Pa] | no | none
         extrapolation | of the velocity: zeroGradient or linear | no | zeroGradient
         nonReflecting | characteristics instead of a fixed pressure | no | no
         lInf          | relaxation length c0/K [m], about 10 domain lengths | with nonReflecting |
@@ -74,6 +80,7 @@ License
 
 #include "openBoundary.H"
 #include "Function1.H"
+#include "positionExpression.H"
 #include <map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -92,6 +99,7 @@ class pressureOutlet
     // Private Data
 
         autoPtr<Function1<scalar>> p_;
+        autoPtr<positionExpression> profile_;
         bool linear_;
 
         //- Characteristics instead of a fixed pressure
