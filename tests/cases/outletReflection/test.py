@@ -32,6 +32,11 @@
    stays at rest (max |U| below 2 % of sqrt(g H), the domain's mass
    within 0.5 %), with either outlet (fixed or non-reflecting); with a
    uniform p = 0 instead it pours out.
+4. A stream with a free surface (a river): water 0.5 m deep at 0.5 m/s
+   (Froude 0.23) over a free-slip bed 2 m long, from a velocity inlet to
+   the hydrostatic outlet, 6 s: the surface stays within dx/4 of its
+   depth at three stations, the mean velocity within 2 % of the inlet's,
+   the domain's mass within 0.5 % over the last 4 s.
 """
 import os, sys, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
@@ -192,4 +197,48 @@ c.check("still water against a hydrostatic outlet stays still (max |U| < 0.02 sq
         "(%.4f, %+.3f %%; %+.2f %%)" % (umax, 100*dm, 100*dm0))
 c.check("the same with the non-reflecting outlet", umaxn < 0.02 and abs(dmn) < 0.005,
         "(%.4f, %+.3f %%)" % (umaxn, 100*dmn))
+
+# 4. A stream with a free surface
+Hs, Ls, dxs, g, Us = 0.5, 2.0, 0.025, 9.81, 0.5
+sph = {"dimension": 2, "dx": dxs, "logInterval": 5000,
+       "kernel": {"type": "wendlandC2", "hdx": 2.0},
+       "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": 35},
+                 "viscosity": {"type": "artificial", "alpha": 0.02}},
+       "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
+       "walls": {"type": "adami", "slip": "freeSlip"},
+       "timeScheme": {"type": "kickDriftKick"},
+       "openBoundaries": {
+           "inlet": {"type": "velocityInlet", "origin": (0, 0, 0), "normal": (1, 0, 0), "layers": layers,
+                     "U": "constant (%g 0 0)" % Us},
+           "outlet": {"type": "pressureOutlet", "origin": (Ls, 0, 0), "normal": (-1, 0, 0), "layers": layers,
+                      "p": 0, "profile": '"%.17g*(0.5 - y)"' % (rho0*g)}},
+       "domain": {"min": (-(layers + 6)*dxs, -(layers + 2)*dxs, 0), "max": (Ls + (layers + 6)*dxs, 2*Hs, 0)}}
+case = Case("outletRiver")
+ext = (layers + 4)*dxs
+case.setup({"endTime": 6.0, "writeInterval": 1, "maxCo": 0.25}, sph,
+           {"hydrostatic": True,
+            "regions": {"bottom": {"type": "wall", "min": (-ext, -layers*dxs, 0), "max": (Ls + ext, 0, 0)},
+                        "water": {"type": "fluid", "min": (-layers*dxs, 0, 0), "max": (Ls + layers*dxs, Hs, 0),
+                                  "velocity": {"type": "uniform", "U": (Us, 0, 0)}}}},
+           g=(0, -g, 0))
+case.run("sphSetParticles")
+case.run("sphFoam")
+levels, means, masses = [], [], []
+for t, tn in case.times():
+    if t < 2 - 1e-9:
+        continue
+    cl = case.cloud(tn, fields=("U", "type", "mass", "openBoundary"))
+    fl = (cl["type"] == 0) & (cl["openBoundary"] < 0)
+    x, y = cl["positions"][fl, 0], cl["positions"][fl, 1]
+    levels += [y[(x > a) & (x < a + 0.1)].max() + dxs/2 for a in (0.2, 0.95, 1.7)]
+    means.append(cl["U"][fl, 0].mean())
+    masses.append(cl["mass"][fl].sum())
+dl = np.abs(np.array(levels) - Hs).max()
+du = np.abs(np.array(means)/Us - 1).max()
+dmr = (max(masses) - min(masses))/np.mean(masses)
+print("  river: surface within %.4f m (dx/4 = %.4f) of %.2f m, mean u within %.2f %%, mass within %.3f %%"
+      % (dl, dxs/4, Hs, 100*du, 100*dmr))
+c.check("a free-surface stream through an inlet and a hydrostatic outlet keeps its depth (dx/4), speed (2 %) and"
+        " mass (0.5 %)", dl < dxs/4 and du < 0.02 and dmr < 0.005, "(%.4f m, %.2f %%, %.3f %%)"
+        % (dl, 100*du, 100*dmr))
 c.finish()
