@@ -1,0 +1,186 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
+#include "cloudFields.H"
+#include "cloudIO.H"
+#include "IOobjectList.H"
+#include "IOField.H"
+#include "labelIOField.H"
+#include "scalarIOField.H"
+#include "vectorIOField.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+template<class Type>
+Foam::Field<Type> subsetOf
+(
+    const Foam::Field<Type>& f,
+    const Foam::labelUList& particles
+)
+{
+    Foam::Field<Type> s(particles.size());
+    forAll(particles, i) s[i] = f[particles[i]];
+    return s;
+}
+
+
+template<class Type>
+void appendTable
+(
+    Foam::HashTable<Foam::Field<Type>>& to,
+    const Foam::HashTable<Foam::Field<Type>>& from,
+    const Foam::string& where
+)
+{
+    if (to.size() != from.size())
+    {
+        FatalErrorInFunction
+            << where.c_str() << " has the " << Foam::pTraits<Type>::typeName
+            << " fields " << Foam::flatOutput(from.sortedToc())
+            << ", the others " << Foam::flatOutput(to.sortedToc())
+            << Foam::exit(Foam::FatalError);
+    }
+    forAllConstIters(from, iter)
+    {
+        auto it = to.find(iter.key());
+        if (!it.found())
+        {
+            FatalErrorInFunction
+                << where.c_str() << " has the field " << iter.key()
+                << ", the others do not" << Foam::exit(Foam::FatalError);
+        }
+        it.val().append(iter.val());
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPH::cloudFields::cloudFields
+(
+    const Time& runTime,
+    const word& instance,
+    const word& cloudName
+)
+{
+    const fileName local(cloudIO::cloudDir(cloudName));
+    positions_ = cloudIO::readPositions(runTime.path()/instance/local/"positions");
+    const label n = positions_.size();
+
+    IOobjectList objects(runTime, instance, local);
+    objects.erase("positions");
+    objects.erase("coordinates");
+    for (const word& name : objects.sortedNames(labelIOField::typeName))
+    {
+        labelField f;
+        cloudIO::readField(runTime, instance, cloudName, name, f, n, true);
+        labels_.set(name, std::move(f));
+    }
+    for (const word& name : objects.sortedNames(scalarIOField::typeName))
+    {
+        scalarField f;
+        cloudIO::readField(runTime, instance, cloudName, name, f, n, true);
+        scalars_.set(name, std::move(f));
+    }
+    for (const word& name : objects.sortedNames(vectorIOField::typeName))
+    {
+        vectorField f;
+        cloudIO::readField(runTime, instance, cloudName, name, f, n, true);
+        vectors_.set(name, std::move(f));
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::cloudFields::names() const
+{
+    wordList n(labels_.sortedToc());
+    n.append(scalars_.sortedToc());
+    n.append(vectors_.sortedToc());
+    return n;
+}
+
+
+const Foam::labelField& Foam::SPH::cloudFields::labels
+(
+    const word& name
+) const
+{
+    const auto it = labels_.cfind(name);
+    if (!it.found())
+    {
+        FatalErrorInFunction
+            << "The cloud has no label field " << name << " (fields "
+            << flatOutput(names()) << ")" << exit(FatalError);
+    }
+    return it.val();
+}
+
+
+Foam::SPH::cloudFields Foam::SPH::cloudFields::subset
+(
+    const labelUList& particles
+) const
+{
+    cloudFields s;
+    s.positions_ = subsetOf(positions_, particles);
+    forAllConstIters(labels_, it) s.labels_.set(it.key(), subsetOf(it.val(), particles));
+    forAllConstIters(scalars_, it) s.scalars_.set(it.key(), subsetOf(it.val(), particles));
+    forAllConstIters(vectors_, it) s.vectors_.set(it.key(), subsetOf(it.val(), particles));
+    return s;
+}
+
+
+void Foam::SPH::cloudFields::append
+(
+    const cloudFields& c,
+    const string& where
+)
+{
+    if (!size() && labels_.empty() && scalars_.empty() && vectors_.empty())
+    {
+        *this = c;
+        return;
+    }
+    appendTable(labels_, c.labels_, where);
+    appendTable(scalars_, c.scalars_, where);
+    appendTable(vectors_, c.vectors_, where);
+    positions_.append(c.positions_);
+}
+
+
+void Foam::SPH::cloudFields::write
+(
+    const Time& runTime,
+    const fileName& instance,
+    const word& timeName,
+    const word& cloudName
+) const
+{
+    const fileName dir(runTime.path()/instance/cloudIO::cloudDir(cloudName));
+    mkDir(dir);
+    cloudIO::writePositions
+    (
+        dir/"positions", positions_, timeName/cloudIO::cloudDir(cloudName)
+    );
+    forAllConstIters(labels_, it)
+    {
+        cloudIO::writeField(runTime, instance, timeName, cloudName, it.key(), it.val());
+    }
+    forAllConstIters(scalars_, it)
+    {
+        cloudIO::writeField(runTime, instance, timeName, cloudName, it.key(), it.val());
+    }
+    forAllConstIters(vectors_, it)
+    {
+        cloudIO::writeField(runTime, instance, timeName, cloudName, it.key(), it.val());
+    }
+}
+
+
+// ************************************************************************* //
