@@ -349,6 +349,11 @@ def run_format(fmt, args, rng, checks, stats):
         value, index = restart_start(path, latest)
         before = hidden_dirs(path)
         mode = schedule[kills] if kills < len(schedule) else None
+        # (the kills can outlast the run: from endTime the last run only
+        # checks that the case is complete)
+        atEnd = abs(value - args.endTime) < 1e-9*max(1.0, args.endTime)
+        if atEnd:
+            mode = None
         skip = rng.randint(0, 2)
         lag = rng.choice([0.0, rng.uniform(0.0, 0.04)])
         nsteps = rng.randint(1, 2*args.stepsPerWrite)
@@ -418,7 +423,7 @@ def run_format(fmt, args, rng, checks, stats):
         checks.check("%s: exit %s" % (tag, "killed" if killed else "0"), ok_rc,
                      "(rc %d, %.2f s, mode %s%s)" % (rc, wall, mode, ", during a write" if hit else ""),
                      quiet=ok_rc)
-        p = check_log_start(log, value, index)
+        p = None if atEnd else check_log_start(log, value, index)
         checks.check("%s: started from the latest time %s" % (tag, latest), p is None, p or "", quiet=p is None)
         bad = v.check_all()
         names = [d for _, d in time_dirs(path)]
