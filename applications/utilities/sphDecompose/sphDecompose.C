@@ -182,25 +182,12 @@ int main(int argc, char *argv[])
     }
 
     // The time: -time, else the latest
-    instantList times = runTime.times();
-    word timeName;
-    if (args.found("time"))
+    const word timeName(SPH::cloudFields::selectTime(runTime.times(), args));
+    if (timeName.empty())
     {
-        const scalar t = args.get<scalar>("time");
-        for (const instant& i : times)
-        {
-            if (i.equal(t)) timeName = i.name();
-        }
-        if (timeName.empty())
-        {
-            FatalErrorInFunction
-                << "No time directory " << t << " in " << runTime.path()
-                << exit(FatalError);
-        }
-    }
-    else
-    {
-        timeName = times.last().name();
+        FatalErrorInFunction
+            << "No time directory " << args.getOrDefault<word>("time", "")
+            << " in " << runTime.path() << exit(FatalError);
     }
     const fileName cloudPath
     (

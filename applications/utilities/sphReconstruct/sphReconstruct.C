@@ -123,28 +123,15 @@ int main(int argc, char *argv[])
     }
 
     // The time: -time, else processor0's latest
-    word timeName;
+    const word timeName
+    (
+        SPH::cloudFields::selectTime(procTimes[0].times(), args)
+    );
+    if (timeName.empty())
     {
-        const instantList times(procTimes[0].times());
-        if (args.found("time"))
-        {
-            const scalar t = args.get<scalar>("time");
-            for (const instant& i : times)
-            {
-                if (i.equal(t)) timeName = i.name();
-            }
-        }
-        else if (times.size())
-        {
-            timeName = times.last().name();
-        }
-        if (timeName.empty())
-        {
-            FatalErrorInFunction
-                << "processor0 has no time directory"
-                << (args.found("time") ? " " + args.get<word>("time") : word())
-                << exit(FatalError);
-        }
+        FatalErrorInFunction
+            << "processor0 has no time directory "
+            << args.getOrDefault<word>("time", "") << exit(FatalError);
     }
 
     SPH::cloudFields all;

@@ -95,6 +95,27 @@ Foam::SPH::cloudFields::cloudFields
 }
 
 
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::word Foam::SPH::cloudFields::selectTime
+(
+    const instantList& times,
+    const argList& args
+)
+{
+    if (!args.found("time"))
+    {
+        return times.size() ? times.last().name() : word();
+    }
+    const scalar t = args.get<scalar>("time");
+    for (const instant& i : times)
+    {
+        if (i.equal(t)) return i.name();
+    }
+    return word();
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::wordList Foam::SPH::cloudFields::names() const

@@ -23,6 +23,7 @@ License
 #define SPH_cloudFields_H
 
 #include "Time.H"
+#include "argList.H"
 #include "HashTable.H"
 #include "vectorField.H"
 #include "labelField.H"
@@ -59,6 +60,13 @@ public:
             const word& instance,
             const word& cloudName
         );
+
+
+    // Static Functions
+
+        //- The name of the time of option -time among times, else the
+        //  latest; empty if there is none
+        static word selectTime(const instantList& times, const argList& args);
 
 
     // Member Functions
