@@ -39,8 +39,6 @@ License
 #include "OSspecific.H"
 #include "cloudFields.H"
 #include "cloudIO.H"
-#include <algorithm>
-#include <numeric>
 
 using namespace Foam;
 
@@ -73,54 +71,9 @@ int main(int argc, char *argv[])
         sphDict.lookupOrDefault<word>("cloudName", "particles")
     );
 
-    // processor0 ... processor<N-1>, no gaps
-    labelList numbers;
-    for (const fileName& d : readDir(runTime.path(), fileName::DIRECTORY))
-    {
-        if (!d.startsWith("processor")) continue;
-        label k = -1;
-        if (!readLabel(d.substr(9), k) || k < 0)
-        {
-            FatalErrorInFunction
-                << "Directory " << runTime.path()/d << " is not processor<N>"
-                << exit(FatalError);
-        }
-        numbers.append(k);
-    }
-    if (numbers.empty())
-    {
-        FatalErrorInFunction
-            << "Case " << runTime.path() << " has no processor directory"
-            << exit(FatalError);
-    }
-    Foam::sort(numbers);
-    forAll(numbers, k)
-    {
-        if (numbers[k] != k)
-        {
-            FatalErrorInFunction
-                << "processor" << k << " is missing in " << runTime.path()
-                << " (found processor" << numbers[k] << "; "
-                << numbers.size() << " processor directories)"
-                << exit(FatalError);
-        }
-    }
-    const label nProcs = numbers.size();
-
-    PtrList<Time> procTimes(nProcs);
-    forAll(procTimes, k)
-    {
-        procTimes.set
-        (
-            k,
-            new Time
-            (
-                Time::controlDictName,
-                args.rootPath(),
-                args.caseName()/("processor" + Foam::name(k))
-            )
-        );
-    }
+    PtrList<Time> procTimes;
+    SPH::cloudFields::processorTimes(args, procTimes);
+    const label nProcs = procTimes.size();
 
     // The time: -time, else processor0's latest
     const word timeName
@@ -134,56 +87,20 @@ int main(int argc, char *argv[])
             << args.getOrDefault<word>("time", "") << exit(FatalError);
     }
 
-    SPH::cloudFields all;
-    forAll(procTimes, k)
-    {
-        const fileName procCloud
-        (
-            procTimes[k].path()/timeName/SPH::cloudIO::cloudDir(cloudName)
-        );
-        if (!isFile(procCloud/"positions"))
-        {
-            FatalErrorInFunction
-                << "processor" << k << " has no cloud " << cloudName
-                << " at time " << timeName << " (" << procCloud << ")"
-                << exit(FatalError);
-        }
-        all.append
-        (
-            SPH::cloudFields(procTimes[k], timeName, cloudName),
-            "processor" + Foam::name(k) + "/" + timeName
-        );
-    }
-
-    // In the order of the global ids; an id twice is an error
-    const labelField& ids = all.labels("origId");
-    labelList order(ids.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort
+    const SPH::cloudFields all
     (
-        order.begin(), order.end(),
-        [&](const label a, const label b) { return ids[a] < ids[b]; }
+        SPH::cloudFields::gather(procTimes, timeName, cloudName)
     );
-    for (label i = 1; i < order.size(); ++i)
-    {
-        if (ids[order[i]] == ids[order[i - 1]])
-        {
-            FatalErrorInFunction
-                << "Particle id " << ids[order[i]] << " is in two particles"
-                << " of the processor directories at time " << timeName
-                << exit(FatalError);
-        }
-    }
 
     const fileName writing(SPH::cloudIO::writingDir(runTime, timeName));
     if (isDir(runTime.path()/writing)) rmDir(runTime.path()/writing);
     mkDir(runTime.path()/writing);
-    all.subset(order).write(runTime, writing, timeName, cloudName);
+    all.write(runTime, writing, timeName, cloudName);
     const fileName uniformDir(procTimes[0].path()/timeName/"uniform");
     if (isDir(uniformDir)) cp(uniformDir, runTime.path()/writing);
     SPH::cloudIO::commit(runTime, timeName);
 
-    Info<< "Reconstructed time " << timeName << ": " << order.size()
+    Info<< "Reconstructed time " << timeName << ": " << all.size()
         << " particles from " << nProcs << " processor directories" << nl
         << "\nEnd\n" << endl;
     return 0;

@@ -50,6 +50,12 @@ Usage
         Cloud name (default: cloudName of constant/sphProperties, else
         particles)
 
+      - \par -decomposed
+        Read the processor directories (sphDecompose's, or a decomposed
+        run's): the times of processor0, each written as one cloud of
+        every processor's particles in the order of their ids, the files
+        the same as for the reconstructed case
+
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
@@ -62,6 +68,7 @@ License
 #include "OSspecific.H"
 #include "cloudIO.H"
 #include "vtkCloudWriter.H"
+#include "cloudFields.H"
 
 using namespace Foam;
 
@@ -110,6 +117,11 @@ void addOptions()
         "name",
         "Cloud name (default: cloudName of constant/sphProperties,"
         " else 'particles')"
+    );
+    argList::addBoolOption
+    (
+        "decomposed",
+        "Read the processor directories: one cloud of all their particles"
     );
 }
 
@@ -169,12 +181,60 @@ int main(int argc, char *argv[])
         rmDir(writer.dir());
     }
 
-    instantList timeDirs = timeSelector::select0(runTime, args);
+    // A decomposed case: the times of processor0
+    PtrList<Time> procTimes;
+    const bool decomposed = args.found("decomposed");
+    if (decomposed) SPH::cloudFields::processorTimes(args, procTimes);
+    instantList timeDirs
+    (
+        decomposed
+      ? timeSelector::select(procTimes[0].times(), args)
+      : timeSelector::select0(runTime, args)
+    );
 
     label nWritten = 0;
 
     forAll(timeDirs, timei)
     {
+        if (decomposed)
+        {
+            procTimes[0].setTime(timeDirs[timei], timei);
+            const word tn(procTimes[0].timeName());
+            Info<< "Time: " << tn << endl;
+            const SPH::cloudFields all
+            (
+                SPH::cloudFields::gather(procTimes, tn, cloudName)
+            );
+            writer.clear();
+            writer.setPositions(all.positions());
+            label nFields = 0;
+            auto add = [&](const auto& table)
+            {
+                for (const word& name : table.sortedToc())
+                {
+                    if (!selectedFields.empty() && !selectedFields.match(name))
+                    {
+                        continue;
+                    }
+                    writer.addField(name, table[name]);
+                    ++nFields;
+                }
+            };
+            add(all.labelFields());
+            add(all.scalarFields());
+            add(all.vectorFields());
+            const fileName file
+            (
+                writer.write(procTimes[0].value(), procTimes[0].timeIndex())
+            );
+            ++nWritten;
+            Info<< "    Lagrangian: " << file.relative(args.globalPath())
+                << " (" << writer.size() << " particles from "
+                << procTimes.size() << " processor directories, " << nFields
+                << " fields)" << endl;
+            continue;
+        }
+
         // Reads <time>/uniform/time: the index of the written time
         runTime.setTime(timeDirs[timei], timei);
 

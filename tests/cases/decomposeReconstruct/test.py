@@ -13,6 +13,8 @@
     the end time (positions within 1e-9 m);
   - the open-boundary stream (particles made and deleted: the fields
     openBoundary and the outlet's uniform/sphOpenBoundaries) round trip;
+  - sphToVTK -decomposed writes the VTK files of the reconstructed case,
+    byte for byte;
   - bad input, before anything is written: processor directories already
     there (no -force), a time that does not exist, an unknown method, a
     method the installation lacks (Debian's scotchDecomp is a stub),
@@ -129,6 +131,14 @@ uniS = filecmp.cmp(os.path.join(st.path, "0.1", "uniform", "sphOpenBoundaries"),
                    os.path.join(savedS, "uniform", "sphOpenBoundaries"), shallow=False)
 c.check("open boundaries: the buffers' field and uniform/sphOpenBoundaries round trip", okS and uniS,
         "" if okS else out[-600:] + out2[-600:])
+
+# sphToVTK -decomposed writes the files of the reconstructed case
+rc, out = run(st, "sphToVTK", "-decomposed", "-name", "VTKdecomposed")
+rc2, out2 = run(st, "sphToVTK", "-time", "0.1", "-name", "VTKreconstructed")
+okV, filesV = same_files(os.path.join(st.path, "VTKdecomposed"), os.path.join(st.path, "VTKreconstructed"))
+c.check("sphToVTK -decomposed writes the reconstructed case's VTK files byte for byte", rc == 0 and rc2 == 0
+        and okV and any(f.endswith(".vtp") for f in filesV), "(%s)" % ", ".join(filesV) if rc == 0 and rc2 == 0
+        else out[-600:] + out2[-600:])
 
 # Bad input
 procPos = os.path.join(st.path, "processor0", "0.1", "lagrangian", "particles", "positions")

@@ -7,6 +7,9 @@
 #include "labelIOField.H"
 #include "scalarIOField.H"
 #include "vectorIOField.H"
+#include "OSspecific.H"
+#include <algorithm>
+#include <numeric>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -113,6 +116,112 @@ Foam::word Foam::SPH::cloudFields::selectTime
         if (i.equal(t)) return i.name();
     }
     return word();
+}
+
+
+void Foam::SPH::cloudFields::processorTimes
+(
+    const argList& args,
+    PtrList<Time>& times
+)
+{
+    const fileName casePath(args.path());
+    labelList numbers;
+    for (const fileName& d : readDir(casePath, fileName::DIRECTORY))
+    {
+        if (!d.startsWith("processor")) continue;
+        label k = -1;
+        if (!readLabel(d.substr(9), k) || k < 0)
+        {
+            FatalErrorInFunction
+                << "Directory " << casePath/d << " is not processor<N>"
+                << exit(FatalError);
+        }
+        numbers.append(k);
+    }
+    if (numbers.empty())
+    {
+        FatalErrorInFunction
+            << "Case " << casePath << " has no processor directory"
+            << exit(FatalError);
+    }
+    Foam::sort(numbers);
+    forAll(numbers, k)
+    {
+        if (numbers[k] != k)
+        {
+            FatalErrorInFunction
+                << "processor" << k << " is missing in " << casePath
+                << " (found processor" << numbers[k] << "; "
+                << numbers.size() << " processor directories)"
+                << exit(FatalError);
+        }
+    }
+    times.setSize(numbers.size());
+    forAll(times, k)
+    {
+        times.set
+        (
+            k,
+            new Time
+            (
+                Time::controlDictName,
+                args.rootPath(),
+                args.caseName()/("processor" + Foam::name(k))
+            )
+        );
+    }
+}
+
+
+Foam::SPH::cloudFields Foam::SPH::cloudFields::gather
+(
+    const PtrList<Time>& procTimes,
+    const word& timeName,
+    const word& cloudName
+)
+{
+    cloudFields all;
+    forAll(procTimes, k)
+    {
+        const fileName procCloud
+        (
+            procTimes[k].path()/timeName/cloudIO::cloudDir(cloudName)
+        );
+        if (!isFile(procCloud/"positions"))
+        {
+            FatalErrorInFunction
+                << "processor" << k << " has no cloud " << cloudName
+                << " at time " << timeName << " (" << procCloud << ")"
+                << exit(FatalError);
+        }
+        all.append
+        (
+            cloudFields(procTimes[k], timeName, cloudName),
+            "processor" + Foam::name(k) + "/" + timeName
+        );
+    }
+
+    // In the order of the global ids; an id twice is an error
+    const labelField& ids = all.labels("origId");
+    labelList order(ids.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](const label a, const label b) { return ids[a] < ids[b]; }
+    );
+    for (label i = 1; i < order.size(); ++i)
+    {
+        if (ids[order[i]] == ids[order[i - 1]])
+        {
+            FatalErrorInFunction
+                << "Particle id " << ids[order[i]] << " is in two particles"
+                << " of the processor directories at time " << timeName
+                << exit(FatalError);
+        }
+    }
+    return all.subset(order);
 }
 
 

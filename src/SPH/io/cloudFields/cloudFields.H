@@ -25,6 +25,7 @@ License
 #include "Time.H"
 #include "argList.H"
 #include "HashTable.H"
+#include "PtrList.H"
 #include "vectorField.H"
 #include "labelField.H"
 
@@ -68,6 +69,21 @@ public:
         //  latest; empty if there is none
         static word selectTime(const instantList& times, const argList& args);
 
+        //- The Times of the case's processor directories processor0 ...
+        //  processor<N-1>; FatalError if there is none or one is missing
+        static void processorTimes(const argList& args, PtrList<Time>& times);
+
+        //- The clouds of time timeName of the processor directories
+        //  together, in the order of the particles' ids; FatalError
+        //  naming the directory for a missing or damaged cloud, and for an
+        //  id in two particles
+        static cloudFields gather
+        (
+            const PtrList<Time>& procTimes,
+            const word& timeName,
+            const word& cloudName
+        );
+
 
     // Member Functions
 
@@ -79,6 +95,10 @@ public:
 
         //- The label field 'name' (FatalError if there is none)
         const labelField& labels(const word& name) const;
+
+        const HashTable<labelField>& labelFields() const { return labels_; }
+        const HashTable<scalarField>& scalarFields() const { return scalars_; }
+        const HashTable<vectorField>& vectorFields() const { return vectors_; }
 
         //- The particles of the list, in its order
         cloudFields subset(const labelUList& particles) const;
