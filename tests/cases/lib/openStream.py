@@ -49,3 +49,39 @@ def open_stream(name, outlet=None, L=4.0, H=0.2, dx=0.02, layers=4, dU=0.05, t0=
                              "velocity": {"type": "uniform", "U": (U0, 0, 0)}}}},
                g=(0, 0, 0))
     return case
+
+
+def poiseuille_sph(dx, layers=4, outlet=None, H=1.0, L=2.0, U=1.0, nu=0.1, log_interval=2000):
+    """constant/sphProperties of the plane Poiseuille channel driven by its
+    ends (openChannel, outletReflection): a velocity inlet with the profile
+    u = 6 U y (H - y)/H^2 at x = 0, a pressure outlet (p = 0; outlet: its
+    entries added) at x = L, no-slip Adami walls, water (c0 = 20);
+    returns (dictionary, profile expression)."""
+    profile = "\"vector(%.17g*y*(%.17g - y), 0, 0)\"" % (6*U/H**2, H)
+    sph = {"dimension": 2, "dx": dx, "logInterval": log_interval,
+           "kernel": {"type": "wendlandC2", "hdx": 2.0},
+           "fluid": {"rho0": RHO0, "equationOfState": {"type": "tait", "c0": C0},
+                     "viscosity": {"type": "laminar", "nu": nu}},
+           "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
+           "walls": {"type": "adami", "slip": "noSlip"},
+           "timeScheme": {"type": "kickDriftKick"},
+           "openBoundaries": {
+               "inlet": {"type": "velocityInlet", "origin": (0, 0, 0), "normal": (1, 0, 0), "layers": layers,
+                         "profile": profile},
+               "outlet": dict({"type": "pressureOutlet", "origin": (L, 0, 0), "normal": (-1, 0, 0),
+                               "layers": layers, "p": 0}, **(outlet or {}))},
+           "domain": {"min": (-(layers + 6)*dx, -(layers + 2)*dx, 0),
+                      "max": (L + (layers + 6)*dx, H + (layers + 2)*dx, 0)}}
+    return sph, profile
+
+
+def poiseuille_particles(dx, layers, velocity, H=1.0, L=2.0):
+    """system/sphSetParticlesDict of that channel: walls of 4 layers past
+    each buffer, the water in the channel and both buffers with the
+    velocity expression 'velocity'."""
+    ext = (layers + 4)*dx
+    return {"regions": {
+        "bottom": {"type": "wall", "min": (-ext, -layers*dx, 0), "max": (L + ext, 0, 0)},
+        "top": {"type": "wall", "min": (-ext, H, 0), "max": (L + ext, H + layers*dx, 0)},
+        "water": {"type": "fluid", "min": (-layers*dx, 0, 0), "max": (L + layers*dx, H, 0),
+                  "velocity": {"type": "expression", "U": velocity}}}}

@@ -26,6 +26,7 @@ the flow starts (the lanes of the particles break up)."""
 import os, sys, re, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, sphio, restart_copy
+from openStream import poiseuille_sph, poiseuille_particles
 
 H, L, U, nu, rho0, c0 = 1.0, 2.0, 1.0, 0.1, 1000.0, 20.0
 n = int(os.environ.get("SPH_CHANNEL_N", "20"))
@@ -33,31 +34,12 @@ dx = H/n
 layers = 4
 T = float(os.environ.get("SPH_CHANNEL_T", "4"))
 rest = os.environ.get("SPH_CHANNEL_REST", "0") == "1"
-profile = "\"vector(%.17g*y*(%.17g - y), 0, 0)\"" % (6*U/H**2, H)
-sph = {"dimension": 2, "dx": dx, "logInterval": 2000,
-       "kernel": {"type": "wendlandC2", "hdx": 2.0},
-       "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                 "viscosity": {"type": "laminar", "nu": nu}},
-       "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
-       "walls": {"type": "adami", "slip": "noSlip"},
-       "timeScheme": {"type": "kickDriftKick"},
-       "openBoundaries": {
-           "inlet": {"type": "velocityInlet", "origin": (0, 0, 0), "normal": (1, 0, 0), "layers": layers,
-                     "profile": profile},
-           "outlet": {"type": "pressureOutlet", "origin": (L, 0, 0), "normal": (-1, 0, 0), "layers": layers,
-                      "p": 0}},
-       "domain": {"min": (-(layers + 6)*dx, -(layers + 2)*dx, 0), "max": (L + (layers + 6)*dx, H + (layers + 2)*dx, 0)}}
+sph, profile = poiseuille_sph(dx, layers)
 fo = {"fluxes": {"type": "sphOpenBoundaries", "libs": ("SPH",), "writeControl": "timeStep", "writeInterval": 20,
                  "log": False}}
 case = Case("openChannel")
-ext = (layers + 4)*dx
 case.setup({"endTime": T, "writeInterval": 0.5, "maxCo": 0.25, "writeFormat": "binary", "functions": fo}, sph,
-           {"regions": {
-               "bottom": {"type": "wall", "min": (-ext, -layers*dx, 0), "max": (L + ext, 0, 0)},
-               "top": {"type": "wall", "min": (-ext, H, 0), "max": (L + ext, H + layers*dx, 0)},
-               "water": {"type": "fluid", "min": (-layers*dx, 0, 0), "max": (L + layers*dx, H, 0),
-                         "velocity": {"type": "expression", "U": profile if not rest else "\"vector(0, 0, 0)\""}}}},
-           g=(0, 0, 0))
+           poiseuille_particles(dx, layers, profile if not rest else "\"vector(0, 0, 0)\""), g=(0, 0, 0))
 case.run("sphSetParticles")
 case.run("sphFoam")
 c = Checks()

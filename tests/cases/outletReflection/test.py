@@ -42,7 +42,7 @@ import os, sys, math
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, sphio, restart_copy
 
-from openStream import open_stream, RHO0 as rho0, C0 as c0, U0
+from openStream import open_stream, poiseuille_sph, poiseuille_particles, RHO0 as rho0, C0 as c0, U0
 
 c = Checks()
 dU = 0.05*U0
@@ -103,29 +103,9 @@ Hc, Lc, Uc, nu, n, layers = 1.0, 2.0, 1.0, 0.1, 20, 4
 dxc = Hc/n
 lInf = 10.0
 Tc = 6.0
-profile = "\"vector(%.17g*y*(%.17g - y), 0, 0)\"" % (6*Uc/Hc**2, Hc)
-sph = {"dimension": 2, "dx": dxc, "logInterval": 5000,
-       "kernel": {"type": "wendlandC2", "hdx": 2.0},
-       "fluid": {"rho0": rho0, "equationOfState": {"type": "tait", "c0": c0},
-                 "viscosity": {"type": "laminar", "nu": nu}},
-       "densityDiffusion": {"type": "fourtakas", "delta": 0.1},
-       "walls": {"type": "adami", "slip": "noSlip"},
-       "timeScheme": {"type": "kickDriftKick"},
-       "openBoundaries": {
-           "inlet": {"type": "velocityInlet", "origin": (0, 0, 0), "normal": (1, 0, 0), "layers": layers,
-                     "profile": profile},
-           "outlet": {"type": "pressureOutlet", "origin": (Lc, 0, 0), "normal": (-1, 0, 0), "layers": layers,
-                      "p": 0, "nonReflecting": True, "lInf": lInf}},
-       "domain": {"min": (-(layers + 6)*dxc, -(layers + 2)*dxc, 0),
-                  "max": (Lc + (layers + 6)*dxc, Hc + (layers + 2)*dxc, 0)}}
+sph, profile = poiseuille_sph(dxc, layers, {"nonReflecting": True, "lInf": lInf}, log_interval=5000)
 case = Case("outletReflectionChannel")
-ext = (layers + 4)*dxc
-case.setup({"endTime": Tc, "writeInterval": 1, "maxCo": 0.25}, sph,
-           {"regions": {
-               "bottom": {"type": "wall", "min": (-ext, -layers*dxc, 0), "max": (Lc + ext, 0, 0)},
-               "top": {"type": "wall", "min": (-ext, Hc, 0), "max": (Lc + ext, Hc + layers*dxc, 0)},
-               "water": {"type": "fluid", "min": (-layers*dxc, 0, 0), "max": (Lc + layers*dxc, Hc, 0),
-                         "velocity": {"type": "expression", "U": profile}}}},
+case.setup({"endTime": Tc, "writeInterval": 1, "maxCo": 0.25}, sph, poiseuille_particles(dxc, layers, profile),
            g=(0, 0, 0))
 case.run("sphSetParticles")
 case.run("sphFoam")
