@@ -30,9 +30,12 @@ Description
 
 Usage
     \b sphFoam [OPTIONS]
+    \b mpirun -np N sphFoam -parallel [OPTIONS]
 
     Options:
       - \par -case \<dir\>    Case directory
+      - \par -parallel      Run on the processor directories of sphDecompose
+        (see Foam::SPH::parallelDomain)
       - \par -noFunctionObjects  Do not execute function objects
 
 License
@@ -62,7 +65,6 @@ int main(int argc, char *argv[])
     (
         "Weakly-compressible SPH solver"
     );
-    argList::noParallel();
 
     #include "setRootCase.H"
 
@@ -74,7 +76,7 @@ int main(int argc, char *argv[])
     SPH::cloudIO::recover(args.path());
 
     // The time controls, before Time reads (and traps or loops on) them
-    SPH::dictionaryCheck::checkControlDict(args.path());
+    SPH::dictionaryCheck::checkControlDict(args.globalPath());
 
     #include "createTime.H"
 

@@ -205,24 +205,7 @@ int main(int argc, char *argv[])
             (
                 SPH::cloudFields::gather(procTimes, tn, cloudName)
             );
-            writer.clear();
-            writer.setPositions(all.positions());
-            label nFields = 0;
-            auto add = [&](const auto& table)
-            {
-                for (const word& name : table.sortedToc())
-                {
-                    if (!selectedFields.empty() && !selectedFields.match(name))
-                    {
-                        continue;
-                    }
-                    writer.addField(name, table[name]);
-                    ++nFields;
-                }
-            };
-            add(all.labelFields());
-            add(all.scalarFields());
-            add(all.vectorFields());
+            const label nFields = writer.setCloud(all, selectedFields);
             const fileName file
             (
                 writer.write(procTimes[0].value(), procTimes[0].timeIndex())

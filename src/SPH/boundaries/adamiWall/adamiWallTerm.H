@@ -129,8 +129,11 @@ public:
         if (ps_.type[j] != fluidParticle) return;
         // Fluid within the support of a wall: checked by the guard after
         // the step (the same value from every writer)
+        // (a local halo flags its source, one from another rank its own
+        // entry: parallelDomain sends it back)
         const label n = ps_.nOwned;
-        const label src = j < n ? j : ps_.haloSource[j - n];
+        const label src =
+            j < n || j - n >= ps_.nLocalHalos() ? j : ps_.haloSource[j - n];
         #pragma omp atomic write
         near_[src] = 1;
         const double W = g.W;

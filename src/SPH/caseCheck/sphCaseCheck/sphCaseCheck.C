@@ -1066,6 +1066,14 @@ void Foam::SPH::sphCaseCheck::write(Ostream& os) const
 
 Foam::label Foam::SPH::sphCaseCheck::report(const Time& runTime)
 {
+    if (Pstream::parRun())
+    {
+        // Each rank holds a part of the particles: the report would be the
+        // master's part
+        Info<< "Case check: not run in parallel (sphCheckCase checks the"
+            << " case before sphDecompose)" << nl << endl;
+        return 0;
+    }
     const bool throwing = FatalError.throwExceptions(true);
     const bool ioThrowing = FatalIOError.throwExceptions(true);
     label nWarnings = 0;

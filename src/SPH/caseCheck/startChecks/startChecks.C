@@ -3,6 +3,7 @@
 #include "cloudIO.H"
 #include "cellList.H"
 #include "StringStream.H"
+#include "PstreamReduceOps.H"
 #include <algorithm>
 #include <cmath>
 
@@ -39,7 +40,8 @@ void Foam::SPH::startChecks<D>::checkValues() const
         runTime_.path()/runTime_.timeName()/cloudIO::cloudDir(settings_.cloudName())
     );
     const label n = ps_.nOwned;
-    const label nf = ps_.nFluid();
+    // (a parallel run: over every rank)
+    const label nf = returnReduce(ps_.nFluid(), sumOp<label>());
 
     if (nf == 0)
     {
@@ -112,6 +114,8 @@ void Foam::SPH::startChecks<D>::checkDomain() const
                 lo = std::min(lo, ps_.x[i][d]);
                 hi = std::max(hi, ps_.x[i][d]);
             }
+            reduce(lo, minOp<double>());
+            reduce(hi, maxOp<double>());
             const double ext = std::max(hi - lo, 10*dx_);
             box_.lo[d] = lo - 0.25*ext;
             box_.hi[d] = hi + 0.25*ext;
@@ -303,6 +307,12 @@ void Foam::SPH::startChecks<D>::setSoundSpeed() const
                 iFast = i;
             }
         }
+        reduce(lo, minOp<double>());
+        reduce(hi, maxOp<double>());
+        // (the fastest particle: the rank that has it names it)
+        const scalar U0here = U0;
+        reduce(U0, maxOp<scalar>());
+        if (U0here < U0) iFast = -1;
         if (gMag > 0) H = hi - lo + dx_;
     }
 

@@ -14,6 +14,7 @@
 
 #include "vtkCloudWriter.H"
 #include "cloudIO.H"
+#include "PstreamReduceOps.H"
 #include "IOobjectList.H"
 #include "labelIOField.H"
 #include "scalarIOField.H"
@@ -331,6 +332,33 @@ void Foam::SPH::vtkCloudWriter::addField
 }
 
 
+Foam::label Foam::SPH::vtkCloudWriter::setCloud
+(
+    const cloudFields& cloud,
+    const wordRes& select
+)
+{
+    clear();
+    setPositions(cloud.positions());
+    label nFields = 0;
+    auto add = [&](const auto& table)
+    {
+        for (const word& name : table.sortedToc())
+        {
+            if (select.empty() || select.match(name))
+            {
+                addField(name, table[name]);
+                ++nFields;
+            }
+        }
+    };
+    add(cloud.labelFields());
+    add(cloud.scalarFields());
+    add(cloud.vectorFields());
+    return nFields;
+}
+
+
 Foam::label Foam::SPH::vtkCloudWriter::readCloud
 (
     const Time& runTime,
@@ -508,6 +536,43 @@ void Foam::SPH::vtkCloudWriter::writeTime
     const bool ascii
 )
 {
+    if (Pstream::parRun())
+    {
+        // Every rank's time directory committed before the master reads
+        returnReduce(label(1), sumOp<label>());
+        if (Pstream::master())
+        {
+            // The processor directories read by the master alone
+            const bool parRun = UPstream::parRun();
+            UPstream::parRun() = false;
+            PtrList<Time> procTimes(Pstream::nProcs());
+            forAll(procTimes, k)
+            {
+                procTimes.set
+                (
+                    k,
+                    new Time
+                    (
+                        Time::controlDictName, runTime.rootPath(),
+                        runTime.globalCaseName()/("processor" + Foam::name(k))
+                    )
+                );
+            }
+            vtkCloudWriter vtk(runTime.globalPath()/"VTK", cloudName, ascii);
+            vtk.setCloud
+            (
+                cloudFields::gather(procTimes, runTime.timeName(), cloudName)
+            );
+            const fileName file
+            (
+                vtk.write(timeValue(runTime.timeName()), runTime.timeIndex())
+            );
+            UPstream::parRun() = parRun;
+            Info<< "Wrote " << file.relative(runTime.globalPath()) << endl;
+        }
+        returnReduce(label(1), sumOp<label>());
+        return;
+    }
     vtkCloudWriter vtk(runTime.path()/"VTK", cloudName, ascii);
     vtk.readCloud(runTime, runTime.timeName());
     const fileName file

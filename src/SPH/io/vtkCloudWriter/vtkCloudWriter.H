@@ -84,6 +84,7 @@ License
 #include "Tuple2.H"
 #include "DynamicList.H"
 #include "HashTable.H"
+#include "cloudFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -183,12 +184,18 @@ public:
             const wordRes& select = wordRes()
         );
 
+        //- Set the positions and the fields of a cloud (those matching
+        //  'select' when it is not empty); returns the number of fields
+        label setCloud(const cloudFields& cloud, const wordRes& select = wordRes());
+
         //- Write the .vtp of time index timeIndex with time value t and
         //  update the .series; returns the path of the .vtp
         fileName write(const scalar t, const label timeIndex);
 
     //- Write the cloud of the current time directory of runTime (as
-    //  written) to <case>/VTK, foamToVTK's layout; logs the file
+    //  written) to <case>/VTK, foamToVTK's layout; logs the file.  In a
+    //  parallel run (collective) the master writes the processor
+    //  directories' clouds together, in id order, as sphToVTK -decomposed
     static void writeTime
     (
         const Time& runTime,

@@ -143,6 +143,10 @@ public:
         //- The log line (every logInterval steps, or forced; forced also
         //  prints the Summary)
         void report(const snapshot& now, const bool force);
+
+        //- Steps and wall time since start()
+        label steps() const { return step_; }
+        double wallTime() const { return clock_.elapsedTime() - startWall_; }
 };
 
 } // End namespace SPH

@@ -103,7 +103,8 @@ void prePassLoop
 }
 
 
-//- The models' pre-passes; returns whether any ran
+//- The models' pre-passes; returns whether the case has any (the same
+//  answer on every rank: the halos' refresh after them is collective)
 template<int D>
 bool prePasses
 (
@@ -124,8 +125,13 @@ bool prePasses
             typedef std::decay_t<decltype(walls)> model;
             if constexpr (model::hasPrePass)
             {
-                if (ps.nFluid() == ps.nOwned) return;
-                walls.nearWall().assign(ps.nOwned, 0);
+                ran = true;
+                // (no wall here: nothing to do, unless a parallel run,
+                // whose walls may be on other ranks)
+                if (ps.nFluid() == ps.nOwned && !ps.remote) return;
+                // The flags of the halos too in a parallel run: those from
+                // other ranks go back to their owners
+                walls.nearWall().assign(ps.remote ? ps.size() : ps.nOwned, 0);
                 if (walls.mirror()) walls.normals().assign(D*ps.nOwned, 0);
                 // Wall particles with no fluid in the cells around (most
                 // of a 3D tank's walls) are not scanned
@@ -142,6 +148,11 @@ bool prePasses
                         return cells.anyMarkedAround(ps.x[i]);
                     }
                 );
+                if (ps.remote)
+                {
+                    ps.remote->reverseOr(walls.nearWall());
+                    walls.nearWall().resize(ps.nOwned);
+                }
                 if (walls.mirror())
                 {
                     kern.visit
@@ -149,7 +160,6 @@ bool prePasses
                         [&](const auto& K) { walls.mirrorVelocity(K, s, cells); }
                     );
                 }
-                ran = true;
             }
         }
     );
@@ -203,7 +213,7 @@ void densitySummation
         ps.p[i] = models.eos.pressure(rhoSum[i]);
         V[i] = ps.m[i]/rhoSum[i];
     }
-    if (ps.size() > ps.nOwned) ps.updateHalos();
+    if (ps.haloed()) ps.updateHalos();
 }
 
 } // End namespace detail
@@ -225,7 +235,7 @@ void evaluatePasses
     {
         detail::densitySummation<D>(kern, models, s, cells);
     }
-    if (detail::prePasses<D>(kern, models, s, cells) && ps.size() > ps.nOwned)
+    if (detail::prePasses<D>(kern, models, s, cells) && ps.haloed())
     {
         ps.updateHalos();
     }

@@ -14,9 +14,11 @@ Description
 
     plus named extra scalar and vector fields registered at run time (rates,
     diagnostics).  Volumes are V = m/rho.  Entries [0, nOwned) are owned
-    particles; entries [nOwned, size) are halo copies (periodic images, and
-    later MPI halos) appended after them, each with the index of its source in
-    haloSource, so that one pair loop serves owned and halo neighbours.
+    particles; entries [nOwned, size) are halo copies appended after them, so
+    that one pair loop serves owned and halo neighbours: first the local ones
+    (periodic images), each with the index of its source in haloSource, then,
+    in a parallel run, those received from other ranks (refreshed through
+    'remote', see parallelDomain).
 
     permute() reorders every field together (space-filling order for cache
     locality); halos are dropped by it and rebuilt afterwards.
@@ -91,6 +93,27 @@ void permuteField(std::vector<T>& f, const std::vector<label>& order)
 } // End namespace detail
 
 
+template<int D> class particleSet;
+
+//- The halo entries of a particle set that come from other ranks: their
+//  refresh is collective (every rank calls it, with or without halos)
+template<int D>
+class remoteHalos
+{
+public:
+
+    virtual ~remoteHalos() = default;
+
+    //- Refresh the entries [nOwned + haloSource.size(), size) from their
+    //  owners on the other ranks
+    virtual void refresh(particleSet<D>& ps) = 0;
+
+    //- Flags of every entry (owned and halo, size() long): those of the
+    //  entries from other ranks are sent back and or-ed into their owners'
+    virtual void reverseOr(std::vector<std::uint8_t>& flags) = 0;
+};
+
+
 template<int D>
 class particleSet
 {
@@ -115,6 +138,9 @@ public:
 
     //- Shift added to the source position of each halo entry
     std::vector<vec> haloShift;
+
+    //- The halos from other ranks (null in a serial run)
+    remoteHalos<D>* remote = nullptr;
 
 
     // Member Functions
@@ -226,7 +252,15 @@ public:
             }
         }
 
-        //- Refresh the halo entries from their sources (positions shifted)
+        //- Number of local halo entries (the remote ones follow them)
+        label nLocalHalos() const { return label(haloSource.size()); }
+
+        //- Whether there are halos to refresh (a parallel run always
+        //  refreshes: its exchange is collective)
+        bool haloed() const { return size() > nOwned || remote; }
+
+        //- Refresh the halo entries from their sources (positions shifted),
+        //  then those from other ranks
         void updateHalos()
         {
             const label nh = label(haloSource.size());
@@ -237,6 +271,7 @@ public:
                 copyEntry(nOwned + k, i);
                 x[nOwned + k] = x[i] + haloShift[k];
             }
+            if (remote) remote->refresh(*this);
         }
 
         //- Reorder the owned particles: new entry k is old entry order[k].

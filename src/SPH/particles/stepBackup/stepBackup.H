@@ -118,6 +118,9 @@ public:
             }
         }
 
+        //- Positions kept (owned order; empty before the first step)
+        const std::vector<vec>& x() const { return x_; }
+
         scalar time() const { return time_; }
         label timeIndex() const { return timeIndex_; }
 

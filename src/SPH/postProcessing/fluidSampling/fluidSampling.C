@@ -3,6 +3,7 @@
 #include "kernelDispatch.H"
 #include "viscosityTypes.H"
 #include "pressureGradientTerm.H"
+#include "PstreamReduceOps.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -12,14 +13,16 @@ Foam::SPH::fluidSampling<D>::fluidSampling
 (
     const sphSettings& settings,
     const particleSet<D>& ps,
-    const Vec<D>& g
+    const Vec<D>& g,
+    const autoPtr<parallelDomain<D>>& domain
 )
 :
     settings_(settings),
     ps_(ps),
     dx_(settings.dx()),
     h_(settings.h()),
-    g_(g)
+    g_(g),
+    domain_(domain)
 {}
 
 
@@ -127,6 +130,7 @@ Foam::scalar Foam::SPH::fluidSampling<D>::fluidMass() const
     {
         if (ps_.type[i] == fluidParticle) M += ps_.m[i];
     }
+    if (domain_) reduce(M, sumOp<double>());
     return M;
 }
 
@@ -155,11 +159,19 @@ void Foam::SPH::fluidSampling<D>::sampleFluid
         settings_.kern(), h_,
         [&](const auto& K)
         {
+            const label me = Pstream::myProcNo();
             #pragma omp parallel for schedule(dynamic, 64)
             for (label pi = 0; pi < np; ++pi)
             {
                 vec xp;
                 for (int d = 0; d < D; ++d) xp[d] = points[pi][d];
+                if (domain_ && domain_->ownerOf(xp) != me)
+                {
+                    // (another rank's point)
+                    gamma[pi] = p[pi] = rho[pi] = 0;
+                    U[pi] = Zero;
+                    continue;
+                }
                 double sW = 0, sP = 0, sR = 0;
                 vec sU = vec::zero();
                 cl.forNeighbours
@@ -188,6 +200,17 @@ void Foam::SPH::fluidSampling<D>::sampleFluid
             }
         }
     );
+    if (domain_)
+    {
+        Pstream::listCombineGather(gamma, plusEqOp<scalar>());
+        Pstream::listCombineGather(p, plusEqOp<scalar>());
+        Pstream::listCombineGather(rho, plusEqOp<scalar>());
+        Pstream::listCombineGather(U, plusEqOp<vector>());
+        Pstream::listCombineScatter(gamma);
+        Pstream::listCombineScatter(p);
+        Pstream::listCombineScatter(rho);
+        Pstream::listCombineScatter(U);
+    }
 }
 
 
@@ -226,6 +249,14 @@ Foam::label Foam::SPH::fluidSampling<D>::wallForce
             );
         }
     );
+    if (domain_)
+    {
+        reduce(pressureForce, sumOp<vector>());
+        reduce(viscousForce, sumOp<vector>());
+        reduce(pressureMoment, sumOp<vector>());
+        reduce(viscousMoment, sumOp<vector>());
+        reduce(nWall, sumOp<label>());
+    }
     return nWall;
 }
 
@@ -284,6 +315,12 @@ void Foam::SPH::fluidSampling<D>::fluidEnergies
         K += 0.5*m*magSqr(ps_.U[i]);
         P -= m*dot(g_, ps_.x[i]);
         E += m*eos.internalEnergy(ps_.rho[i]);
+    }
+    if (domain_)
+    {
+        reduce(K, sumOp<double>());
+        reduce(P, sumOp<double>());
+        reduce(E, sumOp<double>());
     }
     kinetic = K;
     potential = P;

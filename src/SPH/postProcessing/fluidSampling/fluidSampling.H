@@ -16,6 +16,11 @@ Description
       - fluidEnergies: kinetic, gravitational (full g) and internal energy
         (equationOfState::internalEnergy) of the fluid.
 
+    In a parallel run every call is collective and gives every rank the
+    whole answer: the sums over owned particles are summed over the ranks,
+    and a point is sampled by the rank that owns it (its halos hold every
+    neighbour), the others contributing zero.
+
 SourceFiles
     fluidSampling.C
 
@@ -31,6 +36,7 @@ License
 #include "cellList.H"
 #include "sphSettings.H"
 #include "particleSampling.H"
+#include "parallelDomain.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -53,6 +59,9 @@ class fluidSampling
         const scalar dx_;
         const scalar h_;
         const vec& g_;
+
+        //- The subdomains of a parallel run (null in serial)
+        const autoPtr<parallelDomain<D>>& domain_;
 
 
     // Private Member Functions
@@ -78,12 +87,13 @@ class fluidSampling
 
 public:
 
-    //- g: gravity (full value)
+    //- g: gravity (full value); domain: the parallel run's subdomains
     fluidSampling
     (
         const sphSettings& settings,
         const particleSet<D>& ps,
-        const Vec<D>& g
+        const Vec<D>& g,
+        const autoPtr<parallelDomain<D>>& domain
     );
 
 

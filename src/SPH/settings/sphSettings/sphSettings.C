@@ -234,7 +234,8 @@ void Foam::SPH::sphSettings::readGravity()
     // Gravity, OpenFOAM's constant/g: required (a missing or unreadable
     // file must not turn gravity off); g (0 0 0) for a scene without it
     {
-        const fileName gFile(runTime_.path()/runTime_.constant()/"g");
+        // (the case's, also in a parallel run's processor directories)
+        const fileName gFile(runTime_.globalPath()/runTime_.constant()/"g");
         dictionary gDict;
         if (!dictionaryCheck::preRead(gFile, gDict))
         {

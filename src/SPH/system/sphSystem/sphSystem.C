@@ -67,7 +67,7 @@ Foam::autoPtr<Foam::SPH::sphSystem> Foam::SPH::sphSystem::New(Time& runTime)
         dictionary pre;
         dictionaryCheck::preRead
         (
-            runTime.path()/runTime.constant()/"sphProperties", pre
+            runTime.globalPath()/runTime.constant()/"sphProperties", pre
         );
     }
 

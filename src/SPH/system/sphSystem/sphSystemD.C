@@ -3,6 +3,7 @@
 #include "particleStateIO.H"
 #include "startChecks.H"
 #include "vtkCloudWriter.H"
+#include "PstreamReduceOps.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -24,7 +25,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     umax_(0),
     amax_(0),
     wallSpeed_(0),
-    sampling_(settings_, ps_, g_),
+    sampling_(settings_, ps_, g_, domain_),
     monitor_(runTime, settings_.logInterval()),
     startTimeName_(runTime.timeName()),
     lastWriteIndex_(-1)
@@ -62,7 +63,14 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
         ps_.permute(cells_.order());
         backup_.permute(cells_.order());
     }
-    if (box_.any())
+    if (domain_)
+    {
+        // Local images and the other ranks' particles (the positions of
+        // the step's start: the check that none moved beyond the skin)
+        domain_->buildHalos(ps_, backup_.x());
+        cells_.build(ps_.x, ps_.size(), R);
+    }
+    else if (box_.any())
     {
         makePeriodicHalos(ps_, box_, R);
         cells_.build(ps_.x, ps_.size(), R);
@@ -88,7 +96,7 @@ void Foam::SPH::sphSystemD<D>::updateState()
         // Volumes once per evaluation, not a division per pair
         V[i] = ps_.m[i]/ps_.rho[i];
     }
-    if (ps_.size() > ps_.nOwned) ps_.updateHalos();
+    if (ps_.haloed()) ps_.updateHalos();
 }
 
 
@@ -120,7 +128,7 @@ void Foam::SPH::sphSystemD<D>::evaluate()
 
 
 template<int D>
-Foam::label Foam::SPH::sphSystemD<D>::checkState() const
+Foam::label Foam::SPH::sphSystemD<D>::checkState(bool& anyBad) const
 {
     const double rho0 = settings_.eos().rho0();
     const double maxVar = settings_.maxDensityVariation();
@@ -138,7 +146,43 @@ Foam::label Foam::SPH::sphSystemD<D>::checkState() const
         }
         if (!ok) first = std::min(first, i);
     }
+    anyBad = first < n;
+    if (domain_) reduce(anyBad, orOp<bool>());
     return first < n ? first : -1;
+}
+
+
+template<int D>
+void Foam::SPH::sphSystemD<D>::startParallel()
+{
+    const char* missing =
+        movingWalls_.names().size()
+      ? "moving walls and floating bodies (entry 'movingWalls')"
+      : openBoundaries_.active()
+      ? "open boundaries (entry 'openBoundaries')"
+      : nullptr;
+    if (missing)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "A parallel run does not have " << missing << " yet:"
+            << " run this case in serial" << exit(FatalIOError);
+    }
+    domain_.reset
+    (
+        new parallelDomain<D>
+        (
+            runTime_, box_, settings_.kern().support(h_), dx_
+        )
+    );
+    domain_->decompose(ps_);
+    const label moved = domain_->migrate(ps_);
+    Info<< "Parallel run on " << Pstream::nProcs() << " ranks: a lattice of "
+        << domain_->nCells() << " cells of side (";
+    for (int d = 0; d < D; ++d) Info<< (d ? " " : "") << domain_->side()[d];
+    Info<< "), decomposed with their particle counts; " << moved
+        << " particles moved to their cells' ranks; the largest rank holds "
+        << 100*parallelDomain<D>::imbalance(ps_.nOwned)
+        << " % more than the mean" << endl;
 }
 
 
@@ -168,8 +212,16 @@ void Foam::SPH::sphSystemD<D>::removeEscaped()
         std::vector<bool> keep(n, true);
         for (label i = 0; i < n; ++i) keep[i] = !box_.outside(ps_.x[i]);
         ps_.compact(keep);
+    }
+    if (domain_) reduce(nOut, sumOp<label>());
+    if (nOut)
+    {
         monitor_.removed(nOut);
-        if (ps_.nFluid() == 0)
+    }
+    const label nFluidAll =
+        domain_ ? returnReduce(ps_.nFluid(), sumOp<label>()) : ps_.nFluid();
+    {
+        if (nFluidAll == 0)
         {
             FatalErrorInFunction
                 << "Every fluid particle has left the domain"
@@ -325,6 +377,7 @@ Foam::scalar Foam::SPH::sphSystemD<D>::maxSpeed() const
             umax = std::max(umax, magSqr(ps_.U[i]));
         }
     }
+    if (domain_) reduce(umax, maxOp<double>());
     return std::sqrt(umax);
 }
 
@@ -342,6 +395,11 @@ void Foam::SPH::sphSystemD<D>::updateMaxima()
             u2 = std::max(u2, magSqr(ps_.U[i]));
             a2 = std::max(a2, magSqr(a[i]));
         }
+    }
+    if (domain_)
+    {
+        reduce(u2, maxOp<double>());
+        reduce(a2, maxOp<double>());
     }
     umax_ = std::sqrt(u2);
     amax_ = std::sqrt(a2);
@@ -361,6 +419,7 @@ void Foam::SPH::sphSystemD<D>::initialise()
         ratesFromRestart_ = io.ratesRead();
     }
     startChecks<D>(runTime_, settings_, dict_, ps_, box_, g_).run();
+    if (Pstream::parRun()) startParallel();
     // The bodies of the moving walls, placed at the start time
     movingWalls_.initialise
     (
@@ -408,9 +467,16 @@ void Foam::SPH::sphSystemD<D>::initialise()
     (
         ps_.nOwned, settings_.minParticlesPerThread(), settings_.adaptThreads()
     );
-    Info<< "SPH system: " << D << "D, " << ps_.nOwned << " particles ("
-        << ps_.nFluid() << " fluid, " << ps_.nOwned - ps_.nFluid()
-        << " wall)" << nl;
+    {
+        label nAll = ps_.nOwned, nFluidAll = ps_.nFluid();
+        if (domain_)
+        {
+            reduce(nAll, sumOp<label>());
+            reduce(nFluidAll, sumOp<label>());
+        }
+        Info<< "SPH system: " << D << "D, " << nAll << " particles ("
+            << nFluidAll << " fluid, " << nAll - nFluidAll << " wall)" << nl;
+    }
     settings_.describe(monitor_.nThreads(), monitor_.maxThreads());
     if (damping_.active())
     {
@@ -471,6 +537,13 @@ void Foam::SPH::sphSystemD<D>::evolve()
 {
     const scalar dt = runTime_.deltaTValue();
 
+    // Each particle to the rank of its cell (and the cells decomposed
+    // again when the ranks' loads have drifted apart)
+    if (domain_)
+    {
+        if (!domain_->balance(ps_, runTime_.timeIndex())) domain_->migrate(ps_);
+    }
+
     backup_.take
     (
         ps_, runTime_.value() - dt, runTime_.timeIndex() - 1,
@@ -523,10 +596,14 @@ void Foam::SPH::sphSystemD<D>::evolve()
     );
     damping_.apply(ps_, dt);
 
-    monitor_.stepDone(ps_.nFluid());
+    monitor_.stepDone
+    (
+        domain_ ? returnReduce(ps_.nFluid(), sumOp<label>()) : ps_.nFluid()
+    );
 
-    const label bad = checkState();
-    if (bad >= 0)
+    bool anyBad = false;
+    const label bad = checkState(anyBad);
+    if (anyBad)
     {
         particleSet<D> lastGood(backup_.state(ps_));
         const string where
@@ -538,12 +615,31 @@ void Foam::SPH::sphSystemD<D>::evolve()
                 openBoundaryBackup_
             )
         );
+        // The particle that failed: this rank's, else that of the lowest
+        // rank that has one (every rank stops with the same message)
+        List<string> failed(Pstream::nProcs());
+        if (bad >= 0)
+        {
+            OStringStream os;
+            os  << "particle " << ps_.id[bad] << " has rho = " << ps_.rho[bad]
+                << ", U = (" << ps_.U[bad][0] << " " << ps_.U[bad][1]
+                << "...), x = (" << ps_.x[bad][0] << " " << ps_.x[bad][1]
+                << "...)";
+            failed[Pstream::myProcNo()] = os.str();
+        }
+        if (domain_)
+        {
+            Pstream::gatherList(failed);
+            Pstream::scatterList(failed);
+        }
+        string which;
+        forAll(failed, p)
+        {
+            if (which.empty()) which = failed[p];
+        }
         FatalErrorInFunction
             << "Blow-up at step " << runTime_.timeIndex()
-            << " (time " << runTime_.value() << "): particle "
-            << ps_.id[bad] << " has rho = " << ps_.rho[bad] << ", U = ("
-            << ps_.U[bad][0] << " " << ps_.U[bad][1] << "...), x = ("
-            << ps_.x[bad][0] << " " << ps_.x[bad][1] << "...)" << nl
+            << " (time " << runTime_.value() << "): " << which.c_str() << nl
             << "    The last good state (time " << backup_.time()
             << ") " << where.c_str() << nl
             << "    Reduce maxCo or check the speed of sound." << nl
@@ -556,6 +652,9 @@ void Foam::SPH::sphSystemD<D>::evolve()
 
     updateMaxima();
     monitor_.checkMach(umax_/settings_.eos().c0());
+
+    // The halos of the end of the step, for the function objects' sampling
+    if (domain_) domain_->buildHalos(ps_, std::vector<vec>());
 }
 
 
@@ -584,8 +683,10 @@ void Foam::SPH::sphSystemD<D>::writeParticles()
         openBoundaries_.state()
     );
     lastWriteIndex_ = runTime_.timeIndex();
-    Info<< "Wrote " << ps_.nOwned << " particles to "
-        << runTime_.timeName() << endl;
+    Info<< "Wrote "
+        << (domain_ ? returnReduce(ps_.nOwned, sumOp<label>()) : ps_.nOwned)
+        << " particles to " << runTime_.timeName()
+        << (domain_ ? " (processor directories)" : "") << endl;
 
     if (settings_.writeVTK())
     {
@@ -612,15 +713,28 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
             rmax = std::max(rmax, ps_.rho[i]);
         }
     }
+    label nAll = ps_.nOwned;
+    label guarded = settings_.walls().guardCorrections();
+    if (domain_)
+    {
+        reduce(rmin, minOp<double>());
+        reduce(rmax, maxOp<double>());
+        reduce(nAll, sumOp<label>());
+        reduce(guarded, sumOp<label>());
+    }
     monitor_.report
     (
         runMonitor::snapshot
         {
-            ps_.nOwned, umax_, settings_.eos().c0(), rmin, rmax,
-            settings_.walls().guardCorrections(), force ? sampling_.fluidMass() : 0
+            nAll, umax_, settings_.eos().c0(), rmin, rmax,
+            guarded, force ? sampling_.fluidMass() : 0
         },
         force
     );
+    if (force && domain_)
+    {
+        domain_->report(monitor_.steps(), monitor_.wallTime());
+    }
     if (openBoundaries_.active())
     {
         scalar domainMass;

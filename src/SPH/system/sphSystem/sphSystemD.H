@@ -37,6 +37,7 @@ License
 #include "dampingZones.H"
 #include "openBoundarySet.H"
 #include "periodicHalos.H"
+#include "parallelDomain.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,6 +86,10 @@ private:
 
         //- Inflow and outflow boundaries and their buffer particles
         openBoundarySet openBoundaries_;
+
+
+        //- The subdomains of a parallel run (null in serial)
+        autoPtr<parallelDomain<D>> domain_;
 
 
     // State
@@ -151,8 +156,13 @@ private:
         //- Steps 1-4
         void evaluate();
 
-        //- Returns the owned fluid particle that failed, or -1
-        label checkState() const;
+        //- Returns the owned fluid particle that failed, or -1; sets
+        //  anyBad when one failed on any rank
+        label checkState(bool& anyBad) const;
+
+        //- A parallel run: the features it does not have yet refused, the
+        //  subdomains made and the particles sent to their ranks
+        void startParallel();
 
         void removeEscaped();
 

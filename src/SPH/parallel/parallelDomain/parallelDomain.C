@@ -1,0 +1,693 @@
+// This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+#include "parallelDomain.H"
+#include "decompositionMethod.H"
+#include "PstreamBuffers.H"
+#include "PstreamReduceOps.H"
+#include "ListOps.H"
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+double seconds()
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now().time_since_epoch()
+    ).count();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<int D>
+Foam::SPH::parallelDomain<D>::parallelDomain
+(
+    const Time& runTime,
+    const periodicBox<D>& box,
+    const double R,
+    const double dx
+)
+:
+    decompDict_
+    (
+        IOobject
+        (
+            "decomposeParDict", runTime.system(), runTime,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        )
+    ),
+    box_(box),
+    R_(R),
+    skin_(dx),
+    balanceThreshold_(decompDict_.getOrDefault<scalar>("balanceThreshold", 0.1)),
+    nCells_(1)
+{
+    const label nDomains = decompositionMethod::nDomains(decompDict_);
+    if (nDomains != Pstream::nProcs())
+    {
+        FatalIOErrorInFunction(decompDict_)
+            << "Entry 'numberOfSubdomains' " << nDomains << " of "
+            << decompDict_.objectPath() << " does not match the "
+            << Pstream::nProcs() << " ranks of the run (mpirun -np)"
+            << exit(FatalIOError);
+    }
+    if (!(balanceThreshold_ >= 0) || !std::isfinite(balanceThreshold_))
+    {
+        FatalIOErrorInFunction(decompDict_)
+            << "Entry 'balanceThreshold' must be 0 (never re-decompose) or"
+            << " a positive fraction, found " << balanceThreshold_
+            << exit(FatalIOError);
+    }
+    const scalar cellSize =
+        decompDict_.getOrDefault<scalar>("cellSize", 4*dx);
+    if (!(cellSize > 0) || !std::isfinite(cellSize))
+    {
+        FatalIOErrorInFunction(decompDict_)
+            << "Entry 'cellSize' must be a positive length [m], found "
+            << cellSize << exit(FatalIOError);
+    }
+    // Cells of at least R + skin: a particle's halo ranks are those of the
+    // 3^D cells around its own
+    const double S = std::max(double(cellSize), R_ + skin_);
+    for (int d = 0; d < D; ++d)
+    {
+        const double L = box_.length(d);
+        n_[d] = std::max(label(1), label(std::floor(L/S)));
+        side_[d] = L/n_[d];
+        nCells_ *= n_[d];
+    }
+    owner_.setSize(nCells_, 0);
+    sendIdx_.resize(Pstream::nProcs());
+    sendShift_.resize(Pstream::nProcs());
+    recvStart_.assign(Pstream::nProcs(), 0);
+    recvCount_.assign(Pstream::nProcs(), 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<int D>
+std::array<Foam::label, D>
+Foam::SPH::parallelDomain<D>::cellIndices(const vec& x) const
+{
+    std::array<label, D> c;
+    for (int d = 0; d < D; ++d)
+    {
+        label k = label(std::floor((x[d] - box_.lo[d])/side_[d]));
+        if (box_.periodic[d])
+        {
+            k %= n_[d];
+            if (k < 0) k += n_[d];
+        }
+        c[d] = std::min(std::max(k, label(0)), n_[d] - 1);
+    }
+    return c;
+}
+
+
+template<int D>
+Foam::label Foam::SPH::parallelDomain<D>::flat
+(
+    const std::array<label, D>& c
+) const
+{
+    label k = c[D - 1];
+    for (int d = D - 2; d >= 0; --d) k = k*n_[d] + c[d];
+    return k;
+}
+
+
+template<int D>
+Foam::label Foam::SPH::parallelDomain<D>::recordSize
+(
+    const particleSet<D>& ps
+)
+{
+    return 3*D + 5 + label(ps.scalars.size()) + D*label(ps.vectors.size());
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::pack
+(
+    const particleSet<D>& ps,
+    const label i,
+    const vec& shift,
+    double* r
+)
+{
+    for (int d = 0; d < D; ++d) *r++ = ps.x[i][d] + shift[d];
+    for (int d = 0; d < D; ++d) *r++ = ps.U[i][d];
+    for (int d = 0; d < D; ++d) *r++ = ps.Uw[i][d];
+    *r++ = ps.rho[i];
+    *r++ = ps.p[i];
+    *r++ = ps.m[i];
+    *r++ = ps.type[i];
+    *r++ = ps.id[i];
+    for (const auto& f : ps.scalars) *r++ = f.second[i];
+    for (const auto& f : ps.vectors)
+    {
+        for (int d = 0; d < D; ++d) *r++ = f.second[i][d];
+    }
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::unpack
+(
+    particleSet<D>& ps,
+    const label k,
+    const double* r
+)
+{
+    for (int d = 0; d < D; ++d) ps.x[k][d] = *r++;
+    for (int d = 0; d < D; ++d) ps.U[k][d] = *r++;
+    for (int d = 0; d < D; ++d) ps.Uw[k][d] = *r++;
+    ps.rho[k] = *r++;
+    ps.p[k] = *r++;
+    ps.m[k] = *r++;
+    ps.type[k] = std::uint8_t(*r++);
+    ps.id[k] = label(*r++);
+    for (auto& f : ps.scalars) f.second[k] = *r++;
+    for (auto& f : ps.vectors)
+    {
+        for (int d = 0; d < D; ++d) f.second[k][d] = *r++;
+    }
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::exchange
+(
+    const List<List<scalar>>& send,
+    List<List<scalar>>& recv
+)
+{
+    const double t0 = seconds();
+    const label me = Pstream::myProcNo();
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(send, p)
+    {
+        if (p != me && send[p].size())
+        {
+            UOPstream os(p, buffers);
+            os << send[p];
+            traffic_.haloBytes += send[p].size()*sizeof(scalar);
+        }
+    }
+    labelList recvSizes;
+    buffers.finishedSends(recvSizes);
+    recv.setSize(Pstream::nProcs());
+    forAll(recv, p)
+    {
+        recv[p].clear();
+        if (p != me && recvSizes[p])
+        {
+            UIPstream is(p, buffers);
+            is >> recv[p];
+        }
+    }
+    traffic_.exchanges += 1;
+    traffic_.seconds += seconds() - t0;
+}
+
+
+template<int D>
+Foam::label Foam::SPH::parallelDomain<D>::append
+(
+    particleSet<D>& ps,
+    const List<List<scalar>>& recv,
+    const bool owned
+)
+{
+    const label rec = recordSize(ps);
+    label total = 0;
+    forAll(recv, p)
+    {
+        if (recv[p].size() % rec)
+        {
+            FatalErrorInFunction
+                << "Rank " << p << " sent " << recv[p].size() << " values,"
+                << " not whole records of " << rec << " (the ranks' particle"
+                << " fields differ)" << abort(FatalError);
+        }
+        total += recv[p].size()/rec;
+    }
+    const label n0 = ps.size();
+    ps.resize(n0 + total);
+    label k = n0;
+    forAll(recv, p)
+    {
+        const label np = recv[p].size()/rec;
+        if (!owned)
+        {
+            recvStart_[p] = k;
+            recvCount_[p] = np;
+        }
+        const double* r = recv[p].cdata();
+        for (label e = 0; e < np; ++e) unpack(ps, k++, r + e*rec);
+    }
+    if (owned) ps.nOwned = n0 + total;
+    return total;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::decompose(const particleSet<D>& ps)
+{
+    scalarField count(nCells_, 0);
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        count[flat(cellIndices(ps.x[i]))] += 1;
+    }
+    Pstream::listCombineGather(count, plusEqOp<scalar>());
+
+    if (Pstream::master())
+    {
+        // The cells that hold particles, decomposed on the master alone
+        // (the methods' own parallel paths would gather them again)
+        labelList index(nCells_, -1);
+        DynamicList<label> cells;
+        forAll(count, c)
+        {
+            if (count[c] > 0)
+            {
+                index[c] = cells.size();
+                cells.append(c);
+            }
+        }
+        std::array<label, D> stride;
+        stride[0] = 1;
+        for (int d = 1; d < D; ++d) stride[d] = stride[d - 1]*n_[d - 1];
+        const auto indices = [&](label c)
+        {
+            std::array<label, D> ci;
+            for (int d = 0; d < D; ++d) { ci[d] = c % n_[d]; c /= n_[d]; }
+            return ci;
+        };
+        pointField centres(cells.size(), Zero);
+        scalarField weights(cells.size());
+        labelListList cellCells(cells.size());
+        forAll(cells, k)
+        {
+            const std::array<label, D> ci(indices(cells[k]));
+            for (int d = 0; d < D; ++d)
+            {
+                centres[k][d] = box_.lo[d] + (ci[d] + 0.5)*side_[d];
+            }
+            weights[k] = count[cells[k]];
+            DynamicList<label> nbrs;
+            label nStencil = 1;
+            for (int d = 0; d < D; ++d) nStencil *= 3;
+            for (label o = 0; o < nStencil; ++o)
+            {
+                label oo = o, c = 0;
+                bool inside = true, self = true;
+                for (int d = 0; d < D; ++d)
+                {
+                    const label off = oo % 3 - 1;
+                    oo /= 3;
+                    self = self && off == 0;
+                    label cd = ci[d] + off;
+                    if (box_.periodic[d]) cd = (cd + n_[d]) % n_[d];
+                    inside = inside && cd >= 0 && cd < n_[d];
+                    c += cd*stride[d];
+                }
+                if (self || !inside || index[c] < 0) continue;
+                if (!nbrs.found(index[c])) nbrs.append(index[c]);
+            }
+            cellCells[k].transfer(nbrs);
+        }
+
+        const bool parRun = UPstream::parRun();
+        UPstream::parRun() = false;
+        autoPtr<decompositionMethod> method
+        (
+            decompositionMethod::New(decompDict_)
+        );
+        const labelList proc(method->decompose(cellCells, centres, weights));
+        UPstream::parRun() = parRun;
+
+        // Every cell: its own rank, else the nearest decomposed cell's
+        // (breadth first over the faces of the lattice)
+        owner_ = -1;
+        std::deque<label> front;
+        forAll(cells, k)
+        {
+            owner_[cells[k]] = proc[k];
+            front.push_back(cells[k]);
+        }
+        while (!front.empty())
+        {
+            const label c = front.front();
+            front.pop_front();
+            const std::array<label, D> ci(indices(c));
+            for (int d = 0; d < D; ++d)
+            {
+                for (const label off : {-1, 1})
+                {
+                    label cd = ci[d] + off;
+                    if (box_.periodic[d]) cd = (cd + n_[d]) % n_[d];
+                    if (cd < 0 || cd >= n_[d]) continue;
+                    const label cn = c + (cd - ci[d])*stride[d];
+                    if (owner_[cn] < 0)
+                    {
+                        owner_[cn] = owner_[c];
+                        front.push_back(cn);
+                    }
+                }
+            }
+        }
+        forAll(owner_, c)
+        {
+            if (owner_[c] < 0) owner_[c] = 0;
+        }
+    }
+    Pstream::scatter(owner_);
+}
+
+
+template<int D>
+Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
+{
+    ps.clearHalos();
+    const label me = Pstream::myProcNo();
+    const label rec = recordSize(ps);
+    List<DynamicList<scalar>> out(Pstream::nProcs());
+    std::vector<bool> keep(ps.nOwned, true);
+    label nSent = 0;
+    std::vector<double> r(rec);
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        const label p = ownerOf(ps.x[i]);
+        if (p == me) continue;
+        keep[i] = false;
+        ++nSent;
+        pack(ps, i, vec::zero(), r.data());
+        for (const double v : r) out[p].append(v);
+    }
+    const label moved = returnReduce(nSent, sumOp<label>());
+    if (!moved) return 0;
+
+    List<List<scalar>> send(Pstream::nProcs()), recv;
+    forAll(out, p) send[p].transfer(out[p]);
+    exchange(send, recv);
+    ps.compact(keep);
+    append(ps, recv, true);
+    traffic_.migrated += nSent;
+    return moved;
+}
+
+
+template<int D>
+double Foam::SPH::parallelDomain<D>::imbalance(const label nOwned)
+{
+    const scalar nMax = returnReduce(scalar(nOwned), maxOp<scalar>());
+    const scalar nSum = returnReduce(scalar(nOwned), sumOp<scalar>());
+    return nSum > 0 ? nMax*Pstream::nProcs()/nSum - 1 : 0;
+}
+
+
+template<int D>
+bool Foam::SPH::parallelDomain<D>::balance
+(
+    particleSet<D>& ps,
+    const label step
+)
+{
+    if (!(balanceThreshold_ > 0)) return false;
+    const double before = imbalance(ps.nOwned);
+    if (before <= balanceThreshold_) return false;
+    decompose(ps);
+    const label moved = migrate(ps);
+    const double after = imbalance(ps.nOwned);
+    ++traffic_.balances;
+    Info<< "Load balance at step " << step << ": the largest rank held "
+        << 100*before << " % more particles than the mean (balanceThreshold "
+        << balanceThreshold_ << "): decomposed again, " << moved
+        << " particles moved, now " << 100*after << " %" << endl;
+    return true;
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::buildHalos
+(
+    particleSet<D>& ps,
+    const std::vector<vec>& x0
+)
+{
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    const label n = ps.nOwned;
+
+    // A particle further than the skin from where it was at the last
+    // migration could miss neighbours: an error, not a wrong answer
+    if (label(x0.size()) == n)
+    {
+        double worst = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            double r2 = 0;
+            for (int d = 0; d < D; ++d)
+            {
+                double s = ps.x[i][d] - x0[i][d];
+                if (box_.periodic[d])
+                {
+                    const double L = box_.length(d);
+                    s -= L*std::round(s/L);
+                }
+                r2 += s*s;
+            }
+            worst = std::max(worst, r2);
+        }
+        worst = std::sqrt(returnReduce(worst, maxOp<double>()));
+        if (worst > skin_)
+        {
+            FatalErrorInFunction
+                << "A particle moved " << worst << " m within one step, more"
+                << " than the halo skin " << skin_ << " m (dx) of a parallel"
+                << " run: reduce maxCo or maxDeltaT" << exit(FatalError);
+        }
+    }
+
+    for (label p = 0; p < nProcs; ++p)
+    {
+        sendIdx_[p].clear();
+        sendShift_[p].clear();
+    }
+    label nStencil = 1;
+    for (int d = 0; d < D; ++d) nStencil *= 3;
+    const double reach2 = (R_ + skin_)*(R_ + skin_);
+
+    // (rank, shift) pairs of one particle, without repeats
+    std::vector<std::pair<label, vec>> targets;
+    std::vector<std::pair<label, vec>> images;
+    for (label i = 0; i < n; ++i)
+    {
+        // The position wrapped into the box (the evaluations wrap before;
+        // the halos of the step's end are made from unwrapped positions)
+        vec y = ps.x[i], wrap = vec::zero();
+        for (int d = 0; d < D; ++d)
+        {
+            if (!box_.periodic[d]) continue;
+            const double L = box_.length(d);
+            while (y[d] < box_.lo[d]) { y[d] += L; wrap[d] += L; }
+            while (y[d] >= box_.hi[d]) { y[d] -= L; wrap[d] -= L; }
+        }
+        const std::array<label, D> ci(cellIndices(y));
+        targets.clear();
+        for (label o = 0; o < nStencil; ++o)
+        {
+            label oo = o;
+            std::array<label, D> cn;
+            vec s = vec::zero();
+            bool inside = true;
+            for (int d = 0; d < D; ++d)
+            {
+                cn[d] = ci[d] + oo % 3 - 1;
+                oo /= 3;
+                if (box_.periodic[d])
+                {
+                    if (cn[d] < 0) { cn[d] += n_[d]; s[d] = box_.length(d); }
+                    else if (cn[d] >= n_[d]) { cn[d] -= n_[d]; s[d] = -box_.length(d); }
+                }
+                inside = inside && cn[d] >= 0 && cn[d] < n_[d];
+            }
+            if (!inside) continue;
+            const label r = owner_[flat(cn)];
+            // Distance from the shifted particle to the cell's box
+            double d2 = 0;
+            for (int d = 0; d < D; ++d)
+            {
+                const double ys = y[d] + s[d];
+                const double lo = box_.lo[d] + cn[d]*side_[d];
+                const double e =
+                    std::max(std::max(lo - ys, ys - (lo + side_[d])), 0.0);
+                d2 += e*e;
+            }
+            if (d2 >= reach2) continue;
+            // The shift from the stored position
+            s += wrap;
+            bool zero = true;
+            for (int d = 0; d < D; ++d) zero = zero && s[d] == 0;
+            if (r == me && zero) continue;
+            bool seen = false;
+            for (const auto& t : targets)
+            {
+                bool same = t.first == r;
+                for (int d = 0; d < D; ++d) same = same && t.second[d] == s[d];
+                seen = seen || same;
+            }
+            if (!seen) targets.emplace_back(r, s);
+        }
+        for (const auto& t : targets)
+        {
+            if (t.first == me)
+            {
+                images.emplace_back(i, t.second);
+            }
+            else
+            {
+                sendIdx_[t.first].push_back(i);
+                sendShift_[t.first].push_back(t.second);
+            }
+        }
+    }
+    // Local images first (haloSource), then the other ranks' particles
+    for (const auto& im : images) ps.addHalo(im.first, im.second);
+    images.clear();
+
+    ps.remote = this;
+    const label rec = recordSize(ps);
+    List<List<scalar>> send(nProcs), recv;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        const label ns = label(sendIdx_[p].size());
+        send[p].setSize(ns*rec);
+        for (label k = 0; k < ns; ++k)
+        {
+            pack(ps, sendIdx_[p][k], sendShift_[p][k], send[p].data() + k*rec);
+        }
+        traffic_.haloSent += ns;
+    }
+    exchange(send, recv);
+    recvStart_.assign(nProcs, ps.size());
+    recvCount_.assign(nProcs, 0);
+    append(ps, recv, false);
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::refresh(particleSet<D>& ps)
+{
+    const label nProcs = Pstream::nProcs();
+    const label rec = recordSize(ps);
+    List<List<scalar>> send(nProcs), recv;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        const label ns = label(sendIdx_[p].size());
+        send[p].setSize(ns*rec);
+        double* r = send[p].data();
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < ns; ++k)
+        {
+            pack(ps, sendIdx_[p][k], sendShift_[p][k], r + k*rec);
+        }
+        traffic_.haloSent += ns;
+    }
+    exchange(send, recv);
+    for (label p = 0; p < nProcs; ++p)
+    {
+        if
+        (
+            recv[p].size() != recvCount_[p]*rec
+         || recvStart_[p] + recvCount_[p] > ps.size()
+        )
+        {
+            FatalErrorInFunction
+                << "Rank " << p << " refreshed " << recv[p].size()/rec
+                << " halo particles, " << recvCount_[p] << " expected"
+                << abort(FatalError);
+        }
+        const double* r = recv[p].cdata();
+        const label k0 = recvStart_[p];
+        #pragma omp parallel for schedule(static)
+        for (label e = 0; e < recvCount_[p]; ++e)
+        {
+            unpack(ps, k0 + e, r + e*rec);
+        }
+    }
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::reverseOr(std::vector<std::uint8_t>& flags)
+{
+    const label nProcs = Pstream::nProcs();
+    List<List<scalar>> send(nProcs), recv;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        send[p].setSize(recvCount_[p]);
+        for (label e = 0; e < recvCount_[p]; ++e)
+        {
+            send[p][e] = flags[recvStart_[p] + e];
+        }
+    }
+    exchange(send, recv);
+    for (label p = 0; p < nProcs; ++p)
+    {
+        const std::vector<label>& idx = sendIdx_[p];
+        if (recv[p].size() != label(idx.size()))
+        {
+            FatalErrorInFunction
+                << "Rank " << p << " returned " << recv[p].size()
+                << " flags for " << idx.size() << " halo particles"
+                << abort(FatalError);
+        }
+        forAll(recv[p], k)
+        {
+            if (recv[p][k] != 0) flags[idx[k]] = 1;
+        }
+    }
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::report
+(
+    const label steps,
+    const double runSeconds
+) const
+{
+    const double per = std::max(steps, label(1));
+    const double sent = returnReduce(traffic_.haloSent, sumOp<double>());
+    const double bytes = returnReduce(traffic_.haloBytes, sumOp<double>());
+    const double moved = returnReduce(traffic_.migrated, sumOp<double>());
+    const double tMax = returnReduce(traffic_.seconds, maxOp<double>());
+    Info<< "Parallel: " << Pstream::nProcs() << " ranks, lattice of "
+        << nCells_ << " cells; per step over all ranks: "
+        << sent/per << " halo particles sent (" << bytes/per/1024
+        << " KiB), " << moved/per << " migrated; exchanges "
+        << traffic_.exchanges/per << " per step, " << tMax/per*1e3
+        << " ms per step on the slowest rank ("
+        << (runSeconds > 0 ? 100*tMax/runSeconds : 0) << " % of the run); "
+        << traffic_.balances << " re-decompositions" << endl;
+}
+
+
+// * * * * * * * * * * * * * * Explicit Instantiation  * * * * * * * * * * //
+
+template class Foam::SPH::parallelDomain<2>;
+template class Foam::SPH::parallelDomain<3>;
+
+// ************************************************************************* //

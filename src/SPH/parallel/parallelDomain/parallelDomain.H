@@ -1,0 +1,234 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::SPH::parallelDomain
+
+Description
+    The subdomains of a parallel run (mpirun -np N sphFoam -parallel) and the
+    particles' traffic between them, on OpenFOAM's Pstream.
+
+    Ownership: the domain is covered by a lattice of cells of side
+    S >= R + skin (R the kernel support, skin one dx), S >= cellSize of
+    system/decomposeParDict (default 4 dx).  Each cell belongs to one rank:
+    the cells that hold particles are decomposed by the dictionary's method
+    (OpenFOAM's decompositionMethod: simple, hierarchical, scotch, manual,
+    ...) with their particle counts as weights and their 3^D - 1 neighbours
+    as the graph; an empty cell takes the rank of the nearest cell that has
+    one (breadth first over the lattice), so that particles may move into
+    it.  A particle belongs to the rank of its cell.
+
+    Each step (sphSystemD::evolve), before the step's backup:
+      - migrate(): the particles whose cell belongs to another rank are sent
+        there with every field (the rates of the last step too);
+      - balance(): when the largest rank holds more than (1 + threshold)
+        times the mean number of particles, the cells are decomposed again
+        with the present counts and the particles migrate.
+    Within the step a particle moves less than the skin (checked: a larger
+    move is an error, not a silently missed neighbour), so each rank's pair
+    loops see every neighbour of its particles in its halos:
+      - buildHalos() (each evaluation, after the cell order): every owned
+        particle within R + skin of a cell of rank r is sent to r, shifted by
+        +-L where the lattice wraps along a periodic direction (an image for
+        its own rank is a local halo, as in serial);
+      - refresh() (through particleSet::updateHalos, after the state and
+        the pre-passes): the same particles again with their new values;
+      - reverseOr(): flags set on halo entries go back to their owners
+        (the Adami pre-pass's near-wall flags).
+    Every exchange is collective: each rank calls it, with or without
+    particles to send.
+
+    Entries of system/decomposeParDict read here (besides the method's own):
+    \table
+        Property           | Description                           | Required | Default
+        numberOfSubdomains | must equal the number of ranks        | yes |
+        method             | decompositionMethod                   | yes |
+        cellSize           | lattice cell side [m] (at least R + dx) | no | 4 dx
+        balanceThreshold   | re-decompose above this imbalance (0: never) | no | 0.1
+    \endtable
+
+SourceFiles
+    parallelDomain.C
+
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPH_parallelDomain_H
+#define SPH_parallelDomain_H
+
+#include "particleSet.H"
+#include "periodicHalos.H"
+#include "IOdictionary.H"
+#include "Time.H"
+#include <vector>
+#include <array>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+
+template<int D>
+class parallelDomain
+:
+    public remoteHalos<D>
+{
+public:
+
+    typedef Vec<D> vec;
+
+    //- Counts of the traffic, summed over the run (this rank's)
+    struct traffic
+    {
+        double haloSent = 0;        // halo particles sent (builds and refreshes)
+        double haloBytes = 0;
+        double migrated = 0;        // particles sent by migration
+        double exchanges = 0;       // collective exchanges
+        double seconds = 0;         // wall time in them
+        label balances = 0;         // re-decompositions
+    };
+
+
+private:
+
+    // Settings
+
+        //- system/decomposeParDict (read on every rank)
+        IOdictionary decompDict_;
+
+        //- The domain and its periodic directions
+        const periodicBox<D> box_;
+
+        //- Kernel support and the largest move within a step [m]
+        const double R_;
+        const double skin_;
+
+        //- Re-decompose above this imbalance (0: never)
+        double balanceThreshold_;
+
+
+    // Lattice
+
+        std::array<label, D> n_;
+        vec side_;
+        label nCells_;
+
+        //- The rank of each cell
+        labelList owner_;
+
+
+    // Halo plan (this rank's, rebuilt each evaluation)
+
+        //- Per rank: the owned entries sent and their shifts
+        std::vector<std::vector<label>> sendIdx_;
+        std::vector<std::vector<vec>> sendShift_;
+
+        //- Per rank: where its entries start in the particle set, and how
+        //  many
+        std::vector<label> recvStart_;
+        std::vector<label> recvCount_;
+
+        traffic traffic_;
+
+
+    // Private Member Functions
+
+        //- The cell of x (clamped to the lattice; wrapped along periodic
+        //  directions) as lattice indices, and its flat index
+        std::array<label, D> cellIndices(const vec& x) const;
+        label flat(const std::array<label, D>& c) const;
+
+        //- Doubles per particle record (every field of the set)
+        static label recordSize(const particleSet<D>& ps);
+        static void pack
+        (
+            const particleSet<D>& ps, const label i, const vec& shift,
+            double* r
+        );
+        static void unpack(particleSet<D>& ps, const label k, const double* r);
+
+        //- Send send[p] to each rank p, receive recv[p] from each
+        void exchange
+        (
+            const List<List<scalar>>& send,
+            List<List<scalar>>& recv
+        );
+
+        //- Append the records of recv to the set (the owned part when
+        //  owned, else halos); records per rank in recvStart_/recvCount_
+        //  when halos
+        label append
+        (
+            particleSet<D>& ps,
+            const List<List<scalar>>& recv,
+            const bool owned
+        );
+
+
+public:
+
+    //- Construct for the domain box, support R and spacing dx; reads and
+    //  checks system/decomposeParDict (numberOfSubdomains against the
+    //  number of ranks)
+    parallelDomain
+    (
+        const Time& runTime,
+        const periodicBox<D>& box,
+        const double R,
+        const double dx
+    );
+
+    virtual ~parallelDomain() = default;
+
+
+    // Member Functions
+
+        //- The cells' ranks from the particles' present counts (collective)
+        void decompose(const particleSet<D>& ps);
+
+        //- Send the owned particles whose cell is another rank's to it;
+        //  returns the number moved over all ranks (collective)
+        label migrate(particleSet<D>& ps);
+
+        //- Re-decompose and migrate when the imbalance passes the
+        //  threshold; returns whether it did (collective)
+        bool balance(particleSet<D>& ps, const label step);
+
+        //- The halos of the owned particles (the set's halos cleared,
+        //  positions wrapped): local images and those from other ranks.
+        //  x0: the owned positions at the last migration (empty: no check)
+        void buildHalos
+        (
+            particleSet<D>& ps,
+            const std::vector<vec>& x0
+        );
+
+        //- remoteHalos
+        virtual void refresh(particleSet<D>& ps);
+        virtual void reverseOr(std::vector<std::uint8_t>& flags);
+
+        //- The rank that owns position x
+        label ownerOf(const vec& x) const { return owner_[flat(cellIndices(x))]; }
+
+        //- Lattice cells and side (for the log)
+        label nCells() const { return nCells_; }
+        const vec& side() const { return side_; }
+
+        //- The largest rank's share of the particles over the mean
+        static double imbalance(const label nOwned);
+
+        const traffic& counts() const { return traffic_; }
+
+        //- The run's traffic per step, in the log (collective)
+        void report(const label steps, const double runSeconds) const;
+};
+
+
+} // End namespace SPH
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
