@@ -69,11 +69,23 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
 
     // One run per case, before anything is read or tidied
+    if (Pstream::parRun() && !isDir(args.path()))
+    {
+        FatalErrorInFunction
+            << "Rank " << Pstream::myProcNo() << " has no processor directory "
+            << args.path() << ": decompose the case with sphDecompose for "
+            << Pstream::nProcs() << " ranks" << exit(FatalError);
+    }
+
     SPH::caseLock lock(args.path(), "sphFoam");
 
     // Tidy up after a run that was killed while writing, before Time picks
     // the latest time directory
     SPH::cloudIO::recover(args.path());
+    if (Pstream::parRun())
+    {
+        SPH::cloudIO::recoverParallel(args.path(), args.globalPath());
+    }
 
     // The time controls, before Time reads (and traps or loops on) them
     SPH::dictionaryCheck::checkControlDict(args.globalPath());

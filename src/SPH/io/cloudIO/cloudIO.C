@@ -3,6 +3,10 @@
 #include "IFstream.H"
 #include "OFstream.H"
 #include "OSspecific.H"
+#include "dictionaryCheck.H"
+#include "Tuple2.H"
+#include "DynamicList.H"
+#include "PstreamReduceOps.H"
 #include <cstdio>
 #include <unistd.h>
 #include <sys/statvfs.h>
@@ -267,6 +271,42 @@ void Foam::SPH::cloudIO::recover(const fileName& casePath)
                     << endl;
                 std::rename((casePath/d).c_str(), timeDir.c_str());
             }
+        }
+    }
+}
+
+
+void Foam::SPH::cloudIO::recoverParallel
+(
+    const fileName& processorPath,
+    const fileName& casePath
+)
+{
+    dictionary control;
+    dictionaryCheck::preRead(casePath/"system"/"controlDict", control);
+    if (control.getOrDefault<word>("startFrom", "startTime") != "latestTime")
+    {
+        return;
+    }
+    // This rank's numbered time directories
+    DynamicList<Tuple2<scalar, fileName>> times;
+    for (const fileName& d : readDir(processorPath, fileName::DIRECTORY))
+    {
+        scalar t;
+        if (readScalar(d, t)) times.append(Tuple2<scalar, fileName>(t, d));
+    }
+    scalar latest = -GREAT;
+    for (const auto& t : times) latest = max(latest, t.first());
+    const scalar common = returnReduce(latest, minOp<scalar>());
+    for (const auto& t : times)
+    {
+        if (t.first() > common)
+        {
+            Pout<< "Removing " << processorPath/t.second() << ": not every"
+                << " rank wrote time " << t.second() << " (the run stopped"
+                << " during the write); the run starts from the latest time"
+                << " that all wrote" << endl;
+            rmDir(processorPath/t.second());
         }
     }
 }

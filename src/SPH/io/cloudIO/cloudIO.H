@@ -137,6 +137,13 @@ void commit(const Time& runTime, const word& timeName);
 //  never arrived
 void recover(const fileName& casePath);
 
+//- A parallel run that starts from its latest time (collective, after
+//  recover on each processor directory): the times that not every rank
+//  has are removed, so that every rank starts from the latest time that
+//  all wrote (a run stopped during a write commits some ranks' directories
+//  and not the others')
+void recoverParallel(const fileName& processorPath, const fileName& casePath);
+
 //- A write of 'file' failed (errno as the failure left it): remove the
 //  unfinished directory 'unfinished' (a .writing directory; nothing if
 //  empty) and stop with the cause (e.g. "No space left on device") and the

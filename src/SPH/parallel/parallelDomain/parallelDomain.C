@@ -380,6 +380,10 @@ template<int D>
 Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
 {
     ps.clearHalos();
+    // Periodic positions wrapped here, not at each evaluation: a particle
+    // wrapped within a step would leave the neighbourhood of its rank's
+    // cells (its halos)
+    if (box_.any()) wrapPeriodic(ps, box_);
     const label me = Pstream::myProcNo();
     const label rec = recordSize(ps);
     List<DynamicList<scalar>> out(Pstream::nProcs());
@@ -449,6 +453,7 @@ void Foam::SPH::parallelDomain<D>::buildHalos
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
     const label n = ps.nOwned;
+    ps.clearHalos();
 
     // A particle further than the skin from where it was at the last
     // migration could miss neighbours: an error, not a wrong answer

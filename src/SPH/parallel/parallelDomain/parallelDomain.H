@@ -17,8 +17,10 @@ Description
     it.  A particle belongs to the rank of its cell.
 
     Each step (sphSystemD::evolve), before the step's backup:
-      - migrate(): the particles whose cell belongs to another rank are sent
-        there with every field (the rates of the last step too);
+      - migrate(): periodic positions are wrapped into the domain (here
+        only: a particle wrapped within a step would jump away from its
+        rank's cells), and the particles whose cell belongs to another rank
+        are sent there with every field (the rates of the last step too);
       - balance(): when the largest rank holds more than (1 + threshold)
         times the mean number of particles, the cells are decomposed again
         with the present counts and the particles migrate.
@@ -196,8 +198,8 @@ public:
         //  threshold; returns whether it did (collective)
         bool balance(particleSet<D>& ps, const label step);
 
-        //- The halos of the owned particles (the set's halos cleared,
-        //  positions wrapped): local images and those from other ranks.
+        //- The halos of the owned particles (those the set had are
+        //  dropped): local images and those from other ranks.
         //  x0: the owned positions at the last migration (empty: no check)
         void buildHalos
         (

@@ -14,7 +14,8 @@ Foam::SPH::fluidSampling<D>::fluidSampling
     const sphSettings& settings,
     const particleSet<D>& ps,
     const Vec<D>& g,
-    const autoPtr<parallelDomain<D>>& domain
+    const autoPtr<parallelDomain<D>>& domain,
+    const std::function<void()>& prepare
 )
 :
     settings_(settings),
@@ -22,7 +23,8 @@ Foam::SPH::fluidSampling<D>::fluidSampling
     dx_(settings.dx()),
     h_(settings.h()),
     g_(g),
-    domain_(domain)
+    domain_(domain),
+    prepare_(prepare)
 {}
 
 
@@ -31,6 +33,7 @@ Foam::SPH::fluidSampling<D>::fluidSampling
 template<int D>
 void Foam::SPH::fluidSampling<D>::buildSearch(cellList<D>& cl) const
 {
+    if (prepare_) prepare_();
     cl.build(ps_.x, ps_.size(), settings_.kern().support(h_));
 }
 

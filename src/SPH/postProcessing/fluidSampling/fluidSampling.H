@@ -37,6 +37,7 @@ License
 #include "sphSettings.H"
 #include "particleSampling.H"
 #include "parallelDomain.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,6 +63,10 @@ class fluidSampling
 
         //- The subdomains of a parallel run (null in serial)
         const autoPtr<parallelDomain<D>>& domain_;
+
+        //- Called before each sampling (the parallel run's halos made for
+        //  the present positions)
+        const std::function<void()> prepare_;
 
 
     // Private Member Functions
@@ -93,7 +98,8 @@ public:
         const sphSettings& settings,
         const particleSet<D>& ps,
         const Vec<D>& g,
-        const autoPtr<parallelDomain<D>>& domain
+        const autoPtr<parallelDomain<D>>& domain,
+        const std::function<void()>& prepare = std::function<void()>()
     );
 
 

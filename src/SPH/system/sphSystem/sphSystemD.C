@@ -25,7 +25,21 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
     umax_(0),
     amax_(0),
     wallSpeed_(0),
-    sampling_(settings_, ps_, g_, domain_),
+    samplingHalos_(true),
+    sampling_
+    (
+        settings_, ps_, g_, domain_,
+        [this]()
+        {
+            // The halos of the present positions, made when a function
+            // object samples (collective: every rank samples)
+            if (domain_ && !samplingHalos_)
+            {
+                domain_->buildHalos(ps_, std::vector<vec>());
+                samplingHalos_ = true;
+            }
+        }
+    ),
     monitor_(runTime, settings_.logInterval()),
     startTimeName_(runTime.timeName()),
     lastWriteIndex_(-1)
@@ -49,7 +63,9 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
 {
     const double R = settings_.kern().support(h_);
 
-    if (box_.any()) wrapPeriodic(ps_, box_);
+    // (a parallel run wraps at its migration only: within a step a
+    // particle stays next to its rank's cells)
+    if (box_.any() && !domain_) wrapPeriodic(ps_, box_);
 
     // Reorder the owned particles in cell order every reorderInterval
     // evaluations (the cell list is rebuilt every time; between reorders it
@@ -63,12 +79,16 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
         ps_.permute(cells_.order());
         backup_.permute(cells_.order());
     }
+    // The owned particles' state before the halos are made: the halos
+    // then carry it, with no refresh (one exchange less in parallel)
+    updateState();
     if (domain_)
     {
         // Local images and the other ranks' particles (the positions of
         // the step's start: the check that none moved beyond the skin)
         domain_->buildHalos(ps_, backup_.x());
         cells_.build(ps_.x, ps_.size(), R);
+        samplingHalos_ = true;
     }
     else if (box_.any())
     {
@@ -96,7 +116,6 @@ void Foam::SPH::sphSystemD<D>::updateState()
         // Volumes once per evaluation, not a division per pair
         V[i] = ps_.m[i]/ps_.rho[i];
     }
-    if (ps_.haloed()) ps_.updateHalos();
 }
 
 
@@ -120,7 +139,6 @@ template<int D>
 void Foam::SPH::sphSystemD<D>::evaluate()
 {
     updateNeighbours();
-    updateState();
     passes(true);
     // (buffer particles: values imposed, not integrated)
     openBoundaries_.zeroRates(ps_);
@@ -487,7 +505,6 @@ void Foam::SPH::sphSystemD<D>::initialise()
     if (ratesFromRestart_)
     {
         updateNeighbours();
-        updateState();
         passes(false);
         Info<< "    rates of the last step read from the restart time" << endl;
     }
@@ -653,8 +670,8 @@ void Foam::SPH::sphSystemD<D>::evolve()
     updateMaxima();
     monitor_.checkMach(umax_/settings_.eos().c0());
 
-    // The halos of the end of the step, for the function objects' sampling
-    if (domain_) domain_->buildHalos(ps_, std::vector<vec>());
+    // (the halos of the end of the step are made when sampled)
+    samplingHalos_ = false;
 }
 
 
@@ -731,9 +748,12 @@ void Foam::SPH::sphSystemD<D>::report(const bool force)
         },
         force
     );
-    if (force && domain_)
+    if (domain_)
     {
-        domain_->report(monitor_.steps(), monitor_.wallTime());
+        Info<< "    ranks " << Pstream::nProcs() << ": the largest holds "
+            << 100*parallelDomain<D>::imbalance(ps_.nOwned)
+            << " % more particles than the mean" << endl;
+        if (force) domain_->report(monitor_.steps(), monitor_.wallTime());
     }
     if (openBoundaries_.active())
     {

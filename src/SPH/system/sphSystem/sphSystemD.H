@@ -127,6 +127,11 @@ private:
 
     // Run
 
+        //- Whether the halos are those of the present positions (a
+        //  parallel run makes them again when the function objects sample
+        //  after a step)
+        bool samplingHalos_;
+
         //- The function objects' view of the particles
         const fluidSampling<D> sampling_;
 
@@ -146,7 +151,8 @@ private:
         //- Neighbour structures for the current positions
         void updateNeighbours();
 
-        //- p(rho), viscous velocity of fluid, halos
+        //- p(rho), V and the viscous velocity of the owned particles (called
+        //  by updateNeighbours before the halos are made)
         void updateState();
 
         //- The neighbour passes (ratePasses.H): pre-passes, and the rate
