@@ -30,6 +30,16 @@ complete uniform/sphOpenBoundaries; and the run that was killed and
 restarted ends as an uninterrupted one (the same ids, positions within
 1e-9 m, the same buffers).
 
+--ranks N: the same run decomposed (sphDecompose) and run as mpirun -np N
+sphFoam -parallel, the kills sent to the whole process group (mpirun and
+its ranks): each processor directory's times are checked as above (the
+particles of a processor: unique ids among the initial ones), the times
+that every processor has together hold the initial particles, a restart
+starts from the latest time that every processor has (one that only some
+processors wrote, the run killed between their commits, is removed by the
+restart), and the run that was killed ends as an uninterrupted serial run
+(the same particles, positions within 1e-9 m).
+
 Negative controls at the end: copies of a finished case with a time
 directory corrupted (U deleted, rho truncated, uniform/time deleted) and a
 restart log that starts from the wrong time must all be flagged.
@@ -60,6 +70,22 @@ FIELDS = ("positions", "U", "rho", "p", "mass", "type", "origId")
 RATES = ("dUdt", "dRhodt")
 FOOTER = b"// ************************************************************************* //\n"
 HIDDEN = re.compile(r"^\.(.+)\.(writing|old)$")
+
+
+def kill_session(sid):
+    """SIGKILL to every process of the session sid, as a batch system ends a
+    job (mpirun puts its ranks in process groups of their own, and a SIGKILL
+    to mpirun alone leaves them running)"""
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % d) as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            if int(fields[3]) == sid:
+                os.kill(int(d), signal.SIGKILL)
+        except (OSError, IndexError, ValueError):
+            pass
 
 
 def is_time_name(d):
@@ -165,8 +191,11 @@ class Validator:
     """Checks numbered time directories against the initial state 0; caches
     directories whose files have not changed since they were checked."""
 
-    def __init__(self, case, cloud="particles", open_boundaries=False, uniform_files=()):
+    def __init__(self, case, cloud="particles", open_boundaries=False, uniform_files=(), part=False):
         self.case, self.cloud = case, cloud
+        # part: a processor directory (its particles change; each time's
+        # are unique and among the initial ones of the whole case)
+        self.part = part
         self.uniform_files = uniform_files
         # open boundaries: the count changes, the ids of the particles
         # made are new; each time has the buffers' field openBoundary
@@ -175,6 +204,9 @@ class Validator:
         ref = self._read_cloud("0", None)
         self.n = len(ref["positions"])
         self.ids = np.sort(ref["origId"].astype(np.int64))
+        if part:
+            ref = Validator(os.path.dirname(case))._read_cloud("0", None)
+            self.ids = np.sort(ref["origId"].astype(np.int64))
         self.types = set(np.unique(ref["type"]).tolist())
 
     def _read_cloud(self, name, n):
@@ -209,9 +241,13 @@ class Validator:
         if self.cache.get(name) == sig:
             return None
         try:
-            c = self._read_cloud(name, None if self.open else self.n)
+            c = self._read_cloud(name, None if self.open or self.part else self.n)
             ids = np.sort(c["origId"].astype(np.int64))
-            if self.open:
+            if self.part:
+                if len(np.unique(ids)) != len(ids) or not np.isin(ids, self.ids).all():
+                    raise ValueError("origId not unique, or not among the initial particles")
+                self.last_ids = ids
+            elif self.open:
                 if len(np.unique(ids)) != len(ids):
                     raise ValueError("origId not unique")
                 if name != "0" and not (np.all(c["openBoundary"] >= -1) and np.all(c["openBoundary"] <= 1)):
@@ -259,6 +295,46 @@ class Validator:
     def check_all(self):
         """list of (name, problem) over all numbered time directories"""
         return [(d, p) for _, d in time_dirs(self.case) for p in [self.check_dir(d)] if p]
+
+
+class ParallelValidator:
+    """The processor directories of a decomposed case: each one's times as
+    Validator's (part=True), and the times that all have hold the initial
+    particles together"""
+
+    def __init__(self, case, ranks):
+        self.case = case
+        self.parts = [Validator(os.path.join(case, "processor%d" % k), part=True) for k in range(ranks)]
+        self.ids = self.parts[0].ids
+        self.n = len(self.ids)
+        self.union = {}
+
+    def common(self):
+        """sorted (value, name) of the times every processor has"""
+        sets = [set(time_dirs(v.case)) for v in self.parts]
+        return sorted(set.intersection(*sets))
+
+    def check_all(self):
+        bad = []
+        for k, v in enumerate(self.parts):
+            bad += [("processor%d/%s" % (k, d), p) for d, p in v.check_all()]
+        for _, name in self.common():
+            ids = []
+            for v in self.parts:
+                if v.check_dir(name) is None:
+                    ids.append(sphio_ids(v, name))
+            if len(ids) == len(self.parts):
+                allIds = np.sort(np.concatenate(ids))
+                if not np.array_equal(allIds, self.ids):
+                    bad.append((name, "the processors' particles together are not the initial ones"))
+        return bad
+
+
+def sphio_ids(v, name):
+    d = os.path.join(v.case, name, "lagrangian", v.cloud)
+    with open(os.path.join(d, "positions"), "rb") as f:
+        n = int(re.search(rb"\}\s*(?://[^\n]*\n)?\s*(\d+)", f.read()).group(1))
+    return read_strict(os.path.join(d, "origId"), n).astype(np.int64)
 
 
 def restart_start(case, name):
@@ -323,16 +399,26 @@ def make_case(name, fmt, args):
 
 
 def make_validator(path, args):
+    if args.ranks:
+        return ParallelValidator(path, args.ranks)
     if args.scene == "openStream":
         return Validator(path, open_boundaries=True, uniform_files=("sphOpenBoundaries",))
     return Validator(path)
 
 
 def run_format(fmt, args, rng, checks, stats):
-    case = make_case("killRestart_" + fmt + ("" if args.scene == "damBreak" else "_" + args.scene), fmt, args)
+    case = make_case("killRestart_" + fmt + ("" if args.scene == "damBreak" else "_" + args.scene)
+                     + ("_np%d" % args.ranks if args.ranks else ""), fmt, args)
     case.run("sphSetParticles")
     path = case.path
+    if args.ranks:
+        from parallelRun import decompose_dict
+        decompose_dict(path, args.ranks, "simple", {"n": (args.ranks, 1, 1)})
+        case.run("sphDecompose")
+    # where the writes go (the hidden directories of processor0's)
+    watch = os.path.join(path, "processor0") if args.ranks else path
     v = make_validator(path, args)
+    times = v.common if args.ranks else (lambda: time_dirs(path))
     endName = None
     print("  %s: %d particles, endTime %g, writeInterval %g" % (fmt, v.n, args.endTime, args.writeInterval))
 
@@ -344,10 +430,10 @@ def run_format(fmt, args, rng, checks, stats):
     hidden_seen_max = 0
     while True:
         k += 1
-        dirs = time_dirs(path)
+        dirs = times()
         latest = dirs[-1][1]
-        value, index = restart_start(path, latest)
-        before = hidden_dirs(path)
+        value, index = restart_start(watch, latest)
+        before = hidden_dirs(watch)
         mode = schedule[kills] if kills < len(schedule) else None
         # (the kills can outlast the run: from endTime the last run only
         # checks that the case is complete)
@@ -360,8 +446,12 @@ def run_format(fmt, args, rng, checks, stats):
         jitter = rng.uniform(0.0, 0.01)
         logname = os.path.join(path, "log.sphFoam.%02d" % k)
         t0 = time.time()
+        cmd = ["sphFoam", "-case", path]
+        if args.ranks:
+            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks)] + cmd + ["-parallel"]
         with open(logname, "w") as lf:
-            proc = subprocess.Popen(["sphFoam", "-case", path], stdout=lf, stderr=subprocess.STDOUT)
+            # (its own session: a kill reaches mpirun and its ranks)
+            proc = subprocess.Popen(cmd, stdout=lf, stderr=subprocess.STDOUT, start_new_session=True)
         killed = False
         # wait for the first step (so that the start can be checked), then
         # for the kill moment: 'random' after a random number of steps and a
@@ -382,7 +472,7 @@ def run_format(fmt, args, rng, checks, stats):
                         break
                     time.sleep(0.0005)
                 elif mode == "write":
-                    now = hidden_dirs(path)
+                    now = hidden_dirs(watch)
                     fresh = [d for d, s in now.items() if d.endswith(".writing") and before.get(d) != s]
                     seen_writes.update(fresh)
                     if len(seen_writes) > skip:
@@ -393,20 +483,24 @@ def run_format(fmt, args, rng, checks, stats):
                 else:
                     time.sleep(0.01)
         if proc.poll() is None and mode is not None:
-            os.kill(proc.pid, signal.SIGKILL)
+            kill_session(proc.pid)
             killed = True
         if proc.poll() is None and mode is None and time.time() - t0 >= 300:
-            os.kill(proc.pid, signal.SIGKILL)
+            kill_session(proc.pid)
         rc = proc.wait()
+        if args.ranks:
+            # (no rank left running before the next run)
+            kill_session(proc.pid)
+            time.sleep(0.05)
         wall = time.time() - t0
-        after = hidden_dirs(path)
+        after = hidden_dirs(watch)
         hitdirs = [d for d, s in after.items() if d.endswith(".writing") and before.get(d) != s]
         hit = killed and bool(hitdirs)
         phase = ""
         if hit:
             # how far the write had got: files in the hidden directory (of
             # 11), 'time' once uniform/time is written (then sync, rename)
-            hd = os.path.join(path, hitdirs[0])
+            hd = os.path.join(watch, hitdirs[0])
             nf = sum(len(f) for _, _, f in os.walk(hd))
             phase = " (%d files%s)" % (nf, ", time" if os.path.isfile(os.path.join(hd, "uniform", "time")) else "")
             stats["phases"].append(nf)
@@ -426,7 +520,7 @@ def run_format(fmt, args, rng, checks, stats):
         p = None if atEnd else check_log_start(log, value, index)
         checks.check("%s: started from the latest time %s" % (tag, latest), p is None, p or "", quiet=p is None)
         bad = v.check_all()
-        names = [d for _, d in time_dirs(path)]
+        names = [d for _, d in times()]
         checks.check("%s: all %d time directories complete" % (tag, len(names)), not bad,
                      "; ".join("%s: %s" % x for x in bad), quiet=not bad)
         print("  %-14s %-7s rc %3d %5.2f s  from %-10s -> latest %-10s%s  hidden: %s"
@@ -449,6 +543,8 @@ def run_format(fmt, args, rng, checks, stats):
                  "(latest %s)" % endName)
     if args.scene == "openStream":
         compare_uninterrupted(fmt, args, path, endName, checks)
+    if args.ranks:
+        compare_serial(fmt, args, path, endName, checks)
     left = sorted(hidden_dirs(path))
     stats["leftover"][fmt] = (left, hidden_seen_max)
     print("  %s: hidden directories left at the end: %s (at most %d at once after a kill)"
@@ -474,6 +570,20 @@ def compare_uninterrupted(fmt, args, path, endName, checks):
                  " positions within 1e-9 m; the same buffers)" % (fmt, len(oa), made),
                  same and dx < 1e-9 and (a["openBoundary"][oa] == b["openBoundary"][ob]).all() and made > 0,
                  "(%.1e m)" % dx)
+
+
+def compare_serial(fmt, args, path, endName, checks):
+    """The killed parallel run, reconstructed, ends as an uninterrupted
+    serial run: the same particles, positions within 1e-9 m"""
+    from parallelRun import run as run_app, compare
+    rc, out = run_app(path, "sphReconstruct", "-time", endName)
+    ref = make_case("killRestart_" + fmt + "_serial", fmt, args)
+    ref.run("sphSetParticles")
+    ref.run("sphFoam")
+    same, rel, dx = compare(path, endName, ref.path, endName) if rc == 0 else (False, {}, float("inf"))
+    checks.check("%s: the run killed on %d ranks ends as an uninterrupted serial run (the same %d particles,"
+                 " positions within 1e-9 m)" % (fmt, args.ranks, Validator(ref.path).n), rc == 0 and same and dx < 1e-9,
+                 "(%.1e m)" % dx if rc == 0 else out[-600:])
 
 
 def negative_controls(path, checks, args):
@@ -558,6 +668,7 @@ def main():
     ap.add_argument("--writeInterval", type=float, default=5e-4)
     ap.add_argument("--formats", default="ascii,binary")
     ap.add_argument("--scene", default="damBreak", choices=("damBreak", "openStream"))
+    ap.add_argument("--ranks", type=int, default=0, help="mpirun -np RANKS sphFoam -parallel")
     args = ap.parse_args()
     if args.check_case:
         sys.exit(validate_case_cli(args.check_case))
@@ -574,7 +685,7 @@ def main():
     for fmt in args.formats.split(","):
         last = run_format(fmt, args, rng, checks, stats)
     checks.check("kills landed during writes", stats["hits"] > 0, "(%d)" % stats["hits"])
-    if last:
+    if last and not args.ranks:
         negative_controls(last, checks, args)
     print("summary: %d kills, %d during writes, %d runs (%d restarts), %d checks, %d failed, %.1f s"
           % (stats["kills"], stats["hits"], stats["restarts"], stats["restarts"] - len(args.formats.split(",")),
