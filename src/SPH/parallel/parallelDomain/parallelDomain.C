@@ -1,7 +1,8 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 #include "parallelDomain.H"
 #include "decompositionMethod.H"
-#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
 #include "PstreamReduceOps.H"
 #include "ListOps.H"
 #include <chrono>
@@ -85,6 +86,8 @@ Foam::SPH::parallelDomain<D>::parallelDomain
     }
     owner_.setSize(nCells_, 0);
     sendIdx_.resize(Pstream::nProcs());
+    send_.resize(Pstream::nProcs());
+    recv_.resize(Pstream::nProcs());
     sendShift_.resize(Pstream::nProcs());
     recvStart_.assign(Pstream::nProcs(), 0);
     recvCount_.assign(Pstream::nProcs(), 0);
@@ -121,6 +124,58 @@ Foam::label Foam::SPH::parallelDomain<D>::flat
     label k = c[D - 1];
     for (int d = D - 2; d >= 0; --d) k = k*n_[d] + c[d];
     return k;
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::makeTargets()
+{
+    const label me = Pstream::myProcNo();
+    label nStencil = 1;
+    for (int d = 0; d < D; ++d) nStencil *= 3;
+    targetStart_.setSize(nCells_ + 1);
+    targets_.clear();
+    std::array<label, D> ci;
+    std::vector<target> around;
+    for (label c = 0; c < nCells_; ++c)
+    {
+        targetStart_[c] = label(targets_.size());
+        around.clear();
+        bool interior = true;
+        label cc = c;
+        for (int d = 0; d < D; ++d) { ci[d] = cc % n_[d]; cc /= n_[d]; }
+        for (label o = 0; o < nStencil; ++o)
+        {
+            label oo = o;
+            std::array<label, D> cn;
+            vec s = vec::zero();
+            bool inside = true, zero = true;
+            for (int d = 0; d < D; ++d)
+            {
+                cn[d] = ci[d] + oo % 3 - 1;
+                oo /= 3;
+                if (box_.periodic[d])
+                {
+                    if (cn[d] < 0) { cn[d] += n_[d]; s[d] = box_.length(d); }
+                    else if (cn[d] >= n_[d]) { cn[d] -= n_[d]; s[d] = -box_.length(d); }
+                }
+                inside = inside && cn[d] >= 0 && cn[d] < n_[d];
+                zero = zero && s[d] == 0;
+            }
+            if (!inside) continue;
+            const label k = flat(cn);
+            interior = interior && owner_[k] == me && zero;
+            around.push_back(target{k, owner_[k], s});
+        }
+        // (the whole stencil where any of it is another's or wraps: a
+        // particle beyond a periodic face, not yet wrapped, has an image
+        // for its own rank's cells too)
+        if (!interior)
+        {
+            targets_.insert(targets_.end(), around.begin(), around.end());
+        }
+    }
+    targetStart_[nCells_] = label(targets_.size());
 }
 
 
@@ -184,36 +239,46 @@ void Foam::SPH::parallelDomain<D>::unpack
 
 
 template<int D>
-void Foam::SPH::parallelDomain<D>::exchange
-(
-    const List<List<scalar>>& send,
-    List<List<scalar>>& recv
-)
+void Foam::SPH::parallelDomain<D>::exchange()
 {
     const double t0 = seconds();
     const label me = Pstream::myProcNo();
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    forAll(send, p)
+    const label nProcs = Pstream::nProcs();
+    labelList sendSizes(nProcs, 0), recvSizes(nProcs, 0);
+    for (label p = 0; p < nProcs; ++p)
     {
-        if (p != me && send[p].size())
+        if (p != me) sendSizes[p] = label(send_[p].size());
+    }
+    UPstream::allToAll(sendSizes, recvSizes);
+    // Straight from and into the buffers: no serialisation, no copies
+    const label start = UPstream::nRequests();
+    for (label p = 0; p < nProcs; ++p)
+    {
+        recv_[p].resize(p == me ? 0 : recvSizes[p]);
+        if (recv_[p].size())
         {
-            UOPstream os(p, buffers);
-            os << send[p];
-            traffic_.haloBytes += send[p].size()*sizeof(scalar);
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<char*>(recv_[p].data()),
+                recv_[p].size()*sizeof(double)
+            );
         }
     }
-    labelList recvSizes;
-    buffers.finishedSends(recvSizes);
-    recv.setSize(Pstream::nProcs());
-    forAll(recv, p)
+    for (label p = 0; p < nProcs; ++p)
     {
-        recv[p].clear();
-        if (p != me && recvSizes[p])
+        if (sendSizes[p])
         {
-            UIPstream is(p, buffers);
-            is >> recv[p];
+            UOPstream::write
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<const char*>(send_[p].data()),
+                send_[p].size()*sizeof(double)
+            );
+            traffic_.haloBytes += send_[p].size()*sizeof(double);
         }
     }
+    UPstream::waitRequests(start);
     traffic_.exchanges += 1;
     traffic_.seconds += seconds() - t0;
 }
@@ -223,35 +288,35 @@ template<int D>
 Foam::label Foam::SPH::parallelDomain<D>::append
 (
     particleSet<D>& ps,
-    const List<List<scalar>>& recv,
     const bool owned
 )
 {
+    const std::vector<std::vector<double>>& recv = recv_;
     const label rec = recordSize(ps);
     label total = 0;
-    forAll(recv, p)
+    for (label p = 0; p < label(recv.size()); ++p)
     {
-        if (recv[p].size() % rec)
+        if (label(recv[p].size()) % rec)
         {
             FatalErrorInFunction
                 << "Rank " << p << " sent " << recv[p].size() << " values,"
                 << " not whole records of " << rec << " (the ranks' particle"
                 << " fields differ)" << abort(FatalError);
         }
-        total += recv[p].size()/rec;
+        total += label(recv[p].size())/rec;
     }
     const label n0 = ps.size();
     ps.resize(n0 + total);
     label k = n0;
-    forAll(recv, p)
+    for (label p = 0; p < label(recv.size()); ++p)
     {
-        const label np = recv[p].size()/rec;
+        const label np = label(recv[p].size())/rec;
         if (!owned)
         {
             recvStart_[p] = k;
             recvCount_[p] = np;
         }
-        const double* r = recv[p].cdata();
+        const double* r = recv[p].data();
         for (label e = 0; e < np; ++e) unpack(ps, k++, r + e*rec);
     }
     if (owned) ps.nOwned = n0 + total;
@@ -373,6 +438,7 @@ void Foam::SPH::parallelDomain<D>::decompose(const particleSet<D>& ps)
         }
     }
     Pstream::scatter(owner_);
+    makeTargets();
 }
 
 
@@ -386,27 +452,25 @@ Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
     if (box_.any()) wrapPeriodic(ps, box_);
     const label me = Pstream::myProcNo();
     const label rec = recordSize(ps);
-    List<DynamicList<scalar>> out(Pstream::nProcs());
+    for (auto& b : send_) b.clear();
     std::vector<bool> keep(ps.nOwned, true);
     label nSent = 0;
-    std::vector<double> r(rec);
     for (label i = 0; i < ps.nOwned; ++i)
     {
         const label p = ownerOf(ps.x[i]);
         if (p == me) continue;
         keep[i] = false;
         ++nSent;
-        pack(ps, i, vec::zero(), r.data());
-        for (const double v : r) out[p].append(v);
+        std::vector<double>& b = send_[p];
+        b.resize(b.size() + rec);
+        pack(ps, i, vec::zero(), b.data() + b.size() - rec);
     }
     const label moved = returnReduce(nSent, sumOp<label>());
     if (!moved) return 0;
 
-    List<List<scalar>> send(Pstream::nProcs()), recv;
-    forAll(out, p) send[p].transfer(out[p]);
-    exchange(send, recv);
+    exchange();
     ps.compact(keep);
-    append(ps, recv, true);
+    append(ps, true);
     traffic_.migrated += nSent;
     return moved;
 }
@@ -490,8 +554,6 @@ void Foam::SPH::parallelDomain<D>::buildHalos
         sendIdx_[p].clear();
         sendShift_[p].clear();
     }
-    label nStencil = 1;
-    for (int d = 0; d < D; ++d) nStencil *= 3;
     const double reach2 = (R_ + skin_)*(R_ + skin_);
 
     // (rank, shift) pairs of one particle, without repeats
@@ -509,51 +571,41 @@ void Foam::SPH::parallelDomain<D>::buildHalos
             while (y[d] < box_.lo[d]) { y[d] += L; wrap[d] += L; }
             while (y[d] >= box_.hi[d]) { y[d] -= L; wrap[d] -= L; }
         }
-        const std::array<label, D> ci(cellIndices(y));
+        const label c = flat(cellIndices(y));
+        // (a cell inside this rank's region: nothing to send)
+        if (targetStart_[c] == targetStart_[c + 1]) continue;
         targets.clear();
-        for (label o = 0; o < nStencil; ++o)
+        for (label k = targetStart_[c]; k < targetStart_[c + 1]; ++k)
         {
-            label oo = o;
-            std::array<label, D> cn;
-            vec s = vec::zero();
-            bool inside = true;
-            for (int d = 0; d < D; ++d)
-            {
-                cn[d] = ci[d] + oo % 3 - 1;
-                oo /= 3;
-                if (box_.periodic[d])
-                {
-                    if (cn[d] < 0) { cn[d] += n_[d]; s[d] = box_.length(d); }
-                    else if (cn[d] >= n_[d]) { cn[d] -= n_[d]; s[d] = -box_.length(d); }
-                }
-                inside = inside && cn[d] >= 0 && cn[d] < n_[d];
-            }
-            if (!inside) continue;
-            const label r = owner_[flat(cn)];
+            const target& t = targets_[k];
             // Distance from the shifted particle to the cell's box
+            label cc = t.cell;
             double d2 = 0;
             for (int d = 0; d < D; ++d)
             {
-                const double ys = y[d] + s[d];
-                const double lo = box_.lo[d] + cn[d]*side_[d];
+                const label cd = cc % n_[d];
+                cc /= n_[d];
+                const double ys = y[d] + t.shift[d];
+                const double lo = box_.lo[d] + cd*side_[d];
                 const double e =
                     std::max(std::max(lo - ys, ys - (lo + side_[d])), 0.0);
                 d2 += e*e;
             }
             if (d2 >= reach2) continue;
             // The shift from the stored position
+            vec s = t.shift;
             s += wrap;
             bool zero = true;
             for (int d = 0; d < D; ++d) zero = zero && s[d] == 0;
-            if (r == me && zero) continue;
+            if (t.rank == me && zero) continue;
             bool seen = false;
-            for (const auto& t : targets)
+            for (const auto& u : targets)
             {
-                bool same = t.first == r;
-                for (int d = 0; d < D; ++d) same = same && t.second[d] == s[d];
+                bool same = u.first == t.rank;
+                for (int d = 0; d < D; ++d) same = same && u.second[d] == s[d];
                 seen = seen || same;
             }
-            if (!seen) targets.emplace_back(r, s);
+            if (!seen) targets.emplace_back(t.rank, s);
         }
         for (const auto& t : targets)
         {
@@ -574,21 +626,20 @@ void Foam::SPH::parallelDomain<D>::buildHalos
 
     ps.remote = this;
     const label rec = recordSize(ps);
-    List<List<scalar>> send(nProcs), recv;
     for (label p = 0; p < nProcs; ++p)
     {
         const label ns = label(sendIdx_[p].size());
-        send[p].setSize(ns*rec);
+        send_[p].resize(ns*rec);
         for (label k = 0; k < ns; ++k)
         {
-            pack(ps, sendIdx_[p][k], sendShift_[p][k], send[p].data() + k*rec);
+            pack(ps, sendIdx_[p][k], sendShift_[p][k], send_[p].data() + k*rec);
         }
         traffic_.haloSent += ns;
     }
-    exchange(send, recv);
+    exchange();
     recvStart_.assign(nProcs, ps.size());
     recvCount_.assign(nProcs, 0);
-    append(ps, recv, false);
+    append(ps, false);
 }
 
 
@@ -597,12 +648,11 @@ void Foam::SPH::parallelDomain<D>::refresh(particleSet<D>& ps)
 {
     const label nProcs = Pstream::nProcs();
     const label rec = recordSize(ps);
-    List<List<scalar>> send(nProcs), recv;
     for (label p = 0; p < nProcs; ++p)
     {
         const label ns = label(sendIdx_[p].size());
-        send[p].setSize(ns*rec);
-        double* r = send[p].data();
+        send_[p].resize(ns*rec);
+        double* r = send_[p].data();
         #pragma omp parallel for schedule(static)
         for (label k = 0; k < ns; ++k)
         {
@@ -610,21 +660,21 @@ void Foam::SPH::parallelDomain<D>::refresh(particleSet<D>& ps)
         }
         traffic_.haloSent += ns;
     }
-    exchange(send, recv);
+    exchange();
     for (label p = 0; p < nProcs; ++p)
     {
         if
         (
-            recv[p].size() != recvCount_[p]*rec
+            label(recv_[p].size()) != recvCount_[p]*rec
          || recvStart_[p] + recvCount_[p] > ps.size()
         )
         {
             FatalErrorInFunction
-                << "Rank " << p << " refreshed " << recv[p].size()/rec
+                << "Rank " << p << " refreshed " << recv_[p].size()/rec
                 << " halo particles, " << recvCount_[p] << " expected"
                 << abort(FatalError);
         }
-        const double* r = recv[p].cdata();
+        const double* r = recv_[p].data();
         const label k0 = recvStart_[p];
         #pragma omp parallel for schedule(static)
         for (label e = 0; e < recvCount_[p]; ++e)
@@ -639,27 +689,27 @@ template<int D>
 void Foam::SPH::parallelDomain<D>::reverseOr(std::vector<std::uint8_t>& flags)
 {
     const label nProcs = Pstream::nProcs();
-    List<List<scalar>> send(nProcs), recv;
     for (label p = 0; p < nProcs; ++p)
     {
-        send[p].setSize(recvCount_[p]);
+        send_[p].resize(recvCount_[p]);
         for (label e = 0; e < recvCount_[p]; ++e)
         {
-            send[p][e] = flags[recvStart_[p] + e];
+            send_[p][e] = flags[recvStart_[p] + e];
         }
     }
-    exchange(send, recv);
+    exchange();
+    const std::vector<std::vector<double>>& recv = recv_;
     for (label p = 0; p < nProcs; ++p)
     {
         const std::vector<label>& idx = sendIdx_[p];
-        if (recv[p].size() != label(idx.size()))
+        if (recv[p].size() != idx.size())
         {
             FatalErrorInFunction
                 << "Rank " << p << " returned " << recv[p].size()
                 << " flags for " << idx.size() << " halo particles"
                 << abort(FatalError);
         }
-        forAll(recv[p], k)
+        for (std::size_t k = 0; k < idx.size(); ++k)
         {
             if (recv[p][k] != 0) flags[idx[k]] = 1;
         }

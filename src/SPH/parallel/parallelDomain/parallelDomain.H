@@ -120,6 +120,21 @@ private:
         //- The rank of each cell
         labelList owner_;
 
+        //- Per cell (CSR: targetStart_[c] to targetStart_[c + 1]) the
+        //  cells around it (its 3^D stencil, wrapped along periodic
+        //  directions, with the shift across a periodic face): where a
+        //  particle in the cell may have to go as a halo.  Empty for the
+        //  cells whose stencil is all this rank's and does not wrap: their
+        //  particles are skipped at once
+        labelList targetStart_;
+        struct target
+        {
+            label cell;
+            label rank;
+            vec shift;
+        };
+        std::vector<target> targets_;
+
 
     // Halo plan (this rank's, rebuilt each evaluation)
 
@@ -134,6 +149,11 @@ private:
 
         traffic traffic_;
 
+        //- Per rank the values to send and those received (kept between
+        //  exchanges: their capacity is reused)
+        std::vector<std::vector<double>> send_;
+        std::vector<std::vector<double>> recv_;
+
 
     // Private Member Functions
 
@@ -141,6 +161,9 @@ private:
         //  directions) as lattice indices, and its flat index
         std::array<label, D> cellIndices(const vec& x) const;
         label flat(const std::array<label, D>& c) const;
+
+        //- targetStart_ and targets_ from owner_
+        void makeTargets();
 
         //- Doubles per particle record (every field of the set)
         static label recordSize(const particleSet<D>& ps);
@@ -151,22 +174,14 @@ private:
         );
         static void unpack(particleSet<D>& ps, const label k, const double* r);
 
-        //- Send send[p] to each rank p, receive recv[p] from each
-        void exchange
-        (
-            const List<List<scalar>>& send,
-            List<List<scalar>>& recv
-        );
+        //- Send send_[p] to each rank p, receive recv_[p] from each (the
+        //  sizes first, then the values straight from and into the buffers)
+        void exchange();
 
-        //- Append the records of recv to the set (the owned part when
+        //- Append the records of recv_ to the set (the owned part when
         //  owned, else halos); records per rank in recvStart_/recvCount_
         //  when halos
-        label append
-        (
-            particleSet<D>& ps,
-            const List<List<scalar>>& recv,
-            const bool owned
-        );
+        label append(particleSet<D>& ps, const bool owned);
 
 
 public:
