@@ -8,7 +8,9 @@
     particles by id, positions and U, rho, p within 1e-10 of the field's
     largest magnitude, the mass exact; the dam break's function objects
     (energy, wave gauges, the force on a wall) within 1e-10 of the serial
-    files' largest value; a periodic Taylor-Green vortex with fickian
+    files' largest value, and with writeVTK its VTK files (one .vtp per
+    write, gathered by the master) as sphToVTK -decomposed writes them; a
+    periodic Taylor-Green vortex with fickian
     shifting over 40 steps (its serial run is chaotic: round-off grows
     tenfold every 10 steps);
   - restart on another number of ranks: the dam break stopped at T/2 on 2
@@ -26,6 +28,7 @@ import os
 import sys
 import shutil
 import re
+import filecmp
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from sphcase import Case, Checks, np, sphio  # noqa: E402
 from smallDamBreak import small_dam_break  # noqa: E402
@@ -43,8 +46,10 @@ def end_time(path):
     return max(sphio.times(path))[1]
 
 
-def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(None, None, None)):
+def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(None, None, None), vtk=False):
     par = parallel_copy(serial.path, serial.path + "_np%d" % n, n, method, coeffs)
+    if vtk:
+        run(par, "foamDictionary", os.path.join(par, "system", "controlDict"), "-entry", "writeVTK", "-add", "yes")
     rc, out, _ = mpirun(par, n)
     tn = end_time(serial.path)
     rc2, out2 = run(par, "sphReconstruct", "-time", tn)
@@ -75,7 +80,20 @@ db.run("sphSetParticles")
 db.run("sphFoam")
 tEnd = end_time(db.path)
 for n in RANKS:
-    par = equivalence("damBreak2D", db, n)
+    par = equivalence("damBreak2D", db, n, vtk=(n == RANKS[0]))
+    if n == RANKS[0]:
+        # The run's VTK (writeVTK yes): one file per time, as sphToVTK
+        # -decomposed writes them
+        rc, out = run(par, "sphToVTK", "-decomposed", "-name", "VTKdecomposed")
+        d1 = os.path.join(par, "VTK", "lagrangian", "particles")
+        d2 = os.path.join(par, "VTKdecomposed", "lagrangian", "particles")
+        vtps = sorted(f for f in os.listdir(d1) if f.endswith(".vtp")) if os.path.isdir(d1) else []
+        ok = rc == 0 and len(vtps) == 2 and all(filecmp.cmp(os.path.join(d1, f), os.path.join(d2, f), shallow=False)
+                                                for f in vtps)
+        series = open(os.path.join(d1, "particles.vtp.series")).read() if vtps else ""
+        ok = ok and all(f in series for f in vtps)
+        c.check("damBreak2D on %d ranks, writeVTK yes: one .vtp per write (%s) listed in the .vtp.series, byte for"
+                " byte those of sphToVTK -decomposed" % (n, ", ".join(vtps)), ok, out[-600:] if rc else "")
     worst = 0
     files = 0
     for fo in ("energy/0/energy.dat", "waveGauges/0/elevation.dat", "downstreamWall/0/force.dat"):

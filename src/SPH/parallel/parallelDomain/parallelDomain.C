@@ -97,7 +97,7 @@ Foam::SPH::parallelDomain<D>::parallelDomain
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<int D>
-std::array<Foam::label, D>
+inline std::array<Foam::label, D>
 Foam::SPH::parallelDomain<D>::cellIndices(const vec& x) const
 {
     std::array<label, D> c;
@@ -116,7 +116,7 @@ Foam::SPH::parallelDomain<D>::cellIndices(const vec& x) const
 
 
 template<int D>
-Foam::label Foam::SPH::parallelDomain<D>::flat
+inline Foam::label Foam::SPH::parallelDomain<D>::flat
 (
     const std::array<label, D>& c
 ) const
@@ -176,6 +176,13 @@ void Foam::SPH::parallelDomain<D>::makeTargets()
         }
     }
     targetStart_[nCells_] = label(targets_.size());
+}
+
+
+template<int D>
+Foam::label Foam::SPH::parallelDomain<D>::ownerOf(const vec& x) const
+{
+    return owner_[flat(cellIndices(x))];
 }
 
 
@@ -457,7 +464,7 @@ Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
     label nSent = 0;
     for (label i = 0; i < ps.nOwned; ++i)
     {
-        const label p = ownerOf(ps.x[i]);
+        const label p = owner_[flat(cellIndices(ps.x[i]))];
         if (p == me) continue;
         keep[i] = false;
         ++nSent;

@@ -227,7 +227,7 @@ public:
         virtual void reverseOr(std::vector<std::uint8_t>& flags);
 
         //- The rank that owns position x
-        label ownerOf(const vec& x) const { return owner_[flat(cellIndices(x))]; }
+        label ownerOf(const vec& x) const;
 
         //- Lattice cells and side (for the log)
         label nCells() const { return nCells_; }
