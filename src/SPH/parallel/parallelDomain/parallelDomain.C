@@ -46,7 +46,7 @@ Foam::SPH::parallelDomain<D>::parallelDomain
     ),
     box_(box),
     R_(R),
-    skin_(dx),
+    skin_(0.5*dx),
     balanceThreshold_(decompDict_.getOrDefault<scalar>("balanceThreshold", 0.1)),
     nCells_(1)
 {
@@ -82,6 +82,7 @@ Foam::SPH::parallelDomain<D>::parallelDomain
         const double L = box_.length(d);
         n_[d] = std::max(label(1), label(std::floor(L/S)));
         side_[d] = L/n_[d];
+        invSide_[d] = n_[d]/L;
         nCells_ *= n_[d];
     }
     owner_.setSize(nCells_, 0);
@@ -103,7 +104,7 @@ Foam::SPH::parallelDomain<D>::cellIndices(const vec& x) const
     std::array<label, D> c;
     for (int d = 0; d < D; ++d)
     {
-        label k = label(std::floor((x[d] - box_.lo[d])/side_[d]));
+        label k = label(std::floor((x[d] - box_.lo[d])*invSide_[d]));
         if (box_.periodic[d])
         {
             k %= n_[d];
@@ -197,9 +198,18 @@ Foam::label Foam::SPH::parallelDomain<D>::recordSize
 
 
 template<int D>
+Foam::SPH::parallelDomain<D>::fieldTable::fieldTable(particleSet<D>& ps)
+{
+    for (auto& f : ps.scalars) scalars.push_back(f.second.data());
+    for (auto& f : ps.vectors) vectors.push_back(f.second.data());
+}
+
+
+template<int D>
 void Foam::SPH::parallelDomain<D>::pack
 (
     const particleSet<D>& ps,
+    const fieldTable& f,
     const label i,
     const vec& shift,
     double* r
@@ -213,10 +223,10 @@ void Foam::SPH::parallelDomain<D>::pack
     *r++ = ps.m[i];
     *r++ = ps.type[i];
     *r++ = ps.id[i];
-    for (const auto& f : ps.scalars) *r++ = f.second[i];
-    for (const auto& f : ps.vectors)
+    for (const double* s : f.scalars) *r++ = s[i];
+    for (const vec* v : f.vectors)
     {
-        for (int d = 0; d < D; ++d) *r++ = f.second[i][d];
+        for (int d = 0; d < D; ++d) *r++ = v[i][d];
     }
 }
 
@@ -225,6 +235,7 @@ template<int D>
 void Foam::SPH::parallelDomain<D>::unpack
 (
     particleSet<D>& ps,
+    const fieldTable& f,
     const label k,
     const double* r
 )
@@ -237,11 +248,33 @@ void Foam::SPH::parallelDomain<D>::unpack
     ps.m[k] = *r++;
     ps.type[k] = std::uint8_t(*r++);
     ps.id[k] = label(*r++);
-    for (auto& f : ps.scalars) f.second[k] = *r++;
-    for (auto& f : ps.vectors)
+    for (double* s : f.scalars) s[k] = *r++;
+    for (vec* v : f.vectors)
     {
-        for (int d = 0; d < D; ++d) f.second[k][d] = *r++;
+        for (int d = 0; d < D; ++d) v[k][d] = *r++;
     }
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::removeOwned
+(
+    particleSet<D>& ps,
+    const std::vector<bool>& keep
+)
+{
+    ps.clearHalos();
+    label n = ps.nOwned;
+    for (label i = 0; i < n; ++i)
+    {
+        if (keep[i]) continue;
+        // the last kept entry into the hole
+        while (n > i + 1 && !keep[n - 1]) --n;
+        if (n > i + 1) ps.copyEntry(i, n - 1);
+        --n;
+    }
+    ps.resize(n);
+    ps.nOwned = n;
 }
 
 
@@ -314,6 +347,7 @@ Foam::label Foam::SPH::parallelDomain<D>::append
     }
     const label n0 = ps.size();
     ps.resize(n0 + total);
+    const fieldTable f(ps);
     label k = n0;
     for (label p = 0; p < label(recv.size()); ++p)
     {
@@ -324,7 +358,7 @@ Foam::label Foam::SPH::parallelDomain<D>::append
             recvCount_[p] = np;
         }
         const double* r = recv[p].data();
-        for (label e = 0; e < np; ++e) unpack(ps, k++, r + e*rec);
+        for (label e = 0; e < np; ++e) unpack(ps, f, k++, r + e*rec);
     }
     if (owned) ps.nOwned = n0 + total;
     return total;
@@ -460,6 +494,7 @@ Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
     const label me = Pstream::myProcNo();
     const label rec = recordSize(ps);
     for (auto& b : send_) b.clear();
+    const fieldTable f(ps);
     std::vector<bool> keep(ps.nOwned, true);
     label nSent = 0;
     for (label i = 0; i < ps.nOwned; ++i)
@@ -470,13 +505,15 @@ Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
         ++nSent;
         std::vector<double>& b = send_[p];
         b.resize(b.size() + rec);
-        pack(ps, i, vec::zero(), b.data() + b.size() - rec);
+        pack(ps, f, i, vec::zero(), b.data() + b.size() - rec);
     }
     const label moved = returnReduce(nSent, sumOp<label>());
     if (!moved) return 0;
 
     exchange();
-    ps.compact(keep);
+    // (the few that left replaced by the last ones: not a reordering of
+    // every field)
+    removeOwned(ps, keep);
     append(ps, true);
     traffic_.migrated += nSent;
     return moved;
@@ -551,7 +588,7 @@ void Foam::SPH::parallelDomain<D>::buildHalos
         {
             FatalErrorInFunction
                 << "A particle moved " << worst << " m within one step, more"
-                << " than the halo skin " << skin_ << " m (dx) of a parallel"
+                << " than the halo skin " << skin_ << " m (dx/2) of a parallel"
                 << " run: reduce maxCo or maxDeltaT" << exit(FatalError);
         }
     }
@@ -562,6 +599,7 @@ void Foam::SPH::parallelDomain<D>::buildHalos
         sendShift_[p].clear();
     }
     const double reach2 = (R_ + skin_)*(R_ + skin_);
+    const bool periodic = box_.any();
 
     // (rank, shift) pairs of one particle, without repeats
     std::vector<std::pair<label, vec>> targets;
@@ -571,7 +609,7 @@ void Foam::SPH::parallelDomain<D>::buildHalos
         // The position wrapped into the box (the evaluations wrap before;
         // the halos of the step's end are made from unwrapped positions)
         vec y = ps.x[i], wrap = vec::zero();
-        for (int d = 0; d < D; ++d)
+        for (int d = 0; d < D && periodic; ++d)
         {
             if (!box_.periodic[d]) continue;
             const double L = box_.length(d);
@@ -633,13 +671,14 @@ void Foam::SPH::parallelDomain<D>::buildHalos
 
     ps.remote = this;
     const label rec = recordSize(ps);
+    const fieldTable f(ps);
     for (label p = 0; p < nProcs; ++p)
     {
         const label ns = label(sendIdx_[p].size());
         send_[p].resize(ns*rec);
         for (label k = 0; k < ns; ++k)
         {
-            pack(ps, sendIdx_[p][k], sendShift_[p][k], send_[p].data() + k*rec);
+            pack(ps, f, sendIdx_[p][k], sendShift_[p][k], send_[p].data() + k*rec);
         }
         traffic_.haloSent += ns;
     }
@@ -655,6 +694,7 @@ void Foam::SPH::parallelDomain<D>::refresh(particleSet<D>& ps)
 {
     const label nProcs = Pstream::nProcs();
     const label rec = recordSize(ps);
+    const fieldTable f(ps);
     for (label p = 0; p < nProcs; ++p)
     {
         const label ns = label(sendIdx_[p].size());
@@ -663,7 +703,7 @@ void Foam::SPH::parallelDomain<D>::refresh(particleSet<D>& ps)
         #pragma omp parallel for schedule(static)
         for (label k = 0; k < ns; ++k)
         {
-            pack(ps, sendIdx_[p][k], sendShift_[p][k], r + k*rec);
+            pack(ps, f, sendIdx_[p][k], sendShift_[p][k], r + k*rec);
         }
         traffic_.haloSent += ns;
     }
@@ -686,7 +726,7 @@ void Foam::SPH::parallelDomain<D>::refresh(particleSet<D>& ps)
         #pragma omp parallel for schedule(static)
         for (label e = 0; e < recvCount_[p]; ++e)
         {
-            unpack(ps, k0 + e, r + e*rec);
+            unpack(ps, f, k0 + e, r + e*rec);
         }
     }
 }

@@ -7,8 +7,9 @@ Description
     particles' traffic between them, on OpenFOAM's Pstream.
 
     Ownership: the domain is covered by a lattice of cells of side
-    S >= R + skin (R the kernel support, skin one dx), S >= cellSize of
-    system/decomposeParDict (default 4 dx).  Each cell belongs to one rank:
+    S >= R + skin (R the kernel support, skin dx/2: a particle moves a
+    tenth of that in a step), S >= cellSize of system/decomposeParDict
+    (default 4 dx).  Each cell belongs to one rank:
     the cells that hold particles are decomposed by the dictionary's method
     (OpenFOAM's decompositionMethod: simple, hierarchical, scotch, manual,
     ...) with their particle counts as weights and their 3^D - 1 neighbours
@@ -43,7 +44,7 @@ Description
         Property           | Description                           | Required | Default
         numberOfSubdomains | must equal the number of ranks        | yes |
         method             | decompositionMethod                   | yes |
-        cellSize           | lattice cell side [m] (at least R + dx) | no | 4 dx
+        cellSize           | lattice cell side [m] (at least R + dx/2) | no | 4 dx
         balanceThreshold   | re-decompose above this imbalance (0: never) | no | 0.1
     \endtable
 
@@ -115,6 +116,7 @@ private:
 
         std::array<label, D> n_;
         vec side_;
+        vec invSide_;
         label nCells_;
 
         //- The rank of each cell
@@ -167,12 +169,28 @@ private:
 
         //- Doubles per particle record (every field of the set)
         static label recordSize(const particleSet<D>& ps);
+
+        //- The extra fields of a set, in record order (map order)
+        struct fieldTable
+        {
+            std::vector<double*> scalars;
+            std::vector<vec*> vectors;
+            explicit fieldTable(particleSet<D>& ps);
+        };
         static void pack
         (
-            const particleSet<D>& ps, const label i, const vec& shift,
-            double* r
+            const particleSet<D>& ps, const fieldTable& f, const label i,
+            const vec& shift, double* r
         );
-        static void unpack(particleSet<D>& ps, const label k, const double* r);
+        static void unpack
+        (
+            particleSet<D>& ps, const fieldTable& f, const label k,
+            const double* r
+        );
+
+        //- Drop the owned entries with keep false, the last entries moved
+        //  into their places (no reordering of the whole set)
+        static void removeOwned(particleSet<D>& ps, const std::vector<bool>& keep);
 
         //- Send send_[p] to each rank p, receive recv_[p] from each (the
         //  sizes first, then the values straight from and into the buffers)
