@@ -7,7 +7,8 @@ h = 1.414 dx, artificial viscosity, Fourtakas diffusion, Adami walls, fixed
 time step, no output) of --size fluid particles is run
 
   - as 1 rank x 1 thread, 1 rank x 2 threads and 2 ranks x 1 thread
-    (mpirun -np 2 sphFoam -parallel on the case decomposed by sphDecompose),
+    (mpirun -np 2 sphFoam -parallel on the case decomposed by sphDecompose;
+    also with the decomposeParDict entry wallWeight --wall-weight),
     --repeat times alternating, the best of each counting; reported: fluid
     particle-steps/s, the ratios, and for the parallel run the halo
     particles and bytes sent per step, the migrations and the wall time in
@@ -20,7 +21,8 @@ time step, no output) of --size fluid particles is run
     line and the re-decompositions.
 
 usage: tests/benchmark/parallel.py [--size 320000] [--steps 100] [--repeat 3]
-                                   [--halos 2,4,8,16] [--balance 4] [--out DIR]
+                                   [--halos 2,4,8,16 [--halo-dim 3] [--halo-size N]]
+                                   [--balance 4] [--skip-speed] [--out DIR]
 Writes DIR/parallel.md and DIR/parallel.csv (default tests/results/benchmark).
 """
 import argparse
@@ -43,27 +45,33 @@ ap.add_argument("--steps", type=int, default=100)
 ap.add_argument("--repeat", type=int, default=3)
 ap.add_argument("--halos", default="")
 ap.add_argument("--halo-steps", type=int, default=10)
+ap.add_argument("--halo-dim", type=int, default=2)
+ap.add_argument("--halo-size", type=int, default=0, help="fluid particles of the halo runs (default --size)")
 ap.add_argument("--balance", type=int, default=0)
 ap.add_argument("--skip-speed", action="store_true")
+ap.add_argument("--wall-weight", type=float, default=0.25,
+                help="decomposeParDict wallWeight of the second 2-rank configuration")
 ap.add_argument("--out", default=os.path.join(ROOT, "tests", "results", "benchmark"))
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
 HDX = 1.414
 
 
-def make_case(nFluid, steps, tag=""):
-    """benchmark.py's dam break: column a x 2a in a 4a tank, fixed dt"""
-    n = int(round(math.sqrt(nFluid/2.0)))
+def make_case(nFluid, steps, tag="", dim=2):
+    """benchmark.py's dam break: column a x 2a in a 4a tank (depth a in 3D),
+    fixed dt"""
+    n = int(round(math.sqrt(nFluid/2.0))) if dim == 2 else int(round((nFluid/2.0)**(1/3)))
     a = 1.0
     dx = a/n
     L = int(math.ceil(2*HDX))*dx
     c0 = 10*math.sqrt(2*9.81*2*a)
     dt = 0.2*HDX*dx/c0
-    case = Case("parallelBench_%d%s" % (nFluid, tag))
+    case = Case("parallelBench_%dD_%d%s" % (dim, nFluid, tag))
+    z0, z1, zl = (0, 0, 0) if dim == 2 else (0, a, L)
     case.setup(
         {"endTime": steps*dt, "deltaT": dt, "adjustTimeStep": False,
          "writeControl": "timeStep", "writeInterval": 10*steps + 1},
-        {"dimension": 2, "dx": dx, "logInterval": max(steps//4, 1),
+        {"dimension": dim, "dx": dx, "logInterval": max(steps//4, 1),
          "kernel": {"type": "wendlandC2", "hdx": HDX},
          "fluid": {"rho0": 1000, "equationOfState": {"type": "tait", "c0": c0},
                    "viscosity": {"type": "artificial", "alpha": 0.02}},
@@ -72,20 +80,22 @@ def make_case(nFluid, steps, tag=""):
          "timeScheme": {"type": "kickDriftKick"},
          "adaptThreads": False},
         {"hydrostatic": True,
-         "regions": {"tank": {"type": "wall", "min": (-L, -L, 0), "max": (4*a + L, 3*a, 0),
-                              "holes": [{"min": (0, 0, 0), "max": (4*a, 10, 0)}]},
-                     "column": {"type": "fluid", "min": (0, 0, 0), "max": (a, 2*a, 0)}}},
+         "regions": {"tank": {"type": "wall", "min": (-L, -L, z0 - zl), "max": (4*a + L, 3*a, z1 + zl),
+                              "holes": [{"min": (0, 0, z0), "max": (4*a, 10, z1)}]},
+                     "column": {"type": "fluid", "min": (0, 0, z0), "max": (a, 2*a, z1)}}},
         g=(0, -9.81, 0))
     case.run("sphSetParticles")
     return case
 
 
-def decomposed(case, ranks):
+def decomposed(case, ranks, dim3=False, tag="", **extra):
     """a copy of case decomposed for ranks (hierarchical, split along x)"""
-    path = case.path + "_np%d" % ranks
+    path = case.path + "_np%d%s" % (ranks, tag)
     copy_case(case.path, path)
     n = {2: (2, 1, 1), 4: (2, 2, 1), 8: (4, 2, 1), 16: (4, 4, 1)}.get(ranks, (ranks, 1, 1))
-    decompose_dict(path, ranks, "hierarchical", {"n": n, "order": "xyz"})
+    if dim3:
+        n = {2: (2, 1, 1), 4: (2, 2, 1), 8: (2, 2, 2), 16: (4, 2, 2)}.get(ranks, (ranks, 1, 1))
+    decompose_dict(path, ranks, "hierarchical", {"n": n, "order": "xyz"}, **extra)
     rc, out = run_app(path, "sphDecompose", "-force")
     if rc:
         raise SystemExit(out[-2000:])
@@ -125,10 +135,12 @@ md = []
 if not args.skip_speed:
     case = make_case(args.size, args.steps)
     par2 = decomposed(case, 2)
+    par2w = decomposed(case, 2, tag="_w", wallWeight=args.wall_weight)
     nf = int(re.search(r"(\d+) fluid", open(os.path.join(case.path, "log.sphSetParticles")).read()).group(1)) \
         if os.path.isfile(os.path.join(case.path, "log.sphSetParticles")) else args.size
     configs = [("1 rank x 1 thread", case.path, 1, 1), ("1 rank x 2 threads", case.path, 1, 2),
-               ("2 ranks x 1 thread", par2, 2, 1)]
+               ("2 ranks x 1 thread", par2, 2, 1),
+               ("2 ranks x 1 thread, wallWeight %g" % args.wall_weight, par2w, 2, 1)]
     best = {}
     for r in range(args.repeat):
         for name, path, ranks, threads in configs:
@@ -147,8 +159,8 @@ if not args.skip_speed:
         md.append("| %s | %.3g | %.0f | %.2f |" % (name, rate, 1e9/rate*ranks*threads, rate/ref))
         rows.append(("speed", name, ranks, threads, rate, rate/ref))
     p = best["2 ranks x 1 thread"][1]
-    r2 = best["2 ranks x 1 thread"][0]/best["1 rank x 2 threads"][0]
-    md.append("\n2 ranks x 1 thread against 1 rank x 2 threads: %.2f" % r2)
+    for name, _, ranks, threads in configs[2:]:
+        md.append("\n%s against 1 rank x 2 threads: %.2f" % (name, best[name][0]/best["1 rank x 2 threads"][0]))
     if p:
         md.append("Exchanges of the 2-rank run per step: %.0f halo particles sent (%.0f KiB), %.1f migrated, %.1f"
                   " exchanges, %.2f ms on the slowest rank (%.1f %% of its step)"
@@ -158,14 +170,15 @@ if not args.skip_speed:
     sys.stdout.flush()
 
 if args.halos:
-    case = make_case(args.size, args.halo_steps, "_halos")
-    md.append("\nHalos of the %d-particle dam break at its start (%d steps; oversubscribed: counts only)\n"
-              % (args.size, args.halo_steps))
+    hs = args.halo_size or args.size
+    case = make_case(hs, args.halo_steps, "_halos", args.halo_dim)
+    md.append("\nHalos of the %dD %d-fluid-particle dam break at its start (%d steps; oversubscribed: counts only)\n"
+              % (args.halo_dim, hs, args.halo_steps))
     md.append("| ranks | halo particles sent per step (all ranks) | per rank | KiB per step (all ranks) |"
               " exchanges per step |")
     md.append("|---|---|---|---|---|")
     for ranks in [int(k) for k in args.halos.split(",")]:
-        path = decomposed(case, ranks)
+        path = decomposed(case, ranks, args.halo_dim == 3)
         rate, p, wall, _ = sph(path, ranks, 1, ".halos")
         md.append("| %d | %.0f | %.0f | %.0f | %.1f |" % (ranks, p["sent"], p["sent"]/ranks, p["KiB"], p["exchanges"]))
         rows.append(("halos", ranks, p["sent"], p["KiB"], p["exchanges"]))

@@ -48,6 +48,7 @@ Foam::SPH::parallelDomain<D>::parallelDomain
     R_(R),
     skin_(0.5*dx),
     balanceThreshold_(decompDict_.getOrDefault<scalar>("balanceThreshold", 0.1)),
+    wallWeight_(decompDict_.getOrDefault<scalar>("wallWeight", 1)),
     nCells_(1)
 {
     const label nDomains = decompositionMethod::nDomains(decompDict_);
@@ -64,6 +65,13 @@ Foam::SPH::parallelDomain<D>::parallelDomain
         FatalIOErrorInFunction(decompDict_)
             << "Entry 'balanceThreshold' must be 0 (never re-decompose) or"
             << " a positive fraction, found " << balanceThreshold_
+            << exit(FatalIOError);
+    }
+    if (!(wallWeight_ > 0) || !std::isfinite(wallWeight_))
+    {
+        FatalIOErrorInFunction(decompDict_)
+            << "Entry 'wallWeight' must be positive (a wall particle's load"
+            << " against a fluid particle's), found " << wallWeight_
             << exit(FatalIOError);
     }
     const scalar cellSize =
@@ -373,7 +381,8 @@ void Foam::SPH::parallelDomain<D>::decompose(const particleSet<D>& ps)
     scalarField count(nCells_, 0);
     for (label i = 0; i < ps.nOwned; ++i)
     {
-        count[flat(cellIndices(ps.x[i]))] += 1;
+        count[flat(cellIndices(ps.x[i]))] +=
+            ps.type[i] == wallParticle ? wallWeight_ : 1;
     }
     Pstream::listCombineGather(count, plusEqOp<scalar>());
 
@@ -530,6 +539,20 @@ double Foam::SPH::parallelDomain<D>::imbalance(const label nOwned)
 
 
 template<int D>
+double Foam::SPH::parallelDomain<D>::loadImbalance
+(
+    const particleSet<D>& ps
+) const
+{
+    const label nFluid = ps.nFluid();
+    const scalar load = nFluid + wallWeight_*(ps.nOwned - nFluid);
+    const scalar lMax = returnReduce(load, maxOp<scalar>());
+    const scalar lSum = returnReduce(load, sumOp<scalar>());
+    return lSum > 0 ? lMax*Pstream::nProcs()/lSum - 1 : 0;
+}
+
+
+template<int D>
 bool Foam::SPH::parallelDomain<D>::balance
 (
     particleSet<D>& ps,
@@ -537,14 +560,14 @@ bool Foam::SPH::parallelDomain<D>::balance
 )
 {
     if (!(balanceThreshold_ > 0)) return false;
-    const double before = imbalance(ps.nOwned);
+    const double before = loadImbalance(ps);
     if (before <= balanceThreshold_) return false;
     decompose(ps);
     const label moved = migrate(ps);
-    const double after = imbalance(ps.nOwned);
+    const double after = loadImbalance(ps);
     ++traffic_.balances;
     Info<< "Load balance at step " << step << ": the largest rank held "
-        << 100*before << " % more particles than the mean (balanceThreshold "
+        << 100*before << " % more load than the mean (balanceThreshold "
         << balanceThreshold_ << "): decomposed again, " << moved
         << " particles moved, now " << 100*after << " %" << endl;
     return true;

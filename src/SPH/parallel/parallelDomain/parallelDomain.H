@@ -46,7 +46,14 @@ Description
         method             | decompositionMethod                   | yes |
         cellSize           | lattice cell side [m] (at least R + dx/2) | no | 4 dx
         balanceThreshold   | re-decompose above this imbalance (0: never) | no | 0.1
+        wallWeight         | a wall particle's load against a fluid one's | no | 1
     \endtable
+
+    The load of a rank is its number of fluid particles plus wallWeight
+    times its wall particles: the decomposition's weights and the imbalance
+    that balancing compares with balanceThreshold.  A wall particle costs
+    less than a fluid one (the wall pre-pass only, where fluid is near);
+    wallWeight 1, the default, balances the particle counts.
 
 SourceFiles
     parallelDomain.C
@@ -110,6 +117,9 @@ private:
 
         //- Re-decompose above this imbalance (0: never)
         double balanceThreshold_;
+
+        //- A wall particle's load against a fluid particle's
+        double wallWeight_;
 
 
     // Lattice
@@ -253,6 +263,10 @@ public:
 
         //- The largest rank's share of the particles over the mean
         static double imbalance(const label nOwned);
+
+        //- The largest rank's load (fluid plus wallWeight walls) over the
+        //  mean (collective)
+        double loadImbalance(const particleSet<D>& ps) const;
 
         const traffic& counts() const { return traffic_; }
 
