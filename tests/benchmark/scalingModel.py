@@ -37,6 +37,8 @@ ap.add_argument("--cores-per-node", type=int, default=64)
 ap.add_argument("--threads", type=int, default=8, help="cores per rank")
 ap.add_argument("--thread-efficiency", type=float, default=0.9)
 ap.add_argument("--imbalance", type=float, default=0.05, help="the largest rank's excess (measured mean: 5 %)")
+ap.add_argument("--threaded-halos", action="store_true",
+                help="the halo scans and copies on every thread of a rank (they are serial now)")
 ap.add_argument("--markdown", action="store_true")
 args = ap.parse_args()
 
@@ -55,6 +57,8 @@ def model(N, cores):
         h = 0
     tc = n*args.tau*1e-9/(args.threads*args.thread_efficiency)
     th = (n*args.scan + h*args.copy)*1e-9
+    if args.threaded_halos:
+        th /= args.threads*args.thread_efficiency
     rpn = max(min(args.cores_per_node//args.threads, ranks), 1)
     tn = args.records*h*args.bytes*rpn/args.beta + (3*neighbours + 12*max(ranks.bit_length(), 1))*args.alpha
     tb = args.imbalance*tc
