@@ -38,7 +38,10 @@ that every processor has together hold the initial particles, a restart
 starts from the latest time that every processor has (one that only some
 processors wrote, the run killed between their commits, is removed by the
 restart), and the run that was killed ends as an uninterrupted serial run
-(the same particles, positions within 1e-9 m).
+(the same particles, positions within 1e-9 m).  Whether a kill lands
+between the ranks' commits of a write is chance; that case is also made on
+purpose at the end (the last time taken out of processor1 only): the
+restart removes processor0's copy and starts from the time before.
 
 Negative controls at the end: copies of a finished case with a time
 directory corrupted (U deleted, rho truncated, uniform/time deleted) and a
@@ -544,6 +547,7 @@ def run_format(fmt, args, rng, checks, stats):
     if args.scene == "openStream":
         compare_uninterrupted(fmt, args, path, endName, checks)
     if args.ranks:
+        partial_commit(fmt, args, path, watch, times, checks)
         compare_serial(fmt, args, path, endName, checks)
     left = sorted(hidden_dirs(path))
     stats["leftover"][fmt] = (left, hidden_seen_max)
@@ -570,6 +574,28 @@ def compare_uninterrupted(fmt, args, path, endName, checks):
                  " positions within 1e-9 m; the same buffers)" % (fmt, len(oa), made),
                  same and dx < 1e-9 and (a["openBoundary"][oa] == b["openBoundary"][ob]).all() and made > 0,
                  "(%.1e m)" % dx)
+
+
+def partial_commit(fmt, args, path, watch, times, checks):
+    """A job killed between the ranks' commits of a write, made on purpose:
+    the last time taken out of processor1 only.  The restart removes
+    processor0's copy, starts from the time before and writes the last one
+    again on every rank."""
+    names = [d for _, d in times()]
+    last, prev = names[-1], names[-2]
+    shutil.rmtree(os.path.join(path, "processor1", last))
+    value, index = restart_start(watch, prev)
+    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks), "sphFoam", "-case", path,
+           "-parallel"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    log = r.stdout + r.stderr
+    with open(os.path.join(path, "log.sphFoam.partial"), "w") as f:
+        f.write(log)
+    p = check_log_start(log, value, index)
+    after = [d for _, d in times()]
+    ok = r.returncode == 0 and "not every rank wrote time" in log and p is None and after[-1] == last
+    checks.check("%s: a time that only processor0 has (%s): removed at the restart, which starts from %s and writes"
+                 " it again on every rank" % (fmt, last, prev), ok, p or log[-600:] if not ok else "")
 
 
 def compare_serial(fmt, args, path, endName, checks):
