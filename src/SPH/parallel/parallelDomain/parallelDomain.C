@@ -629,8 +629,9 @@ void Foam::SPH::parallelDomain<D>::buildHalos
     std::vector<std::pair<label, vec>> images;
     for (label i = 0; i < n; ++i)
     {
-        // The position wrapped into the box (the evaluations wrap before;
-        // the halos of the step's end are made from unwrapped positions)
+        // The position wrapped into the box (a parallel run wraps at the
+        // migration only: a particle that crossed a periodic face within
+        // the step is beyond it, and has an image for its own rank too)
         vec y = ps.x[i], wrap = vec::zero();
         for (int d = 0; d < D && periodic; ++d)
         {
