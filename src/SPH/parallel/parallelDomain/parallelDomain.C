@@ -530,11 +530,11 @@ Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
 
 
 template<int D>
-double Foam::SPH::parallelDomain<D>::imbalance(const label nOwned)
+double Foam::SPH::parallelDomain<D>::imbalance(const scalar load)
 {
-    const scalar nMax = returnReduce(scalar(nOwned), maxOp<scalar>());
-    const scalar nSum = returnReduce(scalar(nOwned), sumOp<scalar>());
-    return nSum > 0 ? nMax*Pstream::nProcs()/nSum - 1 : 0;
+    const scalar lMax = returnReduce(load, maxOp<scalar>());
+    const scalar lSum = returnReduce(load, sumOp<scalar>());
+    return lSum > 0 ? lMax*Pstream::nProcs()/lSum - 1 : 0;
 }
 
 
@@ -545,10 +545,7 @@ double Foam::SPH::parallelDomain<D>::loadImbalance
 ) const
 {
     const label nFluid = ps.nFluid();
-    const scalar load = nFluid + wallWeight_*(ps.nOwned - nFluid);
-    const scalar lMax = returnReduce(load, maxOp<scalar>());
-    const scalar lSum = returnReduce(load, sumOp<scalar>());
-    return lSum > 0 ? lMax*Pstream::nProcs()/lSum - 1 : 0;
+    return imbalance(nFluid + wallWeight_*(ps.nOwned - nFluid));
 }
 
 

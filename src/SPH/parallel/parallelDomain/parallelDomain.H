@@ -261,8 +261,9 @@ public:
         label nCells() const { return nCells_; }
         const vec& side() const { return side_; }
 
-        //- The largest rank's share of the particles over the mean
-        static double imbalance(const label nOwned);
+        //- The largest rank's load (a particle count, say) over the mean,
+        //  less one (collective)
+        static double imbalance(const scalar load);
 
         //- The largest rank's load (fluid plus wallWeight walls) over the
         //  mean (collective)

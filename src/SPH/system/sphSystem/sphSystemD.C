@@ -231,14 +231,13 @@ void Foam::SPH::sphSystemD<D>::removeEscaped()
         for (label i = 0; i < n; ++i) keep[i] = !box_.outside(ps_.x[i]);
         ps_.compact(keep);
     }
+    // (a parallel run: over every rank, each calling the same reductions)
     if (domain_) reduce(nOut, sumOp<label>());
     if (nOut)
     {
         monitor_.removed(nOut);
-    }
-    const label nFluidAll =
-        domain_ ? returnReduce(ps_.nFluid(), sumOp<label>()) : ps_.nFluid();
-    {
+        const label nFluidAll =
+            domain_ ? returnReduce(ps_.nFluid(), sumOp<label>()) : ps_.nFluid();
         if (nFluidAll == 0)
         {
             FatalErrorInFunction
