@@ -46,8 +46,9 @@ def end_time(path):
     return max(sphio.times(path))[1]
 
 
-def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(None, None, None), vtk=False):
-    par = parallel_copy(serial.path, serial.path + "_np%d" % n, n, method, coeffs)
+def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(None, None, None), vtk=False,
+                tag="", **extra):
+    par = parallel_copy(serial.path, serial.path + "_np%d%s" % (n, tag), n, method, coeffs, **extra)
     if vtk:
         run(par, "foamDictionary", os.path.join(par, "system", "controlDict"), "-entry", "writeVTK", "-add", "yes")
     rc, out, _ = mpirun(par, n)
@@ -63,6 +64,7 @@ def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(N
             " magnitude, %.1e m; the mass exact)" % (label, n, steps[0] if steps else "?", worst, dxMax),
             same and worst < TOL and rel["mass"] == 0,
             "" if same else "(the ids differ)")
+    equivalence.log = out
     return par
 
 
@@ -156,8 +158,30 @@ ch.setup({"endTime": 0.45, "writeInterval": 0.45, "maxCo": 0.25},
          g=(0.8, 0, 0))
 ch.run("sphSetParticles")
 ch.run("sphFoam")
+passes = {}
 for n in RANKS:
     equivalence("periodic channel", ch, n, {"n": (n, 1, 1), "order": "xyz"}, periods=(Lx, None, None))
+    passes[n] = getattr(equivalence, "log", "")
+# The halo lists with a skin of about 3.5 steps' moves (the fastest
+# particle moves about 2.3e-3 m per step): migrations and scans every step;
+# with the default dx/2 every third step, the lists kept in between
+skin = 0.008
+equivalence("periodic channel, skin %g m" % skin, ch, 2, {"n": (2, 1, 1), "order": "xyz"}, periods=(Lx, None, None),
+            tag="_skin", skin=skin)
+PASSES = r"(\d+) migration passes and (\d+) halo scans in (\d+) steps"
+
+
+def counts(log):
+    m = re.search(PASSES, log)
+    return [int(k) for k in m.groups()] if m else [0, 0, 0]
+
+
+small, default = counts(equivalence.log), counts(passes.get(RANKS[0], ""))
+c.check("periodic channel: the halo lists made again every step with a skin of %g m (%d migrations and %d scans in"
+        " %d steps), kept for several steps with the default dx/2 (%d and %d)"
+        % (skin, small[0], small[1], small[2], default[0], default[1]),
+        small[2] > 100 and small[0] > 0.9*small[2] and 0 < default[0] < small[0]/2)
+
 
 # A periodic Taylor-Green vortex with fickian shifting, over 40 steps: the
 # lattice start with shifting is chaotic (the serial run itself, its
@@ -244,6 +268,9 @@ refused("numberOfSubdomains 3 on 2 ranks", 2, ["decomposeParDict", "specifies 3 
         lambda: decompose_dict(bad, 3, "simple", {"n": (3, 1, 1)}),
         lambda: decompose_dict(bad, 2, "simple", {"n": (2, 1, 1)}))
 refused("3 ranks on 2 processor directories", 3, ["number of processor directories = 2"])
+refused("skin 0", 2, ["Entry 'skin' must be a positive length", "decomposeParDict"],
+        lambda: decompose_dict(bad, 2, "simple", {"n": (2, 1, 1)}, skin=0),
+        lambda: decompose_dict(bad, 2, "simple", {"n": (2, 1, 1)}))
 moved = os.path.join(bad, "processor1.away")
 refused("processor1 missing", 2, ["has no processor directory", "processor1"],
         lambda: os.rename(os.path.join(bad, "processor1"), moved),

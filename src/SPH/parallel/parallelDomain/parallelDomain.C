@@ -46,10 +46,12 @@ Foam::SPH::parallelDomain<D>::parallelDomain
     ),
     box_(box),
     R_(R),
-    skin_(0.5*dx),
+    skin_(decompDict_.getOrDefault<scalar>("skin", 0.5*dx)),
     balanceThreshold_(decompDict_.getOrDefault<scalar>("balanceThreshold", 0.1)),
     wallWeight_(decompDict_.getOrDefault<scalar>("wallWeight", 1)),
-    nCells_(1)
+    nCells_(1),
+    scanMove_(0),
+    listsValid_(false)
 {
     const label nDomains = decompositionMethod::nDomains(decompDict_);
     if (nDomains != Pstream::nProcs())
@@ -66,6 +68,12 @@ Foam::SPH::parallelDomain<D>::parallelDomain
             << "Entry 'balanceThreshold' must be 0 (never re-decompose) or"
             << " a positive fraction, found " << balanceThreshold_
             << exit(FatalIOError);
+    }
+    if (!(skin_ > 0) || !std::isfinite(skin_))
+    {
+        FatalIOErrorInFunction(decompDict_)
+            << "Entry 'skin' must be a positive length [m] (the halo lists'"
+            << " margin), found " << skin_ << exit(FatalIOError);
     }
     if (!(wallWeight_ > 0) || !std::isfinite(wallWeight_))
     {
@@ -489,6 +497,7 @@ void Foam::SPH::parallelDomain<D>::decompose(const particleSet<D>& ps)
     }
     Pstream::scatter(owner_);
     makeTargets();
+    listsValid_ = false;
 }
 
 
@@ -517,14 +526,18 @@ Foam::label Foam::SPH::parallelDomain<D>::migrate(particleSet<D>& ps)
         pack(ps, f, i, vec::zero(), b.data() + b.size() - rec);
     }
     const label moved = returnReduce(nSent, sumOp<label>());
-    if (!moved) return 0;
-
-    exchange();
-    // (the few that left replaced by the last ones: not a reordering of
-    // every field)
-    removeOwned(ps, keep);
-    append(ps, true);
-    traffic_.migrated += nSent;
+    if (moved)
+    {
+        exchange();
+        // (the few that left replaced by the last ones: not a reordering
+        // of every field)
+        removeOwned(ps, keep);
+        append(ps, true);
+        traffic_.migrated += nSent;
+    }
+    traffic_.migrations += 1;
+    xm_.assign(ps.x.begin(), ps.x.begin() + ps.nOwned);
+    listsValid_ = false;
     return moved;
 }
 
@@ -572,47 +585,118 @@ bool Foam::SPH::parallelDomain<D>::balance
 
 
 template<int D>
-void Foam::SPH::parallelDomain<D>::buildHalos
+bool Foam::SPH::parallelDomain<D>::update
 (
     particleSet<D>& ps,
-    const std::vector<vec>& x0
+    const label step,
+    const bool force
 )
+{
+    const double A = largestMove(ps);
+    if (!force && listsValid_ && 2*A + scanMove_ <= 0.5*skin_) return false;
+    // (the loads change only here: the balance is checked here only)
+    migrate(ps);
+    balance(ps, step);
+    return true;
+}
+
+
+template<int D>
+double Foam::SPH::parallelDomain<D>::largestMove
+(
+    const particleSet<D>& ps
+) const
+{
+    const label n = ps.nOwned;
+    if (label(xm_.size()) != n)
+    {
+        FatalErrorInFunction
+            << "The owned particles changed (" << n << ", " << xm_.size()
+            << " at the last migration) without a migration"
+            << abort(FatalError);
+    }
+    double worst = 0;
+    #pragma omp parallel for schedule(static) reduction(max: worst)
+    for (label i = 0; i < n; ++i)
+    {
+        double r2 = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            double s = ps.x[i][d] - xm_[i][d];
+            if (box_.periodic[d])
+            {
+                const double L = box_.length(d);
+                s -= L*std::round(s/L);
+            }
+            r2 += s*s;
+        }
+        worst = std::max(worst, r2);
+    }
+    return std::sqrt(returnReduce(worst, maxOp<double>()));
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::permute(const std::vector<label>& order)
+{
+    if (order.size() != xm_.size())
+    {
+        FatalErrorInFunction
+            << "A reorder of " << order.size() << " particles, "
+            << xm_.size() << " owned" << abort(FatalError);
+    }
+    std::vector<label> to(order.size());
+    std::vector<vec> xm(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        to[order[k]] = label(k);
+        xm[k] = xm_[order[k]];
+    }
+    xm_.swap(xm);
+    for (auto& idx : sendIdx_)
+    {
+        for (label& i : idx) i = to[i];
+    }
+    for (label& i : imageIdx_) i = to[i];
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::updateHalos(particleSet<D>& ps)
+{
+    ps.clearHalos();
+    const double A = largestMove(ps);
+    if (!listsValid_ || 2*A + scanMove_ > skin_)
+    {
+        // A scan sees every neighbour of a particle within the skin of its
+        // rank's cells: further, one could be missed
+        if (A > skin_)
+        {
+            FatalErrorInFunction
+                << "A particle moved " << A << " m since the last migration"
+                << " (at most " << 0.25*skin_ << " m before its step), more"
+                << " than the halo skin " << skin_ << " m of a parallel run"
+                << " (decomposeParDict entry 'skin', default dx/2): reduce"
+                << " maxCo or maxDeltaT, or give a larger skin"
+                << exit(FatalError);
+        }
+        scan(ps);
+        scanMove_ = A;
+        listsValid_ = true;
+    }
+    sendHalos(ps);
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::scan(const particleSet<D>& ps)
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
     const label n = ps.nOwned;
-    ps.clearHalos();
-
-    // A particle further than the skin from where it was at the last
-    // migration could miss neighbours: an error, not a wrong answer
-    if (label(x0.size()) == n)
-    {
-        double worst = 0;
-        for (label i = 0; i < n; ++i)
-        {
-            double r2 = 0;
-            for (int d = 0; d < D; ++d)
-            {
-                double s = ps.x[i][d] - x0[i][d];
-                if (box_.periodic[d])
-                {
-                    const double L = box_.length(d);
-                    s -= L*std::round(s/L);
-                }
-                r2 += s*s;
-            }
-            worst = std::max(worst, r2);
-        }
-        worst = std::sqrt(returnReduce(worst, maxOp<double>()));
-        if (worst > skin_)
-        {
-            FatalErrorInFunction
-                << "A particle moved " << worst << " m within one step, more"
-                << " than the halo skin " << skin_ << " m (dx/2) of a parallel"
-                << " run: reduce maxCo or maxDeltaT" << exit(FatalError);
-        }
-    }
-
+    traffic_.scans += 1;
+    imageIdx_.clear();
+    imageShift_.clear();
     for (label p = 0; p < nProcs; ++p)
     {
         sendIdx_[p].clear();
@@ -623,7 +707,6 @@ void Foam::SPH::parallelDomain<D>::buildHalos
 
     // (rank, shift) pairs of one particle, without repeats
     std::vector<std::pair<label, vec>> targets;
-    std::vector<std::pair<label, vec>> images;
     for (label i = 0; i < n; ++i)
     {
         // The position wrapped into the box (a parallel run wraps at the
@@ -677,7 +760,8 @@ void Foam::SPH::parallelDomain<D>::buildHalos
         {
             if (t.first == me)
             {
-                images.emplace_back(i, t.second);
+                imageIdx_.push_back(i);
+                imageShift_.push_back(t.second);
             }
             else
             {
@@ -686,9 +770,18 @@ void Foam::SPH::parallelDomain<D>::buildHalos
             }
         }
     }
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::sendHalos(particleSet<D>& ps)
+{
+    const label nProcs = Pstream::nProcs();
     // Local images first (haloSource), then the other ranks' particles
-    for (const auto& im : images) ps.addHalo(im.first, im.second);
-    images.clear();
+    for (std::size_t k = 0; k < imageIdx_.size(); ++k)
+    {
+        ps.addHalo(imageIdx_[k], imageShift_[k]);
+    }
 
     ps.remote = this;
     const label rec = recordSize(ps);
@@ -800,7 +893,9 @@ void Foam::SPH::parallelDomain<D>::report
     Info<< "Parallel: " << Pstream::nProcs() << " ranks, lattice of "
         << nCells_ << " cells; per step over all ranks: "
         << sent/per << " halo particles sent (" << bytes/per/1024
-        << " KiB), " << moved/per << " migrated; exchanges "
+        << " KiB), " << moved/per << " migrated; "
+        << traffic_.migrations << " migration passes and "
+        << traffic_.scans << " halo scans in " << steps << " steps; exchanges "
         << traffic_.exchanges/per << " per step, " << tMax/per*1e3
         << " ms per step on the slowest rank ("
         << (runSeconds > 0 ? 100*tMax/runSeconds : 0) << " % of the run); "

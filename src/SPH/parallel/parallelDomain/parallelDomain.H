@@ -7,9 +7,9 @@ Description
     particles' traffic between them, on OpenFOAM's Pstream.
 
     Ownership: the domain is covered by a lattice of cells of side
-    S >= R + skin (R the kernel support, skin dx/2: a particle moves a
-    tenth of that in a step), S >= cellSize of system/decomposeParDict
-    (default 4 dx).  Each cell belongs to one rank:
+    S >= R + skin (R the kernel support, skin dx/2 unless given: a particle
+    moves a tenth of dx/2 in a step), S >= cellSize of
+    system/decomposeParDict (default 4 dx).  Each cell belongs to one rank:
     the cells that hold particles are decomposed by the dictionary's method
     (OpenFOAM's decompositionMethod: simple, hierarchical, scotch, manual,
     ...) with their particle counts as weights and their 3^D - 1 neighbours
@@ -17,21 +17,29 @@ Description
     one (breadth first over the lattice), so that particles may move into
     it.  A particle belongs to the rank of its cell.
 
-    Each step (sphSystemD::evolve), before the step's backup:
-      - migrate(): periodic positions are wrapped into the domain (here
-        only: a particle wrapped within a step would jump away from its
-        rank's cells), and the particles whose cell belongs to another rank
-        are sent there with every field (the rates of the last step too);
-      - balance(): when the largest rank holds more than (1 + threshold)
-        times the mean number of particles, the cells are decomposed again
-        with the present counts and the particles migrate.
-    Within the step a particle moves less than the skin (checked: a larger
-    move is an error, not a silently missed neighbour), so each rank's pair
-    loops see every neighbour of its particles in its halos:
-      - buildHalos() (each evaluation, after the cell order): every owned
-        particle within R + skin of a cell of rank r is sent to r, shifted by
-        +-L where the lattice wraps along a periodic direction (an image for
-        its own rank is a local halo, as in serial);
+    The halos are Verlet lists: made by a scan of the positions and kept,
+    with fresh values at each evaluation, while the particles stay within
+    the skin.  Let A be the largest move of a particle since the last
+    migration and A_s its value at the last scan: a particle of another
+    rank whose halo scan left it out was then further than R + skin from
+    this rank's cells, and has moved less than A + A_s since, while this
+    rank's particles are within A of its cells; so the lists hold every
+    neighbour while 2 A + A_s <= skin.
+      - update() (each step, sphSystemD::evolve, before the step's
+        backup): when 2 A + A_s passes skin/2 (or at a write step, or when
+        asked), periodic positions are wrapped into the domain (here only:
+        a wrapped particle would jump away from its rank's cells), the
+        particles whose cell belongs to another rank are sent there with
+        every field (the rates of the last step too), and when the largest
+        rank's load passes (1 + threshold) times the mean, the cells are
+        decomposed again with the present loads and the particles migrate;
+      - updateHalos() (each evaluation, after the cell order): the halos
+        again from the same lists while 2 A + A_s <= skin, else a scan:
+        every owned particle within R + skin of a cell of rank r is sent to
+        r, shifted by +-L where the lattice wraps along a periodic direction
+        (an image for its own rank is a local halo, as in serial).  A > skin
+        at a scan (a particle that moved more than about 3/4 of the skin
+        within a step) is an error, never a silently missed neighbour;
       - refresh() (through particleSet::updateHalos, after the state and
         the pre-passes): the same particles again with their new values;
       - reverseOr(): flags set on halo entries go back to their owners
@@ -44,7 +52,8 @@ Description
         Property           | Description                           | Required | Default
         numberOfSubdomains | must equal the number of ranks        | yes |
         method             | decompositionMethod                   | yes |
-        cellSize           | lattice cell side [m] (at least R + dx/2) | no | 4 dx
+        cellSize           | lattice cell side [m] (at least R + skin) | no | 4 dx
+        skin               | margin of the halo lists [m]          | no | dx/2
         balanceThreshold   | re-decompose above this imbalance (0: never) | no | 0.1
         wallWeight         | a wall particle's load against a fluid one's | no | 1
     \endtable
@@ -95,6 +104,8 @@ public:
         double haloSent = 0;        // halo particles sent (builds and refreshes)
         double haloBytes = 0;
         double migrated = 0;        // particles sent by migration
+        double migrations = 0;      // migration passes (update())
+        double scans = 0;           // halo scans (the others reuse lists)
         double exchanges = 0;       // collective exchanges
         double seconds = 0;         // wall time in them
         label balances = 0;         // re-decompositions
@@ -111,7 +122,7 @@ private:
         //- The domain and its periodic directions
         const periodicBox<D> box_;
 
-        //- Kernel support and the largest move within a step [m]
+        //- Kernel support and the skin of the halo lists [m]
         const double R_;
         const double skin_;
 
@@ -148,11 +159,24 @@ private:
         std::vector<target> targets_;
 
 
-    // Halo plan (this rank's, rebuilt each evaluation)
+    // Halo lists (this rank's, made by a scan, kept within the skin)
+
+        //- The owned positions at the last migration
+        std::vector<vec> xm_;
+
+        //- The largest move since the migration at the last scan (A_s)
+        double scanMove_;
+
+        //- Whether the lists hold the present owned particles' halos
+        bool listsValid_;
 
         //- Per rank: the owned entries sent and their shifts
         std::vector<std::vector<label>> sendIdx_;
         std::vector<std::vector<vec>> sendShift_;
+
+        //- The local images (periodic): owned entry and shift
+        std::vector<label> imageIdx_;
+        std::vector<vec> imageShift_;
 
         //- Per rank: where its entries start in the particle set, and how
         //  many
@@ -211,6 +235,17 @@ private:
         //  when halos
         label append(particleSet<D>& ps, const bool owned);
 
+        //- The largest distance of an owned particle from its position at
+        //  the last migration, over all ranks (A; collective)
+        double largestMove(const particleSet<D>& ps) const;
+
+        //- The lists from the present positions
+        void scan(const particleSet<D>& ps);
+
+        //- The halos from the lists: local images, then the other ranks'
+        //  particles (collective)
+        void sendHalos(particleSet<D>& ps);
+
 
 public:
 
@@ -233,22 +268,28 @@ public:
         //- The cells' ranks from the particles' present counts (collective)
         void decompose(const particleSet<D>& ps);
 
-        //- Send the owned particles whose cell is another rank's to it;
-        //  returns the number moved over all ranks (collective)
+        //- Send the owned particles whose cell is another rank's to it
+        //  (the halo lists are then made again); returns the number moved
+        //  over all ranks (collective)
         label migrate(particleSet<D>& ps);
 
         //- Re-decompose and migrate when the imbalance passes the
         //  threshold; returns whether it did (collective)
         bool balance(particleSet<D>& ps, const label step);
 
+        //- At a step's start: migrate (and balance) when the halo lists are
+        //  near the end of their skin (2 A + A_s > skin/2), or when forced;
+        //  returns whether it did (collective)
+        bool update(particleSet<D>& ps, const label step, const bool force);
+
         //- The halos of the owned particles (those the set had are
-        //  dropped): local images and those from other ranks.
-        //  x0: the owned positions at the last migration (empty: no check)
-        void buildHalos
-        (
-            particleSet<D>& ps,
-            const std::vector<vec>& x0
-        );
+        //  dropped): from the lists, or from a scan where the particles
+        //  have moved too far for them (collective)
+        void updateHalos(particleSet<D>& ps);
+
+        //- The owned particles were reordered: new entry k is old entry
+        //  order[k] (particleSet::permute)
+        void permute(const std::vector<label>& order);
 
         //- remoteHalos
         virtual void refresh(particleSet<D>& ps);

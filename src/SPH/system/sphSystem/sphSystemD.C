@@ -35,7 +35,7 @@ Foam::SPH::sphSystemD<D>::sphSystemD(Time& runTime)
             // object samples (collective: every rank samples)
             if (domain_ && !samplingHalos_)
             {
-                domain_->buildHalos(ps_, std::vector<vec>());
+                domain_->updateHalos(ps_);
                 samplingHalos_ = true;
             }
         }
@@ -72,21 +72,25 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     // indexes the nearly sorted particles through its order()), then add the
     // halos
     ps_.clearHalos();
-    cells_.build(ps_.x, ps_.nOwned, R);
     const bool reorder = (evaluations_++ % reorderInterval == 0);
+    const bool halos = domain_ || box_.any();
+    // (with halos the cells are built again after them: the owned
+    // particles' cells only for their order)
+    if (reorder || !halos) cells_.build(ps_.x, ps_.nOwned, R);
     if (reorder)
     {
         ps_.permute(cells_.order());
         backup_.permute(cells_.order());
+        if (domain_) domain_->permute(cells_.order());
     }
     // The owned particles' state before the halos are made: the halos
     // then carry it, with no refresh (one exchange less in parallel)
     updateState();
     if (domain_)
     {
-        // Local images and the other ranks' particles (the positions of
-        // the step's start: the check that none moved beyond the skin)
-        domain_->buildHalos(ps_, backup_.x());
+        // Local images and the other ranks' particles (from the halo
+        // lists while the particles stay within their skin)
+        domain_->updateHalos(ps_);
         cells_.build(ps_.x, ps_.size(), R);
         samplingHalos_ = true;
     }
@@ -233,6 +237,8 @@ void Foam::SPH::sphSystemD<D>::removeEscaped()
     }
     // (a parallel run: over every rank, each calling the same reductions)
     if (domain_) reduce(nOut, sumOp<label>());
+    // (the owned particles changed: the halo lists are made again)
+    if (nOut && domain_) domain_->migrate(ps_);
     if (nOut)
     {
         monitor_.removed(nOut);
@@ -554,10 +560,12 @@ void Foam::SPH::sphSystemD<D>::evolve()
     const scalar dt = runTime_.deltaTValue();
 
     // Each particle to the rank of its cell (and the cells decomposed
-    // again when the ranks' loads have drifted apart)
+    // again when the ranks' loads have drifted apart) when the halo lists
+    // near the end of their skin, and before a write (the positions
+    // wrapped into a periodic domain)
     if (domain_)
     {
-        if (!domain_->balance(ps_, runTime_.timeIndex())) domain_->migrate(ps_);
+        domain_->update(ps_, runTime_.timeIndex(), runTime_.writeTime());
     }
 
     backup_.take
