@@ -158,7 +158,7 @@ void Foam::SPH::parallelDomain<D>::makeTargets()
     {
         targetStart_[c] = label(targets_.size());
         around.clear();
-        bool interior = true;
+        bool interior = true, nextToMine = owner_[c] == me;
         label cc = c;
         for (int d = 0; d < D; ++d) { ci[d] = cc % n_[d]; cc /= n_[d]; }
         for (label o = 0; o < nStencil; ++o)
@@ -182,12 +182,15 @@ void Foam::SPH::parallelDomain<D>::makeTargets()
             if (!inside) continue;
             const label k = flat(cn);
             interior = interior && owner_[k] == me && zero;
+            nextToMine = nextToMine || owner_[k] == me;
             around.push_back(target{k, owner_[k], s});
         }
         // (the whole stencil where any of it is another's or wraps: a
         // particle beyond a periodic face, not yet wrapped, has an image
-        // for its own rank's cells too)
-        if (!interior)
+        // for its own rank's cells too.  Another rank's cell holds this
+        // rank's particles only next to its cells: they move less than the
+        // skin, less than a cell, from their rank's cells)
+        if (!interior && nextToMine)
         {
             targets_.insert(targets_.end(), around.begin(), around.end());
         }

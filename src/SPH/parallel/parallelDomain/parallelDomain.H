@@ -147,8 +147,10 @@ private:
         //  cells around it (its 3^D stencil, wrapped along periodic
         //  directions, with the shift across a periodic face): where a
         //  particle in the cell may have to go as a halo.  Empty for the
-        //  cells whose stencil is all this rank's and does not wrap: their
-        //  particles are skipped at once
+        //  cells whose stencil is all this rank's and does not wrap (their
+        //  particles are skipped at once) and for the other ranks' cells
+        //  that are not next to this rank's (none of its particles gets
+        //  there: they move less than a cell from their rank's cells)
         labelList targetStart_;
         struct target
         {
