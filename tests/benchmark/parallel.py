@@ -103,7 +103,8 @@ def decomposed(case, ranks, dim3=False, tag="", **extra):
 
 
 PARALLEL = re.compile(r"Parallel: (\d+) ranks.*?per step over all ranks: (\S+) halo particles sent \((\S+) KiB\),"
-                      r" (\S+) migrated; exchanges (\S+) per step, (\S+) ms per step on the slowest rank")
+                      r" (\S+) migrated; (\d+) migration passes and (\d+) halo scans in \d+ steps; exchanges (\S+)"
+                      r" per step, (\S+) ms per step on the slowest rank")
 
 
 def sph(path, ranks, threads, tag):
@@ -126,7 +127,8 @@ def sph(path, ranks, threads, tag):
     par = None
     if m:
         par = {"sent": float(m.group(2)), "KiB": float(m.group(3)), "migrated": float(m.group(4)),
-               "exchanges": float(m.group(5)), "ms": float(m.group(6))}
+               "migrations": int(m.group(5)), "scans": int(m.group(6)),
+               "exchanges": float(m.group(7)), "ms": float(m.group(8))}
     return rate, par, wall, text
 
 
@@ -162,9 +164,11 @@ if not args.skip_speed:
     for name, _, ranks, threads in configs[2:]:
         md.append("\n%s against 1 rank x 2 threads: %.2f" % (name, best[name][0]/best["1 rank x 2 threads"][0]))
     if p:
-        md.append("Exchanges of the 2-rank run per step: %.0f halo particles sent (%.0f KiB), %.1f migrated, %.1f"
-                  " exchanges, %.2f ms on the slowest rank (%.1f %% of its step)"
-                  % (p["sent"], p["KiB"], p["migrated"], p["exchanges"], p["ms"],
+        md.append("Exchanges of the 2-rank run per step: %.0f halo particles sent (%.0f KiB), %.1f migrated"
+                  " (%d migration passes and %d halo scans in %d steps), %.1f exchanges, %.2f ms on the slowest rank"
+                  " (%.1f %% of its step)"
+                  % (p["sent"], p["KiB"], p["migrated"], p["migrations"], p["scans"], args.steps, p["exchanges"],
+                     p["ms"],
                      100*p["ms"]*1e-3*best["2 ranks x 1 thread"][0]/args.size))
     print("\n".join(md))
     sys.stdout.flush()
