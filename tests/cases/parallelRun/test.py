@@ -13,6 +13,10 @@
     periodic Taylor-Green vortex with fickian
     shifting over 40 steps (its serial run is chaotic: round-off grows
     tenfold every 10 steps);
+  - the halo lists: the channel on 2 ranks with a skin of 3.5 steps' moves
+    (decomposeParDict skin), which migrates and makes the lists at every
+    step, against every third step with the default dx/2: both the serial
+    run's particles;
   - restart on another number of ranks: the dam break stopped at T/2 on 2
     ranks, reconstructed, decomposed for 3 and run on to T: the particles at T
     as the uninterrupted serial run's (same tolerance);
@@ -22,8 +26,8 @@
     mean at every log line;
   - bad input, each refused before anything is written: numberOfSubdomains
     unlike the number of ranks, fewer processor directories than ranks, a
-    missing processor directory, a damaged processor cloud, open boundaries
-    (not in parallel runs yet)."""
+    missing processor directory, a damaged processor cloud, skin 0, open
+    boundaries (not in parallel runs yet)."""
 import os
 import sys
 import shutil
