@@ -13,6 +13,7 @@
     periodic Taylor-Green vortex with fickian
     shifting over 40 steps (its serial run is chaotic: round-off grows
     tenfold every 10 steps);
+  - hybrid: the dam break on 2 ranks of 2 threads;
   - the halo lists: the channel on 2 ranks with a skin of 3.5 steps' moves
     (decomposeParDict skin), which migrates and makes the lists at every
     step, against every third step with the default dx/2: both the serial
@@ -51,11 +52,11 @@ def end_time(path):
 
 
 def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(None, None, None), vtk=False,
-                tag="", **extra):
+                tag="", threads=1, **extra):
     par = parallel_copy(serial.path, serial.path + "_np%d%s" % (n, tag), n, method, coeffs, **extra)
     if vtk:
         run(par, "foamDictionary", os.path.join(par, "system", "controlDict"), "-entry", "writeVTK", "-add", "yes")
-    rc, out, _ = mpirun(par, n)
+    rc, out, _ = mpirun(par, n, threads=threads)
     tn = end_time(serial.path)
     rc2, out2 = run(par, "sphReconstruct", "-time", tn)
     if rc != 0 or rc2 != 0:
@@ -66,7 +67,7 @@ def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(N
     worst = max(v for k, v in rel.items() if k != "mass") if same else float("nan")
     c.check("%s on %d ranks: the serial run's particles after %s steps (largest difference %.1e of the field's"
             " magnitude, %.1e m; the mass exact)" % (label, n, steps[0] if steps else "?", worst, dxMax),
-            same and worst < TOL and rel["mass"] == 0,
+            same and worst < TOL and rel["mass"] == 0 and ("on %d threads" % threads) in out,
             "" if same else "(the ids differ)")
     equivalence.log = out
     return par
@@ -113,6 +114,10 @@ for n in RANKS:
         worst = max(worst, np.abs(a - b).max()/max(np.abs(a).max(), 1e-300) if a.shape == b.shape else float("inf"))
     c.check("damBreak2D on %d ranks: the function objects' files as the serial run's (energy, wave gauges, force;"
             " largest difference %.1e of the file's largest value)" % (n, worst), files == 3 and worst < TOL)
+
+# Hybrid: 2 ranks of 2 threads (the threads' sums in the serial run's
+# order: the same particles)
+equivalence("damBreak2D, 2 threads per rank,", db, 2, tag="_hybrid", threads=2)
 
 # Restart: T/2 on 2 ranks, then on 3 ranks to T
 rs = parallel_copy(db.path, db.path + "_restart", 2)

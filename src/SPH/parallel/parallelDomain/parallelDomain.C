@@ -377,7 +377,9 @@ Foam::label Foam::SPH::parallelDomain<D>::append
             recvCount_[p] = np;
         }
         const double* r = recv[p].data();
-        for (label e = 0; e < np; ++e) unpack(ps, f, k++, r + e*rec);
+        #pragma omp parallel for schedule(static)
+        for (label e = 0; e < np; ++e) unpack(ps, f, k + e, r + e*rec);
+        k += np;
     }
     if (owned) ps.nOwned = n0 + total;
     return total;
@@ -793,9 +795,13 @@ void Foam::SPH::parallelDomain<D>::sendHalos(particleSet<D>& ps)
     {
         const label ns = label(sendIdx_[p].size());
         send_[p].resize(ns*rec);
+        double* r = send_[p].data();
+        const label* idx = sendIdx_[p].data();
+        const vec* shift = sendShift_[p].data();
+        #pragma omp parallel for schedule(static)
         for (label k = 0; k < ns; ++k)
         {
-            pack(ps, f, sendIdx_[p][k], sendShift_[p][k], send_[p].data() + k*rec);
+            pack(ps, f, idx[k], shift[k], r + k*rec);
         }
         traffic_.haloSent += ns;
     }
