@@ -61,7 +61,7 @@ def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(N
     rc2, out2 = run(par, "sphReconstruct", "-time", tn)
     if rc != 0 or rc2 != 0:
         c.check("%s on %d ranks: runs and reconstructs" % (label, n), False, (out + out2)[-1500:])
-        return par
+        return par, out
     same, rel, dxMax = compare(serial.path, tn, par, tn, periods=periods)
     steps = re.findall(r"Summary: (\d+) steps", out)
     worst = max(v for k, v in rel.items() if k != "mass") if same else float("nan")
@@ -69,8 +69,7 @@ def equivalence(label, serial, n, coeffs=None, method="hierarchical", periods=(N
             " magnitude, %.1e m; the mass exact)" % (label, n, steps[0] if steps else "?", worst, dxMax),
             same and worst < TOL and rel["mass"] == 0 and ("on %d threads" % threads) in out,
             "" if same else "(the ids differ)")
-    equivalence.log = out
-    return par
+    return par, out
 
 
 # The damBreak2D tutorial, about 200 steps
@@ -87,7 +86,7 @@ db.run("sphSetParticles")
 db.run("sphFoam")
 tEnd = end_time(db.path)
 for n in RANKS:
-    par = equivalence("damBreak2D", db, n, vtk=(n == RANKS[0]))
+    par, _ = equivalence("damBreak2D", db, n, vtk=(n == RANKS[0]))
     if n == RANKS[0]:
         # The run's VTK (writeVTK yes): one file per time, as sphToVTK
         # -decomposed writes them
@@ -169,14 +168,15 @@ ch.run("sphSetParticles")
 ch.run("sphFoam")
 passes = {}
 for n in RANKS:
-    equivalence("periodic channel", ch, n, {"n": (n, 1, 1), "order": "xyz"}, periods=(Lx, None, None))
-    passes[n] = getattr(equivalence, "log", "")
+    passes[n] = equivalence("periodic channel", ch, n, {"n": (n, 1, 1), "order": "xyz"}, periods=(Lx, None, None))[1]
 # The halo lists with a skin of about 3.5 steps' moves (the fastest
 # particle moves about 2.3e-3 m per step): migrations and scans every step;
 # with the default dx/2 every third step, the lists kept in between
 skin = 0.008
-equivalence("periodic channel, skin %g m" % skin, ch, 2, {"n": (2, 1, 1), "order": "xyz"}, periods=(Lx, None, None),
-            tag="_skin", skin=skin)
+_, small_log = equivalence("periodic channel, skin %g m" % skin, ch, 2, {"n": (2, 1, 1), "order": "xyz"},
+                           periods=(Lx, None, None), tag="_skin", skin=skin)
+if 2 not in passes:
+    passes[2] = equivalence("periodic channel", ch, 2, {"n": (2, 1, 1), "order": "xyz"}, periods=(Lx, None, None))[1]
 PASSES = r"(\d+) migration passes and (\d+) halo scans in (\d+) steps"
 
 
@@ -185,7 +185,7 @@ def counts(log):
     return [int(k) for k in m.groups()] if m else [0, 0, 0]
 
 
-small, default = counts(equivalence.log), counts(passes.get(RANKS[0], ""))
+small, default = counts(small_log), counts(passes[2])
 c.check("periodic channel: the halo lists made again every step with a skin of %g m (%d migrations and %d scans in"
         " %d steps), kept for several steps with the default dx/2 (%d and %d)"
         % (skin, small[0], small[1], small[2], default[0], default[1]),

@@ -779,19 +779,11 @@ void Foam::SPH::parallelDomain<D>::scan(const particleSet<D>& ps)
 
 
 template<int D>
-void Foam::SPH::parallelDomain<D>::sendHalos(particleSet<D>& ps)
+void Foam::SPH::parallelDomain<D>::packLists(particleSet<D>& ps)
 {
-    const label nProcs = Pstream::nProcs();
-    // Local images first (haloSource), then the other ranks' particles
-    for (std::size_t k = 0; k < imageIdx_.size(); ++k)
-    {
-        ps.addHalo(imageIdx_[k], imageShift_[k]);
-    }
-
-    ps.remote = this;
     const label rec = recordSize(ps);
     const fieldTable f(ps);
-    for (label p = 0; p < nProcs; ++p)
+    for (label p = 0; p < Pstream::nProcs(); ++p)
     {
         const label ns = label(sendIdx_[p].size());
         send_[p].resize(ns*rec);
@@ -805,6 +797,21 @@ void Foam::SPH::parallelDomain<D>::sendHalos(particleSet<D>& ps)
         }
         traffic_.haloSent += ns;
     }
+}
+
+
+template<int D>
+void Foam::SPH::parallelDomain<D>::sendHalos(particleSet<D>& ps)
+{
+    const label nProcs = Pstream::nProcs();
+    // Local images first (haloSource), then the other ranks' particles
+    for (std::size_t k = 0; k < imageIdx_.size(); ++k)
+    {
+        ps.addHalo(imageIdx_[k], imageShift_[k]);
+    }
+
+    ps.remote = this;
+    packLists(ps);
     exchange();
     recvStart_.assign(nProcs, ps.size());
     recvCount_.assign(nProcs, 0);
@@ -818,18 +825,7 @@ void Foam::SPH::parallelDomain<D>::refresh(particleSet<D>& ps)
     const label nProcs = Pstream::nProcs();
     const label rec = recordSize(ps);
     const fieldTable f(ps);
-    for (label p = 0; p < nProcs; ++p)
-    {
-        const label ns = label(sendIdx_[p].size());
-        send_[p].resize(ns*rec);
-        double* r = send_[p].data();
-        #pragma omp parallel for schedule(static)
-        for (label k = 0; k < ns; ++k)
-        {
-            pack(ps, f, sendIdx_[p][k], sendShift_[p][k], r + k*rec);
-        }
-        traffic_.haloSent += ns;
-    }
+    packLists(ps);
     exchange();
     for (label p = 0; p < nProcs; ++p)
     {

@@ -244,6 +244,9 @@ private:
         //- The lists from the present positions
         void scan(const particleSet<D>& ps);
 
+        //- The listed particles' records into send_ (their present values)
+        void packLists(particleSet<D>& ps);
+
         //- The halos from the lists: local images, then the other ranks'
         //  particles (collective)
         void sendHalos(particleSet<D>& ps);
