@@ -69,7 +69,7 @@ void checkEos(const std::string& entries, const double c0, const double pb)
     EXPECT_NEAR(dpdrho, c0*c0, 1e-6*c0*c0) << entries;
 
     // Vectorised pressure
-    eos->correct(rho, p, label(rho.size()));
+    eos->correct(rho.data(), p.data(), 0, label(rho.size()));
     for (size_t k = 0; k < rho.size(); ++k)
     {
         const double pr = eos->pressure(rho[k]);

@@ -295,7 +295,7 @@ void termAgreement(const double hdx)
         const densityDiffusions::antuono::prePassTerm<D> pre(an, s);
         fusedLoop<D>
         (
-            L.cells, s.ps.x, s.V(), s.ps.nOwned, K,
+            L.cells, s.ps.x, s.V(), s.ps.nOwned, s.ps.ranges, K,
             [&](const label i) { return pre.selects(i); }, everyParticle(),
             [](const label, particleRates<D>&) {}, noStore(),
             [](const label) {}, pre, oneByOne<D>()
@@ -458,7 +458,7 @@ void prePass(termLattice<D>& L, const Term& term, const int pass)
         {
             fusedLoop<D>
             (
-                L.cells, s.ps.x, s.V(), s.ps.nOwned, K, select,
+                L.cells, s.ps.x, s.V(), s.ps.nOwned, s.ps.ranges, K, select,
                 everyParticle(), none, noStore(), skip, term
             );
         }
@@ -466,7 +466,7 @@ void prePass(termLattice<D>& L, const Term& term, const int pass)
         {
             fusedLoop<D>
             (
-                L.cells, s.ps.x, s.V(), s.ps.nOwned, K, select,
+                L.cells, s.ps.x, s.V(), s.ps.nOwned, s.ps.ranges, K, select,
                 everyParticle(), none, noStore(), skip, term, oneByOne<D>()
             );
         }

@@ -3,7 +3,7 @@ Description
     fusedLoop: one gathered pass over the neighbours of each selected
     particle, folding a compile-time list of pair terms (pairTerm.H).
 
-        for each owned i (OpenMP, guided):
+        for each owned i (OpenMP: each thread its range of threadRanges):
             select(i) false: skip(i), next
             accumulators of every term value-initialised, begin(i)
             scan(i) true:
@@ -37,6 +37,7 @@ License
 #include "pairLanes.H"
 #include "neighbourGather.H"
 #include "gatheredKernel.H"
+#include "threadRanges.H"
 #include <tuple>
 #include <cmath>
 #include <utility>
@@ -211,7 +212,8 @@ void particlePairs
 //  start value (body forces).
 //  Where every term has a lane form (pairLanes.H) the neighbours are
 //  gathered into a compact list and evaluated in blocks of pairLanes;
-//  otherwise one by one in the cells' order.
+//  otherwise one by one in the cells' order.  Each thread computes the
+//  particles of its range in ranges (threadRanges.H).
 template
 <
     int D,
@@ -224,6 +226,7 @@ void fusedLoop
     const std::vector<Vec<D>>& x,
     const double* __restrict__ V,
     const label n,
+    const threadRanges& ranges,
     const gatheredKernel<D>& kern,
     const Select& select,
     const Scan& scan,
@@ -244,8 +247,11 @@ void fusedLoop
         // One list per thread, kept between loops
         static thread_local pairBuffer<D> buf;
 
-        #pragma omp for schedule(guided, 64)
-        for (label i = 0; i < n; ++i)
+        // The thread's own range, the same as the other loops of the step
+        label b, e;
+        ranges.range(n, b, e);
+        const double start = omp_get_wtime();
+        for (label i = b; i < e; ++i)
         {
             if (!select(i))
             {
@@ -275,6 +281,8 @@ void fusedLoop
             detail::finishAll<D>(i, sums, out, seq, terms...);
             store(i, out);
         }
+        // (the next split of the ranges follows the times)
+        ranges.addBusy(n, omp_get_wtime() - start);
     }
 }
 

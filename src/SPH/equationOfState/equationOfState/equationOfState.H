@@ -140,12 +140,14 @@ public:
         //- Density [kg/m^3] of pressure p (inverse)
         virtual scalar density(const scalar p) const = 0;
 
-        //- p[i] = pressure(rho[i]) for i in [0, n)
+        //- p[i] = pressure(rho[i]) for i in [b, e), on the calling thread
+        //  (each thread of a parallel region its own range)
         virtual void correct
         (
-            const std::vector<double>& rho,
-            std::vector<double>& p,
-            const label n
+            const double* __restrict__ rho,
+            double* __restrict__ p,
+            const label b,
+            const label e
         ) const = 0;
 };
 

@@ -65,14 +65,14 @@ public:
 
     virtual void correct
     (
-        const std::vector<double>& rho,
-        std::vector<double>& p,
-        const label n
+        const double* __restrict__ rho,
+        double* __restrict__ p,
+        const label b,
+        const label e
     ) const
     {
         const double c2 = c0_*c0_, r0 = rho0_, pb = pb_;
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i) p[i] = c2*(rho[i] - r0) + pb;
+        for (label i = b; i < e; ++i) p[i] = c2*(rho[i] - r0) + pb;
     }
 };
 

@@ -85,16 +85,16 @@ public:
 
     virtual void correct
     (
-        const std::vector<double>& rho,
-        std::vector<double>& p,
-        const label n
+        const double* __restrict__ rho,
+        double* __restrict__ p,
+        const label b,
+        const label e
     ) const
     {
         const double B = rho0_*c0_*c0_/gamma_, ir0 = 1/rho0_, pb = pb_;
         const double g = gamma_;
         const bool seven = (g == 7);
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
+        for (label i = b; i < e; ++i)
         {
             const double r = rho[i]*ir0;
             double rg;

@@ -29,6 +29,7 @@ License
 
 #include "sphVector.H"
 #include "label.H"
+#include "threadRanges.H"
 #include <vector>
 #include <cstdint>
 #include <algorithm>
@@ -80,8 +81,17 @@ public:
 
     int reach() const { return reach_; }
 
-    //- Build for points x[0..n) and support radius R
-    void build(const std::vector<vec>& x, const label n, const double R)
+    //- Build for points x[0..n) and support radius R.  The threads take
+    //  the points of their ranges (threadRanges.H: those of the particle
+    //  loops, so that the sorted positions a thread's pair loop reads are
+    //  mostly in its own cache); an even split without
+    void build
+    (
+        const std::vector<vec>& x,
+        const label n,
+        const double R,
+        const threadRanges& ranges = threadRanges()
+    )
     {
         R_ = R;
         double lo[D], hi[D];
@@ -90,13 +100,20 @@ public:
             lo[d] = std::numeric_limits<double>::max();
             hi[d] = -lo[d];
         }
-        #pragma omp parallel for schedule(static) reduction(min: lo[:D]) reduction(max: hi[:D])
-        for (label i = 0; i < n; ++i)
+        #pragma omp parallel reduction(min: lo[:D]) reduction(max: hi[:D])
         {
-            for (int d = 0; d < D; ++d)
+            label part[4];
+            ranges.parts(n, part[0], part[1], part[2], part[3]);
+            for (int k = 0; k < 4; k += 2)
             {
-                lo[d] = std::min(lo[d], x[i][d]);
-                hi[d] = std::max(hi[d], x[i][d]);
+                for (label i = part[k]; i < part[k + 1]; ++i)
+                {
+                    for (int d = 0; d < D; ++d)
+                    {
+                        lo[d] = std::min(lo[d], x[i][d]);
+                        hi[d] = std::max(hi[d], x[i][d]);
+                    }
+                }
             }
         }
         if (n == 0)
@@ -131,10 +148,17 @@ public:
         // Counting sort
         cellOf_.resize(n);
         cellStart_.assign(nCells_ + 1, 0);
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
+        #pragma omp parallel
         {
-            cellOf_[i] = cellIndex(x[i]);
+            label part[4];
+            ranges.parts(n, part[0], part[1], part[2], part[3]);
+            for (int k = 0; k < 4; k += 2)
+            {
+                for (label i = part[k]; i < part[k + 1]; ++i)
+                {
+                    cellOf_[i] = cellIndex(x[i]);
+                }
+            }
         }
         for (label i = 0; i < n; ++i)
         {
@@ -153,10 +177,18 @@ public:
             order_[fill_[cellOf_[i]]++] = i;
         }
         for (int d = 0; d < D; ++d) sorted_[d].resize(n);
-        #pragma omp parallel for schedule(static)
-        for (label k = 0; k < n; ++k)
+        // (in cell order: between reorders position k is about particle k)
+        #pragma omp parallel
         {
-            for (int d = 0; d < D; ++d) sorted_[d][k] = x[order_[k]][d];
+            label part[4];
+            ranges.parts(n, part[0], part[1], part[2], part[3]);
+            for (int j = 0; j < 4; j += 2)
+            {
+                for (label k = part[j]; k < part[j + 1]; ++k)
+                {
+                    for (int d = 0; d < D; ++d) sorted_[d][k] = x[order_[k]][d];
+                }
+            }
         }
     }
 

@@ -55,7 +55,7 @@ void rateLoop
 
     fusedLoop<D>
     (
-        cells, ps.x, s.V(), ps.nOwned, kern,
+        cells, ps.x, s.V(), ps.nOwned, ps.ranges, kern,
         [=](const label i) { return type[i] == fluidParticle || wallRates; },
         everyParticle(),
         [=](const label i, particleRates<D>& out)
@@ -92,7 +92,7 @@ void prePassLoop
 {
     fusedLoop<D>
     (
-        cells, s.ps.x, s.V(), s.ps.nOwned, kern,
+        cells, s.ps.x, s.V(), s.ps.nOwned, s.ps.ranges, kern,
         [&](const label i) { return term.selects(i); },
         scan,
         [](const label, particleRates<D>&) {},
@@ -205,13 +205,17 @@ void densitySummation
     const std::vector<double>& rhoSum = ps.scalarField("rhoSum");
     std::vector<double>& V = ps.scalarField("V");
     const label n = ps.nOwned;
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel
     {
-        if (ps.type[i] != fluidParticle) continue;
-        ps.rho[i] = rhoSum[i];
-        ps.p[i] = models.eos.pressure(rhoSum[i]);
-        V[i] = ps.m[i]/rhoSum[i];
+        label b, e;
+        ps.ranges.range(n, b, e);
+        for (label i = b; i < e; ++i)
+        {
+            if (ps.type[i] != fluidParticle) continue;
+            ps.rho[i] = rhoSum[i];
+            ps.p[i] = models.eos.pressure(rhoSum[i]);
+            V[i] = ps.m[i]/rhoSum[i];
+        }
     }
     if (ps.haloed()) ps.updateHalos();
 }
@@ -341,8 +345,12 @@ void evaluatePasses
                 // The density is the kernel sum's, not integrated
                 std::vector<double>& dr = ps.scalarField("dRhodt");
                 const label n = ps.nOwned;
-                #pragma omp parallel for schedule(static)
-                for (label i = 0; i < n; ++i) dr[i] = 0;
+                #pragma omp parallel
+                {
+                    label b, e;
+                    ps.ranges.range(n, b, e);
+                    for (label i = b; i < e; ++i) dr[i] = 0;
+                }
             }
         }
     });

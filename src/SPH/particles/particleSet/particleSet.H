@@ -39,6 +39,7 @@ License
 #include "word.H"
 #include "wordList.H"
 #include "error.H"
+#include "threadRanges.H"
 #include <cstdlib>
 #include <vector>
 #include <map>
@@ -141,6 +142,11 @@ public:
 
     //- The halos from other ranks (null in a serial run)
     remoteHalos<D>* remote = nullptr;
+
+    //- Each OpenMP thread's range of the owned particles, shared by the
+    //  loops of a step (made at each reorder; an even split for a
+    //  changed count until then)
+    threadRanges ranges;
 
 
     // Member Functions

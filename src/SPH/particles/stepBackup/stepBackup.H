@@ -63,13 +63,24 @@ private:
 
 
     template<class T>
-    static void copyOwned(std::vector<T>& to, const std::vector<T>& from, const label n)
+    static void copyOwned
+    (
+        std::vector<T>& to,
+        const std::vector<T>& from,
+        const label n,
+        const threadRanges& ranges
+    )
     {
         to.resize(n);
         T* __restrict__ d = to.data();
         const T* __restrict__ s = from.data();
-        #pragma omp parallel for schedule(static)
-        for (label k = 0; k < n; ++k) d[k] = s[k];
+        // (each thread the particles it integrates)
+        #pragma omp parallel
+        {
+            label b, e;
+            ranges.range(n, b, e);
+            for (label k = b; k < e; ++k) d[k] = s[k];
+        }
     }
 
 
@@ -91,14 +102,14 @@ public:
             rates_ = withRates;
             time_ = t;
             timeIndex_ = timeIndex;
-            copyOwned(x_, ps.x, n_);
-            copyOwned(U_, ps.U, n_);
-            copyOwned(rho_, ps.rho, n_);
-            copyOwned(p_, ps.p, n_);
+            copyOwned(x_, ps.x, n_, ps.ranges);
+            copyOwned(U_, ps.U, n_, ps.ranges);
+            copyOwned(rho_, ps.rho, n_, ps.ranges);
+            copyOwned(p_, ps.p, n_, ps.ranges);
             if (rates_)
             {
-                copyOwned(dUdt_, ps.vectorField("dUdt"), n_);
-                copyOwned(dRhodt_, ps.scalarField("dRhodt"), n_);
+                copyOwned(dUdt_, ps.vectorField("dUdt"), n_, ps.ranges);
+                copyOwned(dRhodt_, ps.scalarField("dRhodt"), n_, ps.ranges);
             }
         }
 

@@ -76,12 +76,24 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     const bool halos = domain_ || box_.any();
     // (with halos the cells are built again after them: the owned
     // particles' cells only for their order)
-    if (reorder || !halos) cells_.build(ps_.x, ps_.nOwned, R);
+    if (reorder || !halos) cells_.build(ps_.x, ps_.nOwned, R, ps_.ranges);
     if (reorder)
     {
         ps_.permute(cells_.order());
         backup_.permute(cells_.order());
         if (domain_) domain_->permute(cells_.order());
+    }
+    // Each thread's range of the owned particles, for every loop until the
+    // next reorder: the walls weigh what the rate loop gives them (all of
+    // a fluid particle's work where it evolves their density, else about
+    // a quarter: the wall pre-pass near the fluid only)
+    if (reorder || !ps_.ranges.valid(ps_.nOwned))
+    {
+        ps_.ranges.update
+        (
+            ps_.type.data(), ps_.nOwned,
+            settings_.walls().evolvesDensity() ? 1.0 : 0.25
+        );
     }
     // The owned particles' state before the halos are made: the halos
     // then carry it, with no refresh (one exchange less in parallel)
@@ -91,13 +103,13 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
         // Local images and the other ranks' particles (from the halo
         // lists while the particles stay within their skin)
         domain_->updateHalos(ps_);
-        cells_.build(ps_.x, ps_.size(), R);
+        cells_.build(ps_.x, ps_.size(), R, ps_.ranges);
         samplingHalos_ = true;
     }
     else if (box_.any())
     {
         makePeriodicHalos(ps_, box_, R);
-        cells_.build(ps_.x, ps_.size(), R);
+        cells_.build(ps_.x, ps_.size(), R, ps_.ranges);
     }
     else if (reorder)
     {
@@ -109,16 +121,20 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
 template<int D>
 void Foam::SPH::sphSystemD<D>::updateState()
 {
-    settings_.eos().correct(ps_.rho, ps_.p, ps_.nOwned);
-
+    const equationOfState& eos = settings_.eos();
     const label n = ps_.nOwned;
     std::vector<double>& V = ps_.scalarField("V");
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel
     {
-        if (ps_.type[i] == fluidParticle) ps_.Uw[i] = ps_.U[i];
-        // Volumes once per evaluation, not a division per pair
-        V[i] = ps_.m[i]/ps_.rho[i];
+        label b, e;
+        ps_.ranges.range(n, b, e);
+        eos.correct(ps_.rho.data(), ps_.p.data(), b, e);
+        for (label i = b; i < e; ++i)
+        {
+            if (ps_.type[i] == fluidParticle) ps_.Uw[i] = ps_.U[i];
+            // Volumes once per evaluation, not a division per pair
+            V[i] = ps_.m[i]/ps_.rho[i];
+        }
     }
 }
 
@@ -157,16 +173,21 @@ Foam::label Foam::SPH::sphSystemD<D>::checkState(bool& anyBad) const
     const label n = ps_.nOwned;
     // The first bad particle (lowest index), as the serial scan would give
     label first = n;
-    #pragma omp parallel for schedule(static) reduction(min: first)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel reduction(min: first)
     {
-        bool ok = std::isfinite(ps_.rho[i])
-            && std::abs(ps_.rho[i]/rho0 - 1) <= maxVar;
-        for (int d = 0; d < D; ++d)
+        label b, e;
+        ps_.ranges.range(n, b, e);
+        for (label i = b; i < e; ++i)
         {
-            ok = ok && std::isfinite(ps_.x[i][d]) && std::isfinite(ps_.U[i][d]);
+            bool ok = std::isfinite(ps_.rho[i])
+                && std::abs(ps_.rho[i]/rho0 - 1) <= maxVar;
+            for (int d = 0; d < D; ++d)
+            {
+                ok = ok
+                 && std::isfinite(ps_.x[i][d]) && std::isfinite(ps_.U[i][d]);
+            }
+            if (!ok) first = std::min(first, i);
         }
-        if (!ok) first = std::min(first, i);
     }
     anyBad = first < n;
     if (domain_) reduce(anyBad, orOp<bool>());
@@ -410,13 +431,17 @@ void Foam::SPH::sphSystemD<D>::updateMaxima()
 {
     const std::vector<vec>& a = ps_.vectorField("dUdt");
     double u2 = 0, a2 = 0;
-    #pragma omp parallel for schedule(static) reduction(max: u2, a2)
-    for (label i = 0; i < ps_.nOwned; ++i)
+    #pragma omp parallel reduction(max: u2, a2)
     {
-        if (ps_.type[i] == fluidParticle)
+        label b, e;
+        ps_.ranges.range(ps_.nOwned, b, e);
+        for (label i = b; i < e; ++i)
         {
-            u2 = std::max(u2, magSqr(ps_.U[i]));
-            a2 = std::max(a2, magSqr(a[i]));
+            if (ps_.type[i] == fluidParticle)
+            {
+                u2 = std::max(u2, magSqr(ps_.U[i]));
+                a2 = std::max(a2, magSqr(a[i]));
+            }
         }
     }
     if (domain_)

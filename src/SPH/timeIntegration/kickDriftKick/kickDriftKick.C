@@ -45,22 +45,27 @@ void Foam::SPH::timeSchemes::kickDriftKick::advance
 
     // Kick with the rates of the last evaluation, drift, and the predicted
     // end values (the particles' state if the evaluation below fails)
+    // (each thread the particles of its range in the pair loops)
     label n = ps.nOwned;
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel
     {
-        if (ps.type[i] == fluidParticle)
+        label b, e;
+        ps.ranges.range(n, b, e);
+        for (label i = b; i < e; ++i)
         {
-            Uh[i] = ps.U[i] + hdt*a[i];
-            rh[i] = ps.rho[i] + hdt*dr[i];
-            ps.x[i] += dt*Uh[i];
-            ps.U[i] = Uh[i] + hdt*a[i];
-            ps.rho[i] = rh[i] + hdt*dr[i];
-        }
-        else if (wallDensity)
-        {
-            rh[i] = ps.rho[i] + hdt*dr[i];
-            ps.rho[i] = rh[i] + hdt*dr[i];
+            if (ps.type[i] == fluidParticle)
+            {
+                Uh[i] = ps.U[i] + hdt*a[i];
+                rh[i] = ps.rho[i] + hdt*dr[i];
+                ps.x[i] += dt*Uh[i];
+                ps.U[i] = Uh[i] + hdt*a[i];
+                ps.rho[i] = rh[i] + hdt*dr[i];
+            }
+            else if (wallDensity)
+            {
+                rh[i] = ps.rho[i] + hdt*dr[i];
+                ps.rho[i] = rh[i] + hdt*dr[i];
+            }
         }
     }
 
@@ -69,17 +74,21 @@ void Foam::SPH::timeSchemes::kickDriftKick::advance
     // Closing kick with the new rates (the evaluation may have reordered
     // the particles: the fields moved with them)
     n = ps.nOwned;
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel
     {
-        if (ps.type[i] == fluidParticle)
+        label b, e;
+        ps.ranges.range(n, b, e);
+        for (label i = b; i < e; ++i)
         {
-            ps.U[i] = Uh[i] + hdt*a[i];
-            ps.rho[i] = rh[i] + hdt*dr[i];
-        }
-        else if (wallDensity)
-        {
-            ps.rho[i] = rh[i] + hdt*dr[i];
+            if (ps.type[i] == fluidParticle)
+            {
+                ps.U[i] = Uh[i] + hdt*a[i];
+                ps.rho[i] = rh[i] + hdt*dr[i];
+            }
+            else if (wallDensity)
+            {
+                ps.rho[i] = rh[i] + hdt*dr[i];
+            }
         }
     }
 }

@@ -1,0 +1,238 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The threads' ranges of the owned particles (threadRanges), which every
+    per-particle loop of a step shares:
+      - for 1 to 4 threads and any count the ranges are contiguous, in
+        thread order, and cover [0, n) once; so do the even split used for
+        another count or team size and the parts with halos after the
+        owned particles;
+      - the ranges hold equal sums of the weights (1 per fluid particle,
+        otherWeight per other), to one particle;
+      - after the threads report their times (addBusy), the next split
+        follows them: a range that took twice the time of the other for
+        the same weight shrinks to where the predicted times are equal;
+        without times, or for a changed count, the weights alone;
+      - the cell list built with the ranges is the one built without: the
+        same order and sorted positions, bit for bit, with and without
+        halos.
+
+License
+    This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphTestHelpers.H"
+#include "threadRanges.H"
+#include "cellList.H"
+#include <random>
+
+using namespace sphTest;
+
+namespace
+{
+
+//- Restores the thread count of the process on leaving
+struct threadCount
+{
+    const int saved = omp_get_max_threads();
+    explicit threadCount(const int T) { omp_set_num_threads(T); }
+    ~threadCount() { omp_set_num_threads(saved); }
+};
+
+//- Each thread's range [b, e) of n in a team of T
+std::vector<std::pair<label, label>> ranges
+(
+    const threadRanges& r,
+    const label n,
+    const int T
+)
+{
+    std::vector<std::pair<label, label>> out(T, {-1, -1});
+    #pragma omp parallel num_threads(T)
+    {
+        label b, e;
+        r.range(n, b, e);
+        out[omp_get_thread_num()] = {b, e};
+    }
+    return out;
+}
+
+//- Contiguous, in thread order, covering [0, n)
+void expectCover
+(
+    const std::vector<std::pair<label, label>>& rs,
+    const label n,
+    const std::string& what
+)
+{
+    label next = 0;
+    for (std::size_t t = 0; t < rs.size(); ++t)
+    {
+        EXPECT_EQ(rs[t].first, next) << what << ", thread " << t;
+        EXPECT_LE(rs[t].first, rs[t].second) << what << ", thread " << t;
+        next = rs[t].second;
+    }
+    EXPECT_EQ(next, n) << what;
+}
+
+std::vector<std::uint8_t> randomTypes(const label n, std::mt19937& gen)
+{
+    std::bernoulli_distribution wall(0.3);
+    std::vector<std::uint8_t> type(n);
+    for (auto& t : type) t = wall(gen) ? 1 : 0;
+    return type;
+}
+
+} // End anonymous namespace
+
+
+TEST(threadRanges, coverEveryParticleOnce)
+{
+    std::mt19937 gen(7);
+    for (const int T : {1, 2, 3, 4})
+    {
+        const threadCount count(T);
+        for (const label n : {0, 1, 3, 7, 1000, 12345})
+        {
+            const std::vector<std::uint8_t> type(randomTypes(n, gen));
+            threadRanges r;
+            const std::string what =
+                std::to_string(T) + " threads, n " + std::to_string(n);
+
+            // Before any update, and for another count: the even split
+            expectCover(ranges(r, n, T), n, what + ", no partition");
+            r.update(type.data(), n, 0.25);
+            EXPECT_TRUE(r.valid(n)) << what;
+            EXPECT_FALSE(r.valid(n + 1)) << what;
+            expectCover(ranges(r, n, T), n, what);
+            expectCover(ranges(r, n + 5, T), n + 5, what + ", count changed");
+            // A team of another size
+            expectCover(ranges(r, n, T + 1), n, what + ", team of T + 1");
+
+            // Halos after the owned particles: the owned ranges, then an
+            // even share of the rest each
+            const label nh = n + 17;
+            std::vector<int> seen(nh, 0);
+            std::vector<std::pair<label, label>> own(T);
+            #pragma omp parallel num_threads(T)
+            {
+                label b, e, hb, he;
+                r.parts(nh, b, e, hb, he);
+                own[omp_get_thread_num()] = {b, e};
+                for (label i = b; i < e; ++i)
+                {
+                    #pragma omp atomic
+                    ++seen[i];
+                }
+                for (label i = hb; i < he; ++i)
+                {
+                    #pragma omp atomic
+                    ++seen[i];
+                }
+            }
+            expectCover(own, n, what + ", owned part");
+            for (label i = 0; i < nh; ++i)
+            {
+                EXPECT_EQ(seen[i], 1) << what << ", with halos: entry " << i;
+            }
+        }
+    }
+}
+
+
+TEST(threadRanges, equalWeights)
+{
+    // 600 walls, then 400 fluid particles: with weight 1/4 for the walls
+    // the first thread takes the walls and 125 fluid particles
+    const label n = 1000;
+    std::vector<std::uint8_t> type(n, 0);
+    for (label i = 0; i < 600; ++i) type[i] = 1;
+    const threadCount count(2);
+    threadRanges r;
+    r.update(type.data(), n, 0.25);
+    const auto rs = ranges(r, n, 2);
+    EXPECT_EQ(rs[0].second, 725);
+
+    // Random types, 4 threads: each range's weight within one particle of
+    // a quarter of the total
+    std::mt19937 gen(11);
+    const label m = 20000;
+    const std::vector<std::uint8_t> t4(randomTypes(m, gen));
+    const threadCount count4(4);
+    threadRanges r4;
+    r4.update(t4.data(), m, 0.25);
+    double total = 0;
+    for (label i = 0; i < m; ++i) total += t4[i] == 0 ? 1 : 0.25;
+    for (const auto& be : ranges(r4, m, 4))
+    {
+        double w = 0;
+        for (label i = be.first; i < be.second; ++i) w += t4[i] == 0 ? 1 : 0.25;
+        EXPECT_NEAR(w, total/4, 1.0);
+    }
+}
+
+
+TEST(threadRanges, followTheThreadsTimes)
+{
+    const label n = 1000;
+    const std::vector<std::uint8_t> type(n, 0);
+    const threadCount count(2);
+    threadRanges r;
+    r.update(type.data(), n, 0.25);
+    ASSERT_EQ(ranges(r, n, 2)[0].second, 500);
+
+    // Thread 0 took 2 s for its 500 particles, thread 1 took 1 s: a
+    // particle of the first range costs 4/3 of the mean, one of the second
+    // 2/3; equal predicted times at 375
+    #pragma omp parallel num_threads(2)
+    {
+        r.addBusy(n, omp_get_thread_num() == 0 ? 2.0 : 1.0);
+    }
+    r.update(type.data(), n, 0.25);
+    EXPECT_EQ(ranges(r, n, 2)[0].second, 375);
+
+    // Each update uses the times reported since the one before: with none
+    // reported, the weights alone
+    r.update(type.data(), n, 0.25);
+    EXPECT_EQ(ranges(r, n, 2)[0].second, 500);
+
+    // Times reported for another count are not used
+    #pragma omp parallel num_threads(2)
+    {
+        r.addBusy(n + 1, omp_get_thread_num() == 0 ? 5.0 : 1.0);
+    }
+    r.update(type.data(), n, 0.25);
+    EXPECT_EQ(ranges(r, n, 2)[0].second, 500);
+}
+
+
+TEST(threadRanges, cellListTheSameWithRanges)
+{
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    const label nOwned = 5000, n = 5600;
+    std::vector<Vec<2>> x(n);
+    for (auto& p : x) p = Vec<2>{u(gen), u(gen)};
+    const std::vector<std::uint8_t> type(randomTypes(nOwned, gen));
+
+    const threadCount count(2);
+    threadRanges r;
+    r.update(type.data(), nOwned, 0.25);
+    for (const label m : {nOwned, n})
+    {
+        cellList<2> plain, ranged;
+        plain.build(x, m, 0.05);
+        ranged.build(x, m, 0.05, r);
+        EXPECT_EQ(plain.order(), ranged.order()) << m << " points";
+        for (int d = 0; d < 2; ++d)
+        {
+            EXPECT_EQ
+            (
+                std::vector<double>(plain.sortedCoord(d), plain.sortedCoord(d) + m),
+                std::vector<double>(ranged.sortedCoord(d), ranged.sortedCoord(d) + m)
+            ) << m << " points, component " << d;
+        }
+    }
+}
+
+// ************************************************************************* //
