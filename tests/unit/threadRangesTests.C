@@ -12,9 +12,11 @@ Description
         follows them: a range that took twice the time of the other for
         the same weight shrinks to where the predicted times are equal;
         without times, or for a changed count, the weights alone;
-      - the cell list built with the ranges is the one built without: the
-        same order and sorted positions, bit for bit, with and without
-        halos.
+      - the cell list built on 2 to 4 threads (each thread the cells and
+        sorted positions of its range, with or without the ranges, with
+        and without halos, the points nearly in cell order as between
+        reorders) is the one 1 thread builds: the same order, sorted
+        positions and candidate ranges, bit for bit.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -208,29 +210,73 @@ TEST(threadRanges, followTheThreadsTimes)
 
 TEST(threadRanges, cellListTheSameWithRanges)
 {
+    // Points nearly in cell order (sorted, then moved a little, as between
+    // reorders) and halos after them in any order
     std::mt19937 gen(3);
-    std::uniform_real_distribution<double> u(0, 1);
+    std::uniform_real_distribution<double> u(0, 1), jitter(-0.004, 0.004);
     const label nOwned = 5000, n = 5600;
+    const double R = 0.05;
     std::vector<Vec<2>> x(n);
     for (auto& p : x) p = Vec<2>{u(gen), u(gen)};
+    {
+        const threadCount one(1);
+        cellList<2> sorter;
+        sorter.build(x, nOwned, R);
+        std::vector<Vec<2>> y(x);
+        for (label k = 0; k < nOwned; ++k)
+        {
+            y[k] = x[sorter.order()[k]]
+              + Vec<2>{jitter(gen), jitter(gen)};
+        }
+        x = y;
+    }
     const std::vector<std::uint8_t> type(randomTypes(nOwned, gen));
 
-    const threadCount count(2);
-    threadRanges r;
-    r.update(type.data(), nOwned, 0.25);
     for (const label m : {nOwned, n})
     {
-        cellList<2> plain, ranged;
-        plain.build(x, m, 0.05);
-        ranged.build(x, m, 0.05, r);
-        EXPECT_EQ(plain.order(), ranged.order()) << m << " points";
-        for (int d = 0; d < 2; ++d)
+        // The reference: one thread
+        cellList<2> serial;
         {
-            EXPECT_EQ
-            (
-                std::vector<double>(plain.sortedCoord(d), plain.sortedCoord(d) + m),
-                std::vector<double>(ranged.sortedCoord(d), ranged.sortedCoord(d) + m)
-            ) << m << " points, component " << d;
+            const threadCount one(1);
+            serial.build(x, m, R);
+        }
+        for (const int T : {2, 3, 4})
+        {
+            const threadCount count(T);
+            threadRanges r;
+            r.update(type.data(), nOwned, 0.25);
+            cellList<2> plain, ranged;
+            plain.build(x, m, R);
+            ranged.build(x, m, R, r);
+            const std::string what =
+                std::to_string(m) + " points, " + std::to_string(T) + " threads";
+            for (const cellList<2>* c : {&plain, &ranged})
+            {
+                EXPECT_EQ(serial.order(), c->order()) << what;
+                for (int d = 0; d < 2; ++d)
+                {
+                    EXPECT_EQ
+                    (
+                        std::vector<double>
+                        (serial.sortedCoord(d), serial.sortedCoord(d) + m),
+                        std::vector<double>
+                        (c->sortedCoord(d), c->sortedCoord(d) + m)
+                    ) << what << ", component " << d;
+                }
+                // The same cells: the same candidate ranges
+                for (label i = 0; i < m; i += 97)
+                {
+                    label b0[5], e0[5], b1[5], e1[5];
+                    const int n0 = serial.candidateRanges(x[i], b0, e0);
+                    const int n1 = c->candidateRanges(x[i], b1, e1);
+                    ASSERT_EQ(n0, n1) << what;
+                    for (int k = 0; k < n0; ++k)
+                    {
+                        EXPECT_EQ(b0[k], b1[k]) << what << ", point " << i;
+                        EXPECT_EQ(e0[k], e1[k]) << what << ", point " << i;
+                    }
+                }
+            }
         }
     }
 }
