@@ -13,6 +13,7 @@ run minus that of a 1-particle-column run, over the particle count).
 usage: tests/benchmark/benchmark.py [--sizes 20000,80000] [--threads 1,2]
                                     [--steps 200] [--dim 2] [--repeat 3]
                                     [--switches] [--busy] [--out DIR]
+                                    [--precision double|mixed]
 Writes DIR/benchmark.csv and DIR/benchmark.md (default tests/results/benchmark).
 
 --busy runs every configuration twice, on a quiet machine and with a
@@ -57,6 +58,9 @@ ap.add_argument("--busy", action="store_true",
                 help="each run also with a competing busy process (both reported)")
 ap.add_argument("--against", default="",
                 help="another build's platforms directory (bin/, lib/), run alternately with this one")
+ap.add_argument("--precision", default="double", choices=["double", "mixed"],
+                help="this build's pairPrecision (mixed: the pair arithmetic in single precision); an --against "
+                     "build runs without the entry (its default, double)")
 ap.add_argument("--adapt-threads", default="yes", choices=["yes", "no"],
                 help="sphProperties adaptThreads (the thread count follows the cores obtained)")
 args = ap.parse_args()
@@ -136,6 +140,15 @@ def make_case(nFluid, dim, changes=None, tag=""):
 
 def run(case, threads, busy=False, build=""):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    # This build in --precision, an older one (which may not know the
+    # entry) without it
+    props = os.path.join(case.path, "constant", "sphProperties")
+    if build or args.precision == "double":
+        subprocess.run(["foamDictionary", "-precision", "17", props, "-entry", "pairPrecision", "-remove"],
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    else:
+        subprocess.run(["foamDictionary", "-precision", "17", props, "-entry", "pairPrecision", "-set", args.precision],
+                       check=True, stdout=subprocess.DEVNULL)
     exe = "sphFoam"
     if build:
         exe = os.path.join(build, "bin", "sphFoam")

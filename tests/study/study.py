@@ -50,7 +50,7 @@ TG_WIDE, for the cavities the schemes of CAV_SCHEMES (the former test
 set-up and the internal-flow scheme).
 
 usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCHEME]]],...]
-                            [--resolutions N,...]
+                            [--resolutions N,...] [--precision double|mixed]
     --quick   Wendland C2, h/dx 2, three resolutions of Taylor-Green and
               Poiseuille, and both with the second-order scheme
               (Wendland C2 h/dx 3; Taylor-Green n 45, 68, 100, Poiseuille
@@ -67,6 +67,9 @@ usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCH
               'taylorGreen:wendlandC2:2:deltaPlusTIC'
     --resolutions  with --only: rerun only these n of the matching rows
               (the other resolutions' rows are kept)
+    --precision  pairPrecision of every run: double (default) or mixed
+              (the pair arithmetic in single precision; results in the
+              default folder with the suffix _mixed)
 """
 import argparse
 import os
@@ -91,9 +94,14 @@ ap.add_argument("--only", default=None,
                      "results folder's study.csv and the tables and plots are rewritten from all of them")
 ap.add_argument("--resolutions", default=None,
                 help="comma-separated n: run only these resolutions of the selected rows (with --only)")
+ap.add_argument("--precision", default="double", choices=["double", "mixed"],
+                help="pairPrecision of every run (mixed: the pair arithmetic in single precision); the default "
+                     "results folder gets the suffix _mixed")
 a = ap.parse_args()
 out = a.out or (os.path.join(ROOT, "tests", "results", "study") if a.quick
                 else os.path.join(ROOT, "doc", "validation"))
+if a.precision != "double" and not a.out:
+    out += "_" + a.precision
 os.makedirs(out, exist_ok=True)
 
 CASES = {
@@ -247,6 +255,8 @@ def run_apps(path, apps=("sphSetParticles", "sphFoam")):
     """Run the applications in turn, each with its log.<app>: (all exited 0,
     wall time and peak RSS in bytes of the last one run)."""
     wall, rss = np.nan, np.nan
+    if "sphFoam" in apps:
+        foam_set(path, "constant/sphProperties", [("pairPrecision", a.precision)])
     for app in apps:
         with open(os.path.join(path, "log." + app), "w") as f:
             t0 = time.time()

@@ -14,6 +14,8 @@ Description
       velocity, the gradients of a consistent shift) and the pre-passes
       with lanes: Antuono's renormalised density gradient (the matrix M and
       the gradient sums in lanes), the density by summation.
+    - in single precision (pairPrecision mixed) the lanes' rates are the
+      double ones to float round-off, also far from the origin.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -108,12 +110,14 @@ double maxDiff(const std::vector<Vec<D>>& a, const std::vector<Vec<D>>& b)
 }
 
 
-//- The rates of the list with lanes and one by one; returns the largest
-//  differences over the largest rates
+//- The rates of the list with lanes (single: in single precision) and one
+//  by one in double; returns the largest differences over the largest
+//  rates
 template<int D, class... Terms>
-std::pair<double, double> lanesAgainstOneByOne
+std::pair<double, double> lanesAgainstOneByOneIn
 (
     termLattice<D>& L,
+    const bool single,
     const Terms&... terms
 )
 {
@@ -123,11 +127,15 @@ std::pair<double, double> lanesAgainstOneByOne
     std::vector<double> r[2];
     for (int pass = 0; pass < 2; ++pass)
     {
-        L.withKernel([&](const auto& K)
-        {
-            if (pass == 0) detail::rateLoop<D>(K, s, L.cells, terms...);
-            else detail::rateLoop<D>(K, s, L.cells, terms..., oneByOne<D>());
-        });
+        L.withKernel
+        (
+            [&](const auto& K)
+            {
+                if (pass == 0) detail::rateLoop<D>(K, s, L.cells, terms...);
+                else detail::rateLoop<D>(K, s, L.cells, terms..., oneByOne<D>());
+            },
+            single && pass == 0
+        );
         a[pass] = L.dUdt();
         r[pass] = L.dRhodt();
     }
@@ -146,6 +154,17 @@ std::pair<double, double> lanesAgainstOneByOne
         if (L.ps.type[i] == fluidParticle) sums[i] -= g;
     }
     return {da/maxAbs<D>(sums), dr/ra};
+}
+
+//- The same in double
+template<int D, class... Terms>
+std::pair<double, double> lanesAgainstOneByOne
+(
+    termLattice<D>& L,
+    const Terms&... terms
+)
+{
+    return lanesAgainstOneByOneIn<D>(L, false, terms...);
 }
 
 
@@ -331,6 +350,93 @@ void termAgreement(const double hdx)
         << " " << d3.second << " " << d4.first << " " << d4.second
         << " (relative)" << std::endl;
 }
+
+//- The lanes in single precision (pairPrecision mixed) against the pairs
+//  one by one in double: the rates of the benchmark's list and of the
+//  laminar, Monaghan, Antuono and kernel-corrected lists agree to the
+//  float round-off (below tol of the largest rate) and differ from the
+//  double rates (the float path ran); the lattice moved by offset along x
+//  (far from the origin: x_ij formed in double before rounding keeps its
+//  resolution, where float positions would not)
+template<int D>
+void singlePrecisionAgreement(const double hdx, const double offset)
+{
+    termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
+    prepare(L);
+    // (with an expansion: the corrected continuity of the velocity of
+    // prepare() alone, free of divergence, is round-off)
+    const Vec<D> c = centre(L);
+    for (label i = 0; i < L.ps.nOwned; ++i) L.ps.U[i] += 0.5*(L.ps.x[i] - c);
+    for (label i = 0; i < L.ps.size(); ++i) L.ps.x[i][0] += offset;
+    L.cells.build(L.ps.x, L.ps.size(), L.R);
+    L.update();
+    const evaluationState<D> s(L.state());
+    const double tol = 2e-6;
+
+    modelEntries e;
+    e.viscosity = "type artificial; alpha 0.1;";
+    e.diffusion = "type fourtakas; delta 0.1;";
+    const caseModels m(e);
+    const auto& av =
+        dynamic_cast<const viscosityModels::artificialViscosity&>(m.viscosity());
+    const auto& ft =
+        dynamic_cast<const densityDiffusions::fourtakas&>(m.diffusion());
+    modelEntries e2;
+    e2.viscosity = "type laminar; nu 1e-3; normalise yes;";
+    e2.diffusion = "type antuono; delta 0.1;";
+    const caseModels m2(e2);
+    const auto& lv =
+        dynamic_cast<const viscosityModels::laminarViscosity&>(m2.viscosity());
+    modelEntries e3;
+    e3.viscosity = "type monaghanGingold; alpha 0.1; beta 0.2;";
+    const caseModels m3(e3);
+    const auto& mg =
+        dynamic_cast<const viscosityModels::monaghanGingold&>(m3.viscosity());
+
+    std::vector<std::pair<double, double>> d;
+    d.push_back
+    (
+        lanesAgainstOneByOneIn<D>
+        (
+            L, true, continuityTerm<D, false>(s, false),
+            viscosityModels::artificialViscosity::term<D>(av, s),
+            densityDiffusions::fourtakas::term<D>(ft, s),
+            pressureGradientTerm<D>(s, false, false)
+        )
+    );
+    d.push_back
+    (
+        lanesAgainstOneByOneIn<D>
+        (
+            L, true, continuityTerm<D, true>(s, false),
+            viscosityModels::laminarViscosity::term<D>(lv, s),
+            viscosityModels::monaghanGingold::term<D>(mg, s),
+            pressureGradientTerm<D>(s, false, false)
+        )
+    );
+    d.push_back
+    (
+        lanesAgainstOneByOneIn<D>
+        (
+            L, true, renormalisationTerm<D>(s, true), kernelSumsTerm<D>(s, 1.0),
+            continuityTerm<D, true>(s, true),
+            viscosityModels::artificialViscosity::term<D>(av, s),
+            pressureGradientTerm<D>(s, true, true)
+        )
+    );
+    std::cout << "    " << D << "D h/dx " << hdx << ", x + " << offset
+        << ": single lanes against double pairs";
+    for (const auto& r : d)
+    {
+        EXPECT_LT(r.first, tol) << "dU/dt";
+        EXPECT_LT(r.second, tol) << "drho/dt";
+        EXPECT_GT(r.first, 1e-12) << "dU/dt not in single precision";
+        EXPECT_GT(r.second, 1e-12) << "drho/dt not in single precision";
+        std::cout << " " << r.first << " " << r.second;
+    }
+    std::cout << " (relative)" << std::endl;
+}
+
 
 //- The kernel sums and the delta-plus shifting sums (fields written by
 //  their finish()) with lanes and one by one
@@ -532,6 +638,17 @@ TEST(pairLanes, gatherImplementationsAgree2D) { gatherAgreement<2>(1.414); gathe
 TEST(pairLanes, gatherImplementationsAgree3D) { gatherAgreement<3>(1.414); gatherAgreement<3>(2); }
 TEST(pairLanes, lanesMatchOneByOne2D) { termAgreement<2>(1.414); termAgreement<2>(3); }
 TEST(pairLanes, lanesMatchOneByOne3D) { termAgreement<3>(1.414); termAgreement<3>(2); }
+TEST(pairLanes, singlePrecisionMatchesDouble2D)
+{
+    singlePrecisionAgreement<2>(1.414, 0);
+    singlePrecisionAgreement<2>(3, 0);
+    singlePrecisionAgreement<2>(1.414, 1e4);
+}
+TEST(pairLanes, singlePrecisionMatchesDouble3D)
+{
+    singlePrecisionAgreement<3>(2, 0);
+    singlePrecisionAgreement<3>(2, 1e4);
+}
 TEST(pairLanes, shiftingSumsMatchOneByOne2D) { shiftingSumsAgreement<2>(1.414); shiftingSumsAgreement<2>(3); }
 TEST(pairLanes, shiftingSumsMatchOneByOne3D) { shiftingSumsAgreement<3>(2); }
 TEST(pairLanes, prePassMatchesOneByOne2D) { prePassAgreement<2>(1.414); prePassAgreement<2>(3); }

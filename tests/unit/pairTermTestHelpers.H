@@ -9,7 +9,8 @@ Description
         the rate loop with the term list the dispatch of ratePassesI.H
         assembles from the models and options), explicitly instantiated in
         libSPH;
-      - withKernel(fn): fn(K) with the kernel as the loops see it, to run
+      - withKernel(fn, single): fn(K) with the kernel as the loops see it
+        (single: the pair arithmetic in single precision), to run
         detail::rateLoop (the solver's fusedLoop call) over a given term
         list, for sums only the accumulators hold (renormalisationTerm's
         nearSurface()).
@@ -236,9 +237,9 @@ struct termLattice
 
     //- fn(K) with the block's kernel as the pair loops see it
     template<class Fn>
-    void withKernel(Fn&& fn) const
+    void withKernel(Fn&& fn, const bool single = false) const
     {
-        fn(gatheredKernel<D>(this->kern(), this->h));
+        fn(gatheredKernel<D>(this->kern(), this->h, single));
     }
 
     //- The solver's passes (pre-passes and, with rates, the rate loop) for

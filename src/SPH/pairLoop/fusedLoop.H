@@ -11,8 +11,10 @@ Description
                 compact list (neighbourGather.H), r, F, F V_j (and W) in
                 one vectorised pass of the kernel (gatheredKernel.H), then
                 every term has a lane form (pairLanes.H):
-                    pairLanes() of every term on blocks of pairLanes
-                    pairs, reduceLanes() (compiled for generic x86-64,
+                    pairLanes() of every term on blocks of 8 pairs in
+                    double, or of 16 in float where the kernel's pass is
+                    single precision (pairPrecision mixed), reduceLanes()
+                    into double sums (compiled for generic x86-64,
                     x86-64-v3 and v4, chosen by the CPU at load time)
                 otherwise: pair() of every term for each pair of the
                     list, in list order
@@ -112,12 +114,16 @@ inline void finishAll
 namespace detail
 {
 
-template<int D, class Sums, class LaneSums, class... Terms, std::size_t... I>
+template
+<
+    int D, class Sums, class LaneSums, class Geometry, class... Terms,
+    std::size_t... I
+>
 SPH_LANE_INLINE void pairLanesAll
 (
     LaneSums& lanes,
     const Sums& sums,
-    const laneGeometry<D>& g,
+    const Geometry& g,
     std::index_sequence<I...>,
     const Terms&... terms
 )
@@ -137,36 +143,39 @@ SPH_LANE_INLINE void reduceLanesAll
     (terms.reduceLanes(sums.template at<I>(), std::get<I>(lanes)), ...);
 }
 
-//- The lanes of one particle's gathered list [0, padded): blocks,
-//  reduction.  Compiled for the generic x86-64 and for x86-64-v3 (AVX2,
-//  FMA) and v4 (AVX-512), the loader choosing by the CPU (the distributed
-//  library runs on any x86-64).
-template<int D, class Sums, class... Terms>
+//- The lanes of one particle's gathered list [0, padded) in precision T
+//  (the pair arrays a, the neighbours j): blocks, reduction.  Compiled for
+//  the generic x86-64 and for x86-64-v3 (AVX2, FMA) and v4 (AVX-512), the
+//  loader choosing by the CPU (the distributed library runs on any x86-64).
+template<int D, class T, class Sums, class... Terms>
 __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 void particleLanes
 (
-    const pairBuffer<D>& buf,
+    const pairArrays<T, D>& a,
+    const label* j,
     const label padded,
     Sums& sums,
     const Terms&... terms
 )
 {
     constexpr bool needsW = (false || ... || Terms::needsW);
+    typedef laneGeometry<D, T> geometry;
+    typedef typename geometry::pack pack;
 
-    std::tuple<typename Terms::laneAccumulator...> lanes{};
+    std::tuple<typename Terms::template laneAccumulator<pack>...> lanes{};
     const auto seq = std::index_sequence_for<Terms...>();
 
-    for (label q = 0; q < padded; q += pairLanes)
+    for (label q = 0; q < padded; q += geometry::width)
     {
-        laneGeometry<D> g;
-        g.j = buf.j.data() + q;
-        for (int d = 0; d < D; ++d) g.rij[d] = laneLoad(buf.rij[d].data() + q);
-        g.r2 = laneLoad(buf.r2.data() + q);
-        g.r = laneLoad(buf.r.data() + q);
-        g.F = laneLoad(buf.F.data() + q);
-        g.FV = laneLoad(buf.FV.data() + q);
-        g.Vj = laneLoad(buf.Vj.data() + q);
-        if constexpr (needsW) g.W = laneLoad(buf.W.data() + q);
+        geometry g;
+        g.j = j + q;
+        for (int d = 0; d < D; ++d) g.rij[d] = laneLoad(a.rij[d].data() + q);
+        g.r2 = laneLoad(a.r2.data() + q);
+        g.r = laneLoad(a.r.data() + q);
+        g.F = laneLoad(a.F.data() + q);
+        g.FV = laneLoad(a.FV.data() + q);
+        g.Vj = laneLoad(a.Vj.data() + q);
+        if constexpr (needsW) g.W = laneLoad(a.W.data() + q);
         pairLanesAll<D>(lanes, sums, g, seq, terms...);
     }
     reduceLanesAll(sums, lanes, seq, terms...);
@@ -241,6 +250,9 @@ void fusedLoop
     constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
     const auto seq = std::index_sequence_for<Terms...>();
     const Vec<D>* __restrict__ p = x.data();
+    // (a list without lanes is evaluated pair by pair, in double)
+    const bool single = kern.single();
+    const double R2 = kern.R()*kern.R();
 
     #pragma omp parallel
     {
@@ -265,13 +277,29 @@ void fusedLoop
             {
                 label padded = 0;
                 const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
-                kern.template pass<needsW>(V, nb, padded, buf);
                 if constexpr (lanes)
                 {
-                    detail::particleLanes<D>(buf, padded, sums, terms...);
+                    if (single)
+                    {
+                        padded = buf.padTo(i, padded, laneWidth<float>, R2);
+                        kern.template passSingle<needsW>(V, nb, padded, buf);
+                        detail::particleLanes<D, float>
+                        (
+                            buf.single, buf.j.data(), padded, sums, terms...
+                        );
+                    }
+                    else
+                    {
+                        kern.template pass<needsW>(V, nb, padded, buf);
+                        detail::particleLanes<D, double>
+                        (
+                            buf, buf.j.data(), padded, sums, terms...
+                        );
+                    }
                 }
                 else
                 {
+                    kern.template pass<needsW>(V, nb, padded, buf);
                     detail::particlePairs<D>(buf, nb, sums, terms...);
                 }
             }

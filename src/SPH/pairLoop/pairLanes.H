@@ -1,42 +1,55 @@
 /*---------------------------------------------------------------------------*\
 Description
-    SIMD lanes of the fused pair loop: a block of pairLanes pairs (i, j_l),
-    l = 0 .. pairLanes - 1, evaluated at once.
+    SIMD lanes of the fused pair loop: a block of pairs (i, j_l), evaluated
+    at once, in the pair arithmetic's precision T:
+    - double (the default): blocks of 8 pairs, packs of 8 doubles;
+    - float (pairPrecision mixed): blocks of 16 pairs, packs of 16 floats.
+    A pack is 64 bytes either way (GCC vector extensions: one register on
+    AVX-512, two on AVX2, four SSE2 operations on a generic x86-64 build).
 
     The neighbours of particle i are gathered into a compact list, padded
     to whole blocks with null pairs (j = i, F = FV = W = V_j = 0: every
     term's contribution is a product with F, F V_j or W, so a null pair
-    adds exactly zero), and each block is handed to the terms as packs of
-    doubles (GCC vector extensions: one register on AVX-512, two on AVX2,
-    four SSE2 operations on a generic x86-64 build).  Per-j fields are
-    gathered lane by lane.
+    adds exactly zero), and each block is handed to the terms.  Per-j
+    fields are gathered lane by lane from the double fields; in single
+    precision a difference f_j - f_i (laneGatherDiff) is formed in double
+    before it is rounded, so that a field far from zero (a density near
+    rho0, a velocity on a moving frame) keeps the digits of its difference.
+    The lanes' partial sums are added into double sums per particle
+    (laneSum).
 
     A term that has a lane form sets hasLanes and provides
 
     \verbatim
-        //- Pack-valued partial sums, zero-initialised per particle
-        struct laneAccumulator { lanePack ...; };
+        //- Pack-valued partial sums (P: the pack), zero per particle
+        template<class P>
+        struct laneAccumulator { P ...; };
 
-        //- One block (acc holds the i-values set by begin())
+        //- One block (acc holds the i-values set by begin()); G is
+        //  laneGeometry<D, T>
+        template<class G>
         inline void pairLanes
         (
-            laneAccumulator& la,
+            laneAccumulator<typename G::pack>& la,
             const accumulator& acc,
-            const laneGeometry<D>& g
+            const G& g
         ) const;
 
         //- Add the lanes' sums into acc (fixed lane order, before finish)
+        template<class P>
         inline void reduceLanes
         (
             accumulator& acc,
-            const laneAccumulator& la
+            const laneAccumulator<P>& la
         ) const;
     \endverbatim
 
-    The loop uses the lanes only where every term of its list has them;
-    otherwise it visits the neighbours one by one (fusedLoop.H).  The sums
-    are deterministic (the neighbour order and the lane order are those of
-    the cell list), so results do not depend on the thread count.
+    written once for both precisions with the helpers below (a double
+    value enters a pack by laneSplat<P>).  The loop uses the lanes only
+    where every term of its list has them; otherwise it visits the
+    neighbours one by one in double (fusedLoop.H).  The sums are
+    deterministic (the neighbour order and the lane order are those of the
+    cell list), so results do not depend on the thread count.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -59,93 +72,268 @@ namespace Foam
 namespace SPH
 {
 
-//- Pairs per block
-constexpr int pairLanes = 8;
+//- Bytes of a pack
+constexpr int laneBytes = 64;
+
+//- Pairs per block of T
+template<class T>
+constexpr int laneWidth = laneBytes/int(sizeof(T));
+
+//- Pairs per double block (the default precision)
+constexpr int pairLanes = laneWidth<double>;
+
+//- The most pairs per block (the padding the gathered list leaves room for)
+constexpr int maxPairLanes = laneWidth<float>;
+
+//- The pack of T
+template<class T> struct lanePackOf;
+
+template<> struct lanePackOf<double>
+{
+    typedef double type __attribute__((vector_size(laneBytes)));
+};
+
+template<> struct lanePackOf<float>
+{
+    typedef float type __attribute__((vector_size(laneBytes)));
+};
 
 //- pairLanes doubles
-typedef double lanePack __attribute__((vector_size(8*pairLanes)));
+typedef lanePackOf<double>::type lanePack;
+
+//- The element type of pack P
+template<class P>
+using laneElement = std::remove_cv_t<std::remove_reference_t<decltype(P{}[0])>>;
 
 #define SPH_LANE_INLINE __attribute__((always_inline)) inline
 
 
-//- The geometry and kernel values of one block of pairs
-template<int D>
+//- The geometry and kernel values of one block of pairs, in precision T
+template<int D, class T = double>
 struct laneGeometry
 {
-    //- Neighbour indices (pairLanes of them)
+    typedef T scalar;
+    typedef typename lanePackOf<T>::type pack;
+    static constexpr int width = laneWidth<T>;
+
+    //- Neighbour indices (width of them)
     const label* j;
-    lanePack rij[D];
-    lanePack r2, r, F, FV, Vj, W;
+    pack rij[D];
+    pack r2, r, F, FV, Vj, W;
 };
 
 
-SPH_LANE_INLINE lanePack laneLoad(const double* __restrict__ p)
+template<class T>
+SPH_LANE_INLINE typename lanePackOf<T>::type laneLoad(const T* __restrict__ p)
 {
-    lanePack v;
+    typename lanePackOf<T>::type v;
     std::memcpy(&v, p, sizeof(v));
     return v;
 }
 
-SPH_LANE_INLINE lanePack laneSplat(const double s)
+//- s in every lane (rounded to the pack's precision)
+template<class P = lanePack>
+SPH_LANE_INLINE P laneSplat(const double s)
 {
-    lanePack v = {};
-    return v + s;
+    P v = {};
+    return v + laneElement<P>(s);
 }
 
-SPH_LANE_INLINE lanePack laneGather
-(
-    const double* __restrict__ f,
-    const label* __restrict__ j
-)
+namespace detail
+{
+
+//- f_j of 8 lanes in double (j: their indices)
+template<class Fetch>
+SPH_LANE_INLINE lanePack laneFetch(const Fetch& fetch, const label* __restrict__ j)
 {
     lanePack v;
-    for (int l = 0; l < pairLanes; ++l) v[l] = f[j[l]];
+    for (int l = 0; l < pairLanes; ++l) v[l] = fetch(j[l]);
     return v;
+}
+
+//- Two double packs rounded into one float pack (lanes 0-7, 8-15)
+SPH_LANE_INLINE lanePackOf<float>::type laneRound
+(
+    const lanePack lo,
+    const lanePack hi
+)
+{
+    typedef float half __attribute__((vector_size(laneBytes/2)));
+    const half a = __builtin_convertvector(lo, half);
+    const half b = __builtin_convertvector(hi, half);
+    return __builtin_shufflevector
+    (
+        a, b, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15
+    );
+}
+
+//- fetch(j) - fi of the block (iMinusJ: fi - fetch(j)): in double, the
+//  difference formed in double (8 lanes at a time) and rounded once in
+//  single precision
+template<bool iMinusJ = false, class G, class Fetch>
+SPH_LANE_INLINE typename G::pack laneFetchBlock
+(
+    const Fetch& fetch,
+    const G& g,
+    const double fi
+)
+{
+    const auto diff = [&](const lanePack fj)
+    {
+        if constexpr (iMinusJ) return fi - fj;
+        else return fj - fi;
+    };
+    if constexpr (std::is_same<typename G::scalar, double>::value)
+    {
+        return diff(laneFetch(fetch, g.j));
+    }
+    else
+    {
+        return laneRound
+        (
+            diff(laneFetch(fetch, g.j)),
+            diff(laneFetch(fetch, g.j + pairLanes))
+        );
+    }
+}
+
+} // End namespace detail
+
+
+//- f_j of the block
+template<class G>
+SPH_LANE_INLINE typename G::pack laneGather
+(
+    const double* __restrict__ f,
+    const G& g
+)
+{
+    if constexpr (std::is_same<typename G::scalar, double>::value)
+    {
+        return detail::laneFetch([=](const label j) { return f[j]; }, g.j);
+    }
+    else
+    {
+        return detail::laneFetchBlock([=](const label j) { return f[j]; }, g, 0.0);
+    }
 }
 
 //- Component d of a vector field
-template<int D>
-SPH_LANE_INLINE lanePack laneGather
+template<int D, class G>
+SPH_LANE_INLINE typename G::pack laneGather
 (
     const Vec<D>* __restrict__ f,
-    const label* __restrict__ j,
+    const G& g,
     const int d
 )
 {
-    lanePack v;
-    for (int l = 0; l < pairLanes; ++l) v[l] = f[j[l]][d];
-    return v;
+    const auto fetch = [=](const label j) { return f[j][d]; };
+    if constexpr (std::is_same<typename G::scalar, double>::value)
+    {
+        return detail::laneFetch(fetch, g.j);
+    }
+    else
+    {
+        return detail::laneFetchBlock(fetch, g, 0.0);
+    }
+}
+
+//- f_j - fi of the block, the difference formed in double
+template<class G>
+SPH_LANE_INLINE typename G::pack laneGatherDiff
+(
+    const double* __restrict__ f,
+    const G& g,
+    const double fi
+)
+{
+    return detail::laneFetchBlock([=](const label j) { return f[j]; }, g, fi);
+}
+
+//- Component d of f_j - fi, formed in double
+template<int D, class G>
+SPH_LANE_INLINE typename G::pack laneGatherDiff
+(
+    const Vec<D>* __restrict__ f,
+    const G& g,
+    const int d,
+    const double fi
+)
+{
+    return detail::laneFetchBlock([=](const label j) { return f[j][d]; }, g, fi);
+}
+
+//- Component d of fi - f_j, formed in double
+template<int D, class G>
+SPH_LANE_INLINE typename G::pack laneGatherDiffFrom
+(
+    const double fi,
+    const Vec<D>* __restrict__ f,
+    const G& g,
+    const int d
+)
+{
+    return detail::laneFetchBlock<true>
+    (
+        [=](const label j) { return f[j][d]; }, g, fi
+    );
 }
 
 //- 1 where flag[j_l] == value, else 0
-SPH_LANE_INLINE lanePack laneIs
+template<class G>
+SPH_LANE_INLINE typename G::pack laneIs
 (
     const std::uint8_t* __restrict__ flag,
-    const label* __restrict__ j,
+    const G& g,
     const std::uint8_t value
 )
 {
-    lanePack v;
-    for (int l = 0; l < pairLanes; ++l) v[l] = flag[j[l]] == value ? 1.0 : 0.0;
+    // (the test's value converted, not branched on: a wall among the
+    // fluid neighbours is not predictable)
+    typedef typename G::scalar T;
+    typename G::pack v;
+    for (int l = 0; l < G::width; ++l)
+    {
+        v[l] = T(flag[g.j[l]] == value);
+    }
     return v;
 }
 
-SPH_LANE_INLINE lanePack laneMin(const lanePack a, const lanePack b)
+template<class P>
+SPH_LANE_INLINE P laneMin(const P a, const P b)
 {
     return a < b ? a : b;
 }
 
-SPH_LANE_INLINE lanePack laneMax(const lanePack a, const lanePack b)
+template<class P>
+SPH_LANE_INLINE P laneMax(const P a, const P b)
 {
     return a > b ? a : b;
 }
 
-//- The lanes' sum, in lane order
-SPH_LANE_INLINE double laneSum(const lanePack v)
+//- The lanes' sum in double, in a fixed order (a float pack: its halves
+//  added in double, then the 8 lanes in lane order)
+template<class P>
+SPH_LANE_INLINE double laneSum(const P v)
 {
-    double s = 0;
-    for (int l = 0; l < pairLanes; ++l) s += v[l];
-    return s;
+    if constexpr (std::is_same<laneElement<P>, double>::value)
+    {
+        double s = 0;
+        for (int l = 0; l < pairLanes; ++l) s += v[l];
+        return s;
+    }
+    else
+    {
+        typedef float half __attribute__((vector_size(laneBytes/2)));
+        const half a = __builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7);
+        const half b =
+            __builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15);
+        return laneSum
+        (
+            __builtin_convertvector(a, lanePack)
+          + __builtin_convertvector(b, lanePack)
+        );
+    }
 }
 
 

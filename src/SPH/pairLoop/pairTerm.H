@@ -163,17 +163,19 @@ struct emptyTerm
     explicit emptyTerm(const Args&...) {}
     static constexpr bool hasLanes = true;
     struct accumulator {};
-    struct laneAccumulator {};
+    template<class P> struct laneAccumulator {};
     inline void begin(const label, accumulator&) const {}
     inline void pair(accumulator&, const pairGeometry<D>&) const {}
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator&, const accumulator&, const laneGeometry<D>&
+        laneAccumulator<typename G::pack>&, const accumulator&, const G&
     ) const
     {}
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
-        accumulator&, const laneAccumulator&
+        accumulator&, const laneAccumulator<P>&
     ) const
     {}
     template<class Sums>

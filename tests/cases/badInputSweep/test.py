@@ -234,6 +234,7 @@ inputs = [
      [r"Entry 'velocity'", SPHP]),
     ("densityEquation unknown", sph(setv(["densityEquation"], "integral")), [r"Entry 'densityEquation'", SPHP]),
     ("pressureGradient unknown", sph(setv(["pressureGradient"], "antisymmetric")), [r"Entry 'pressureGradient'", SPHP]),
+    ("pairPrecision unknown", sph(setv(["pairPrecision"], "single")), [r"Entry 'pairPrecision'", SPHP]),
     ("normalise on monaghanCleary viscosity",
      sph(setv(["fluid", "viscosity"], {"type": "monaghanCleary", "nu": 1e-6, "normalise": True})),
      [r"Unknown entry 'normalise'", SPHP]),

@@ -71,16 +71,18 @@ public:
         return dot(v.gi + gradRho_[g.j], g.rij);
     }
 
-    SPH_LANE_INLINE lanePack valueLanes
+    template<class G>
+    SPH_LANE_INLINE typename G::pack valueLanes
     (
         const iValues& v,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        lanePack s = {};
+        typedef typename G::pack P;
+        P s = {};
         for (int d = 0; d < D; ++d)
         {
-            s += (v.gi[d] + laneGather(gradRho_, g.j, d))*g.rij[d];
+            s += (typename G::scalar(v.gi[d]) + laneGather(gradRho_, g, d))*g.rij[d];
         }
         return s;
     }
@@ -110,10 +112,11 @@ public:
     };
 
     //- The gradient sums and the upper triangle of M (symmetric)
+    template<class P>
     struct laneAccumulator
     {
-        lanePack gr[D];
-        lanePack M[D*(D + 1)/2];
+        P gr[D];
+        P M[D*(D + 1)/2];
     };
 
     prePassTerm(const antuono&, const evaluationState<D>& s)
@@ -145,29 +148,32 @@ public:
                 acc.M(a, b) -= g.FV*g.rij[a]*g.rij[b];
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
+        typedef typename G::pack P;
         // Fluid neighbours only: FV of the others set to zero
-        const lanePack FVf = g.FV*laneIs(type_, g.j, fluidParticle);
-        const lanePack dr = (laneGather(rho_, g.j) - acc.rhoi)*FVf;
+        const P FVf = g.FV*laneIs(type_, g, fluidParticle);
+        const P dr = laneGatherDiff(rho_, g, acc.rhoi)*FVf;
         for (int a = 0; a < D; ++a) la.gr[a] += dr*g.rij[a];
         int k = 0;
         for (int a = 0; a < D; ++a)
         {
-            const lanePack Fa = FVf*g.rij[a];
+            const P Fa = FVf*g.rij[a];
             for (int b = a; b < D; ++b) la.M[k++] -= Fa*g.rij[b];
         }
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         for (int a = 0; a < D; ++a) acc.gr[a] += laneSum(la.gr[a]);

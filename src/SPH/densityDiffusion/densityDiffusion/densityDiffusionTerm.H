@@ -58,9 +58,10 @@ public:
         typename Correction::iValues ci;
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack diff;
+        P diff;
     };
 
     template<class Model>
@@ -93,25 +94,28 @@ public:
         acc.diff += (type_[g.j] == fluidParticle) ? psi*g.FV : 0.0;
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        lanePack psi = -2.0*(laneGather(rho_, g.j) - acc.rhoi);
+        typedef typename G::pack P;
+        P psi = -2.0*laneGatherDiff(rho_, g, acc.rhoi);
         if constexpr (Correction::corrects)
         {
             psi -= correction_.valueLanes(acc.ci, g);
         }
-        la.diff += psi*g.FV*laneIs(type_, g.j, fluidParticle);
+        la.diff += psi*g.FV*laneIs(type_, g, fluidParticle);
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         acc.diff += laneSum(la.diff);

@@ -53,14 +53,16 @@ public:
         return dot(gHydro_, g.rij);
     }
 
-    SPH_LANE_INLINE lanePack valueLanes
+    template<class G>
+    SPH_LANE_INLINE typename G::pack valueLanes
     (
         const iValues&,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        lanePack s = {};
-        for (int d = 0; d < D; ++d) s += gHydro_[d]*g.rij[d];
+        typedef typename G::pack P;
+        P s = {};
+        for (int d = 0; d < D; ++d) s += typename G::scalar(gHydro_[d])*g.rij[d];
         return s;
     }
 };

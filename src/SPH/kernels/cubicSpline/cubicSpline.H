@@ -51,20 +51,22 @@ struct cubicSplineFunction
         return D == 2 ? 10.0/(7.0*M_PI) : 1.0/M_PI;
     }
 
-    static inline double w(const double q)
+    template<class T>
+    static inline T w(const T q)
     {
-        if (q >= 2.0) return 0;
-        if (q < 1.0) return 1.0 - 1.5*q*q + 0.75*q*q*q;
-        const double a = 2.0 - q;
-        return 0.25*a*a*a;
+        if (q >= T(2)) return 0;
+        if (q < T(1)) return T(1) - T(1.5)*q*q + T(0.75)*q*q*q;
+        const T a = T(2) - q;
+        return T(0.25)*a*a*a;
     }
 
-    static inline double dwdqOverQ(const double q)
+    template<class T>
+    static inline T dwdqOverQ(const T q)
     {
-        if (q >= 2.0) return 0;
-        if (q < 1.0) return -3.0 + 2.25*q;
-        const double a = 2.0 - q;
-        return -0.75*a*a/q;
+        if (q >= T(2)) return 0;
+        if (q < T(1)) return T(-3) + T(2.25)*q;
+        const T a = T(2) - q;
+        return T(-0.75)*a*a/q;
     }
 };
 

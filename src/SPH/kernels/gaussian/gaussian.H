@@ -51,16 +51,18 @@ struct gaussianFunction
         return D == 2 ? 1.0/(M_PI*(1.0 - std::exp(-9.0)) - 9.0*M_PI*std::exp(-9.0)) : 1.0/(std::pow(M_PI, 1.5)*std::erf(3.0) - 6.0*M_PI*std::exp(-9.0) - 36.0*M_PI*std::exp(-9.0));
     }
 
-    static inline double w(const double q)
+    template<class T>
+    static inline T w(const T q)
     {
-        if (q >= 3.0) return 0;
-        return std::exp(-q*q) - std::exp(-9.0);
+        if (q >= T(3)) return 0;
+        return std::exp(-q*q) - T(std::exp(-9.0));
     }
 
-    static inline double dwdqOverQ(const double q)
+    template<class T>
+    static inline T dwdqOverQ(const T q)
     {
-        if (q >= 3.0) return 0;
-        return -2.0*std::exp(-q*q);
+        if (q >= T(3)) return 0;
+        return T(-2)*std::exp(-q*q);
     }
 };
 

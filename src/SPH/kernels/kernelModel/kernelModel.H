@@ -75,22 +75,25 @@ struct kernelEval
         kernelScale(s)
     {}
 
-    //- W(r)
-    inline double W(const double r) const
+    //- W(r), in the precision of r (double; float for the mixed pair
+    //  arithmetic, pairPrecision mixed)
+    template<class T>
+    inline T W(const T r) const
     {
-        return aW*Function::w(r*invH);
+        return T(aW)*Function::w(r*T(invH));
     }
 
     //- (1/r) dW/dr: grad_i W_ij = F(r) (x_i - x_j)
-    inline double F(const double r) const
+    template<class T>
+    inline T F(const T r) const
     {
-        return aF*Function::dwdqOverQ(r*invH);
+        return T(aF)*Function::dwdqOverQ(r*T(invH));
     }
 
     //- W(0)
     inline double W0() const
     {
-        return aW*Function::w(0);
+        return aW*Function::w(0.0);
     }
 };
 

@@ -51,29 +51,31 @@ struct quinticSplineFunction
         return D == 2 ? 7.0/(478.0*M_PI) : 1.0/(120.0*M_PI);
     }
 
-    static inline double w(const double q)
+    template<class T>
+    static inline T w(const T q)
     {
-        if (q >= 3.0) return 0;
-        const double a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
-        double s = a*a*a*a*a;
-        if (q < 2.0) s -= 6.0*b*b*b*b*b;
-        if (q < 1.0) s += 15.0*c*c*c*c*c;
+        if (q >= T(3)) return 0;
+        const T a = T(3) - q, b = T(2) - q, c = T(1) - q;
+        T s = a*a*a*a*a;
+        if (q < T(2)) s -= T(6)*b*b*b*b*b;
+        if (q < T(1)) s += T(15)*c*c*c*c*c;
         return s;
     }
 
-    static inline double dwdqOverQ(const double q)
+    template<class T>
+    static inline T dwdqOverQ(const T q)
     {
-        if (q >= 3.0) return 0;
-        const double a = 3.0 - q, b = 2.0 - q;
-        if (q < 1.0)
+        if (q >= T(3)) return 0;
+        const T a = T(3) - q, b = T(2) - q;
+        if (q < T(1))
         {
             // (3-q)^4 - 6(2-q)^4 + 15(1-q)^4 = 24q - 24q^3 + 10q^4 for q < 1:
             // expanded so that the q -> 0 limit is finite
-            return -5.0*(24.0 - 24.0*q*q + 10.0*q*q*q);
+            return T(-5)*(T(24) - T(24)*q*q + T(10)*q*q*q);
         }
-        double s = a*a*a*a;
-        if (q < 2.0) s -= 6.0*b*b*b*b;
-        return -5.0*s/q;
+        T s = a*a*a*a;
+        if (q < T(2)) s -= T(6)*b*b*b*b;
+        return T(-5)*s/q;
     }
 };
 

@@ -51,20 +51,22 @@ struct wendlandC2Function
         return D == 2 ? 7.0/(4.0*M_PI) : 21.0/(16.0*M_PI);
     }
 
-    static inline double w(const double q)
+    template<class T>
+    static inline T w(const T q)
     {
-        if (q >= 2.0) return 0;
-        const double a = 1.0 - 0.5*q;
-        const double a2 = a*a;
-        return a2*a2*(2.0*q + 1.0);
+        if (q >= T(2)) return 0;
+        const T a = T(1) - T(0.5)*q;
+        const T a2 = a*a;
+        return a2*a2*(T(2)*q + T(1));
     }
 
-    static inline double dwdqOverQ(const double q)
+    template<class T>
+    static inline T dwdqOverQ(const T q)
     {
         // dw/dq = -5 q (1 - q/2)^3
-        if (q >= 2.0) return 0;
-        const double a = 1.0 - 0.5*q;
-        return -5.0*a*a*a;
+        if (q >= T(2)) return 0;
+        const T a = T(1) - T(0.5)*q;
+        return T(-5)*a*a*a;
     }
 };
 

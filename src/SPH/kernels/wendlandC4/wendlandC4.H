@@ -51,21 +51,23 @@ struct wendlandC4Function
         return D == 2 ? 9.0/(4.0*M_PI) : 495.0/(256.0*M_PI);
     }
 
-    static inline double w(const double q)
+    template<class T>
+    static inline T w(const T q)
     {
-        if (q >= 2.0) return 0;
-        const double a = 1.0 - 0.5*q;
-        const double a3 = a*a*a;
-        return a3*a3*(35.0/12.0*q*q + 3.0*q + 1.0);
+        if (q >= T(2)) return 0;
+        const T a = T(1) - T(0.5)*q;
+        const T a3 = a*a*a;
+        return a3*a3*(T(35.0/12.0)*q*q + T(3)*q + T(1));
     }
 
-    static inline double dwdqOverQ(const double q)
+    template<class T>
+    static inline T dwdqOverQ(const T q)
     {
         // dw/dq = -(14/3) q (1 + 5q/2) (1 - q/2)^5
-        if (q >= 2.0) return 0;
-        const double a = 1.0 - 0.5*q;
-        const double a2 = a*a;
-        return -(14.0/3.0)*(1.0 + 2.5*q)*a2*a2*a;
+        if (q >= T(2)) return 0;
+        const T a = T(1) - T(0.5)*q;
+        const T a2 = a*a;
+        return -T(14.0/3.0)*(T(1) + T(2.5)*q)*a2*a2*a;
     }
 };
 

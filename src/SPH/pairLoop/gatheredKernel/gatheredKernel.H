@@ -6,7 +6,11 @@ Description
     The run's kernel as the pair loops see it: the loops gather the
     neighbours of a particle into a compact list (neighbourGather.H), and
     one call per particle fills r, F(r), V_j, F V_j (and W(r)) of the whole
-    list (pass<needsW>()).  That call goes to the shape's own pass, compiled
+    list (pass<needsW>()), in double or, for the mixed pair arithmetic
+    (pairPrecision mixed), in single precision into the list's float
+    arrays (passSingle<needsW>(): x_ij and r^2 are formed in double by the
+    gather and rounded once, so a pair far from the origin keeps the
+    resolution of its separation).  That call goes to the shape's own pass, compiled
     with the shape inlined for generic x86-64, x86-64-v3 and v4 (chosen by
     the CPU at load time); everything after it, the pair terms, reads only
     the list, so the loops over the terms are compiled once per dimension
@@ -62,11 +66,20 @@ private:
     double (*W_)(const kernelScale&, double);
     passFunction passF_;
     passFunction passFW_;
+    passFunction passSingleF_;
+    passFunction passSingleFW_;
+
+    //- The pair arithmetic in single precision
+    bool single_;
 
 public:
 
-    //- The run-time selected kernel at smoothing length h
-    gatheredKernel(const kernel& model, const double h);
+    //- The run-time selected kernel at smoothing length h; single: the
+    //  pair arithmetic in single precision (pairPrecision mixed)
+    gatheredKernel(const kernel& model, const double h, const bool single = false);
+
+    //- Whether the lanes run in single precision
+    bool single() const { return single_; }
 
     //- Support radius
     double R() const { return scale_.R; }
@@ -91,6 +104,20 @@ public:
     ) const
     {
         (needsW ? passFW_ : passF_)(scale_, V, nb, padded, buf);
+    }
+
+    //- The same into the single-precision arrays (buf.single): padded a
+    //  whole number of float blocks
+    template<bool needsW>
+    void passSingle
+    (
+        const double* V,
+        const label nb,
+        const label padded,
+        pairBuffer<D>& buf
+    ) const
+    {
+        (needsW ? passSingleFW_ : passSingleF_)(scale_, V, nb, padded, buf);
     }
 
     //- fn(K) with the inline evaluator K of the shape

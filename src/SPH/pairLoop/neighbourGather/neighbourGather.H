@@ -40,23 +40,16 @@ namespace Foam
 namespace SPH
 {
 
-//- One thread's neighbour list of the particle being computed, in
-//  structure-of-arrays form, padded to whole blocks of pairLanes
-template<int D>
-struct pairBuffer
+//- The pair arrays of a neighbour list in precision T (structure of
+//  arrays)
+template<class T, int D>
+struct pairArrays
 {
-    std::vector<label> j;
-    std::vector<double> rij[D];
-    std::vector<double> r2, r, F, FV, Vj, W;
+    std::vector<T> rij[D];
+    std::vector<T> r2, r, F, FV, Vj, W;
 
-    //- Room for n candidates, a block of padding and a vector's overrun
-    //  (grows only)
-    inline void reserve(label n)
+    inline void resize(const label m)
     {
-        n += 2*pairLanes;
-        if (label(j.size()) >= n) return;
-        const label m = std::max<label>(n, 2*label(j.size()));
-        j.resize(m);
         for (int d = 0; d < D; ++d) rij[d].resize(m);
         r2.resize(m);
         r.resize(m);
@@ -64,6 +57,51 @@ struct pairBuffer
         FV.resize(m);
         Vj.resize(m);
         W.resize(m);
+    }
+};
+
+
+//- One thread's neighbour list of the particle being computed, in
+//  structure-of-arrays form, padded to whole blocks of pairLanes; the
+//  single-precision copy of its pair arrays for pairPrecision mixed
+template<int D>
+struct pairBuffer
+:
+    public pairArrays<double, D>
+{
+    std::vector<label> j;
+    pairArrays<float, D> single;
+
+    //- Room for n candidates, the largest block of padding and a vector's
+    //  overrun (grows only)
+    inline void reserve(label n)
+    {
+        n += 2*maxPairLanes;
+        if (label(j.size()) >= n) return;
+        const label m = std::max<label>(n, 2*label(j.size()));
+        j.resize(m);
+        this->resize(m);
+        single.resize(m);
+    }
+
+    //- More null pairs (j = i, x_ij = 0, r^2 = R2), from padded to a whole
+    //  number of blocks of width; returns the new padded count
+    inline label padTo
+    (
+        const label i,
+        const label padded,
+        const label width,
+        const double R2
+    )
+    {
+        const label to = ((padded + width - 1)/width)*width;
+        for (label q = padded; q < to; ++q)
+        {
+            j[q] = i;
+            for (int d = 0; d < D; ++d) this->rij[d][q] = 0;
+            this->r2[q] = R2;
+        }
+        return to;
     }
 };
 

@@ -53,9 +53,10 @@ public:
         double T[D][nB];
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack T[D][nB];
+        P T[D][nB];
     };
 
     //- corrected: L_i : T_i where L_i is formed
@@ -91,16 +92,18 @@ public:
         }
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
+        typedef typename G::pack P;
         for (int a = 0; a < D; ++a)
         {
-            const lanePack uij = acc.ui[a] - laneGather(U_, g.j, a);
+            const P uij = laneGatherDiffFrom(acc.ui[a], U_, g, a);
             if constexpr (Tensor)
             {
                 for (int b = 0; b < D; ++b)
@@ -113,10 +116,11 @@ public:
         }
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         for (int a = 0; a < D; ++a)

@@ -53,9 +53,10 @@ public:
         double sum;
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack sum;
+        P sum;
     };
 
     densitySummationTerm(const evaluationState<D>& s, const double W0)
@@ -81,20 +82,22 @@ public:
         acc.sum += m_[g.j]*g.W;
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator&,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        la.sum += laneGather(m_, g.j)*g.W;
+        la.sum += laneGather(m_, g)*g.W;
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         acc.sum += laneSum(la.sum);

@@ -54,10 +54,11 @@ public:
         double Gamma;
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack gradGamma[D];
-        lanePack Gamma;
+        P gradGamma[D];
+        P Gamma;
     };
 
     //- W0: the kernel's W(0)
@@ -81,21 +82,23 @@ public:
         acc.Gamma += g.W*g.Vj;
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator&,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
         for (int d = 0; d < D; ++d) la.gradGamma[d] += g.FV*g.rij[d];
         la.Gamma += g.W*g.Vj;
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         for (int d = 0; d < D; ++d) acc.gradGamma[d] += laneSum(la.gradGamma[d]);

@@ -81,9 +81,10 @@ public:
         vec accP;
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack accP[D];
+        P accP[D];
     };
 
     //- The pair sum (p_i + p_j) F V_j x_ij of i and j (sphForces uses it
@@ -128,21 +129,24 @@ public:
         acc.accP += pairSum(acc.pi, p_[g.j], g.FV, g.rij);
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        const lanePack s = (acc.pi + laneGather(p_, g.j))*g.FV;
+        typedef typename G::pack P;
+        const P s = (laneSplat<P>(acc.pi) + laneGather(p_, g))*g.FV;
         for (int d = 0; d < D; ++d) la.accP[d] += s*g.rij[d];
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         for (int d = 0; d < D; ++d) acc.accP[d] += laneSum(la.accP[d]);

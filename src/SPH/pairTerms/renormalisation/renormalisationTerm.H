@@ -127,9 +127,10 @@ public:
     static constexpr bool hasLanes = true;
 
     //- The upper triangle of M (its pair products are symmetric)
+    template<class P>
     struct laneAccumulator
     {
-        lanePack M[D*(D + 1)/2];
+        P M[D*(D + 1)/2];
     };
 
     struct accumulator
@@ -176,25 +177,28 @@ public:
                 acc.M[a][b] -= g.FV*g.rij[a]*g.rij[b];
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator&,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
+        typedef typename G::pack P;
         int k = 0;
         for (int a = 0; a < D; ++a)
         {
-            const lanePack Fa = g.FV*g.rij[a];
+            const P Fa = g.FV*g.rij[a];
             for (int b = a; b < D; ++b) la.M[k++] -= Fa*g.rij[b];
         }
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         int k = 0;

@@ -87,7 +87,8 @@ void Foam::SPH::sphSettings::checkEntries() const
             "kernel", "fluid",
             "densityDiffusion", "walls", "timeScheme", "shifting",
             "kernelCorrection", "tensileInstabilityControl",
-            "densityEquation", "pressureGradient", "gravityRampTime",
+            "densityEquation", "pressureGradient", "pairPrecision",
+            "gravityRampTime",
             "domain", "caseCheck", "movingWalls", "dampingZones",
             "openBoundaries"
         }
@@ -210,6 +211,11 @@ void Foam::SPH::sphSettings::readModels()
         dictionaryCheck::isAlternative
         (
             dict, "pressureGradient", "symmetric", "difference"
+        );
+    mixedPrecision_ =
+        dictionaryCheck::isAlternative
+        (
+            dict, "pairPrecision", "double", "mixed"
         );
     if (summationDensity_ && diffusion_->type() != "none")
     {
@@ -383,6 +389,7 @@ Foam::SPH::sphSettings::sphSettings
     tic_(false),
     summationDensity_(false),
     pressureDifference_(false),
+    mixedPrecision_(false),
     g_(Zero),
     gravityRampTime_(0),
     userDomain_(false),
@@ -458,6 +465,7 @@ void Foam::SPH::sphSettings::describe
         << ", density " << (summationDensity_ ? "summation" : "continuity")
         << ", pressure gradient "
         << (pressureDifference_ ? "difference" : "symmetric")
+        << ", pair precision " << (mixedPrecision_ ? "mixed" : "double")
         << nl
         << "    gravity (";
     for (label d = 0; d < dim_; ++d) Info<< (d ? " " : "") << g_[d];

@@ -34,6 +34,7 @@ Usage
     tensileInstabilityControl no;   // (p_j - p_i) in the tensile interior
     pressureGradient symmetric;     // or difference: (p_j - p_i) everywhere
     densityEquation continuity;     // or summation (internal flows)
+    pairPrecision   double;         // or mixed: pair arithmetic in float
     kernelCorrection                // renormalised grad W (Bonet & Lok 1999)
     {
         continuity  no;             // exact divergence of linear velocity
@@ -77,6 +78,16 @@ Usage
                      summation (rho_i = sum_j m_j W_ij, every
                      evaluation: no drift of the mean density in a
                      closed or periodic flow; no free surface)   | no  | continuity
+        pairPrecision | double, or mixed: the pair loops' kernel
+                     and terms in single precision (16 pairs per
+                     AVX-512 block; x_ij and the differences f_j - f_i
+                     formed in double and rounded once), the sums
+                     per particle, the state and the time
+                     integration in double.  Measured slower than
+                     double (the loop is bound by the neighbours'
+                     reads, not the arithmetic) and, in flows whose
+                     disorder grows, not within 1 % of double's
+                     errors: for comparisons (doc/benchmark.md)  | no  | double
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
         movingWalls | wall bodies and their motions (see
                      Foam::SPH::movingWalls, Foam::SPH::bodyMotion) | no | none
@@ -201,6 +212,9 @@ class sphSettings
 
         //- The (p_j - p_i) pressure gradient away from free surfaces
         bool pressureDifference_;
+
+        //- The pair arithmetic in single precision (pairPrecision mixed)
+        bool mixedPrecision_;
         bool tic_;
 
         vector g_;
@@ -283,6 +297,7 @@ public:
 
         bool summationDensity() const { return summationDensity_; }
         bool pressureDifference() const { return pressureDifference_; }
+        bool mixedPrecision() const { return mixedPrecision_; }
         bool tic() const { return tic_; }
 
         //- Log the models and switches (and the threads used)

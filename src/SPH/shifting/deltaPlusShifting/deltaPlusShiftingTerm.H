@@ -57,10 +57,11 @@ public:
         vec gCc;
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack gC[D];
-        lanePack gCc[D];
+        P gC[D];
+        P gCc[D];
     };
 
     template<class Kernel>
@@ -105,27 +106,31 @@ public:
         }
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator&,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        const lanePack w2 = g.W*invWdx_*g.W*invWdx_;
-        const lanePack s = w2*w2*g.FV;
+        typedef typename G::pack P;
+        typedef typename G::scalar T;
+        const P w2 = g.W*T(invWdx_)*g.W*T(invWdx_);
+        const P s = w2*w2*g.FV;
         for (int d = 0; d < D; ++d) la.gC[d] += s*g.rij[d];
         if (closeOn_)
         {
-            const lanePack c = laneMax(w2*w2 - wc4_, laneSplat(0.0))*g.FV;
+            const P c = laneMax(w2*w2 - T(wc4_), laneSplat<P>(0.0))*g.FV;
             for (int d = 0; d < D; ++d) la.gCc[d] += c*g.rij[d];
         }
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         for (int d = 0; d < D; ++d)

@@ -80,10 +80,11 @@ public:
         vec gradRho;
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack gradU[D][D];
-        lanePack gradRho[D];
+        P gradU[D][D];
+        P gradRho[D];
     };
 
     template<class Model, class Kernel>
@@ -123,28 +124,31 @@ public:
         acc.gradRho += (rho_[j] - acc.rhoi)*gW;
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        lanePack gW[D];
+        typedef typename G::pack P;
+        P gW[D];
         for (int d = 0; d < D; ++d) gW[d] = g.FV*g.rij[d];
         for (int k = 0; k < D; ++k)
         {
-            const lanePack du = laneGather(Uw_, g.j, k) - acc.ui[k];
+            const P du = laneGatherDiff(Uw_, g, k, acc.ui[k]);
             for (int d = 0; d < D; ++d) la.gradU[k][d] += du*gW[d];
         }
-        const lanePack dRho = laneGather(rho_, g.j) - acc.rhoi;
+        const P dRho = laneGatherDiff(rho_, g, acc.rhoi);
         for (int d = 0; d < D; ++d) la.gradRho[d] += dRho*gW[d];
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         for (int k = 0; k < D; ++k)

@@ -52,9 +52,10 @@ public:
         vec sum;
     };
 
+    template<class P>
     struct laneAccumulator
     {
-        lanePack sum[D];
+        P sum[D];
     };
 
     template<class Kernel>
@@ -82,21 +83,24 @@ public:
         acc.sum += ((acc.Vi2 + g.Vj*g.Vj)*g.F)*g.rij;
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        const lanePack c = (acc.Vi2 + g.Vj*g.Vj)*g.F;
+        typedef typename G::pack P;
+        const P c = (typename G::scalar(acc.Vi2) + g.Vj*g.Vj)*g.F;
         for (int d = 0; d < D; ++d) la.sum[d] += c*g.rij[d];
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         for (int d = 0; d < D; ++d) acc.sum[d] += laneSum(la.sum[d]);

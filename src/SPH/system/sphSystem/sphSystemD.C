@@ -150,7 +150,11 @@ void Foam::SPH::sphSystemD<D>::passes(const bool rates)
     const schemeModels mod(settings_.models());
     evaluatePasses<D>
     (
-        gatheredKernel<D>(settings_.kern(), h_), mod, s, cells_, rates
+        gatheredKernel<D>
+        (
+            settings_.kern(), h_, settings_.mixedPrecision()
+        ),
+        mod, s, cells_, rates
     );
 }
 

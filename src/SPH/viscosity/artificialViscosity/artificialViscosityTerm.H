@@ -76,18 +76,21 @@ public:
     }
 
     //- The same on a block of pairs
+    template<class G>
     SPH_LANE_INLINE void pairAccelerationLanes
     (
         const vec& ui,
         const double rhoi,
-        const laneGeometry<D>& g,
-        lanePack a[D]
+        const G& g,
+        typename G::pack a[D]
     ) const
     {
-        const lanePack vr = laneMin(this->uDotXLanes(ui, g), laneSplat(0.0));
-        const lanePack mPiF =
-            laneGather(m_, g.j)*alphaHc0_*vr*g.F
-           /((g.r2 + eta2_)*0.5*(rhoi + laneGather(rho_, g.j)));
+        typedef typename G::pack P;
+        typedef typename G::scalar T;
+        const P vr = laneMin(this->uDotXLanes(ui, g), laneSplat<P>(0.0));
+        const P mPiF =
+            laneGather(m_, g)*T(alphaHc0_)*vr*g.F
+           /((g.r2 + T(eta2_))*0.5*(T(rhoi) + laneGather(rho_, g)));
         for (int d = 0; d < D; ++d) a[d] = mPiF*g.rij[d];
     }
 };

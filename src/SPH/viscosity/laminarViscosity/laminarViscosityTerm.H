@@ -61,11 +61,12 @@ public:
 
     static constexpr bool hasLanes = true;
 
+    template<class P>
     struct laneAccumulator
     :
-        public base::laneAccumulator
+        public base::template laneAccumulator<P>
     {
-        lanePack N;
+        P N;
     };
 
     term(const laminarViscosity& model, const evaluationState<D>& s)
@@ -88,21 +89,23 @@ public:
         if (normalise_) acc.N -= g.F*g.r2*g.Vj;
     }
 
+    template<class G>
     SPH_LANE_INLINE void pairLanes
     (
-        laneAccumulator& la,
+        laneAccumulator<typename G::pack>& la,
         const accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
         base::pairLanes(la, acc, g);
         if (normalise_) la.N -= g.F*g.r2*g.Vj;
     }
 
+    template<class P>
     SPH_LANE_INLINE void reduceLanes
     (
         accumulator& acc,
-        const laneAccumulator& la
+        const laneAccumulator<P>& la
     ) const
     {
         base::reduceLanes(acc, la);
@@ -142,21 +145,24 @@ public:
     }
 
     //- The same on a block of pairs
+    template<class G>
     SPH_LANE_INLINE void pairAccelerationLanes
     (
         const vec& ui,
         const double rhoi,
-        const laneGeometry<D>& g,
-        lanePack a[D]
+        const G& g,
+        typename G::pack a[D]
     ) const
     {
-        const lanePack rhoj = laneGather(rho_, g.j);
-        const lanePack c =
-            laneGather(m_, g.j)*nu_*(rhoi + rhoj)/(rhoi*rhoj)*g.F*g.r2
-           /(g.r2 + eta2_);
+        typedef typename G::pack P;
+        typedef typename G::scalar T;
+        const P rhoj = laneGather(rho_, g);
+        const P c =
+            laneGather(m_, g)*T(nu_)*(T(rhoi) + rhoj)/(T(rhoi)*rhoj)*g.F*g.r2
+           /(g.r2 + T(eta2_));
         for (int d = 0; d < D; ++d)
         {
-            a[d] = c*(ui[d] - laneGather(Uw_, g.j, d));
+            a[d] = c*laneGatherDiffFrom(ui[d], Uw_, g, d);
         }
     }
 };

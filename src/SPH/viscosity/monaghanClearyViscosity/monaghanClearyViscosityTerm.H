@@ -73,18 +73,21 @@ public:
     }
 
     //- The same on a block of pairs
+    template<class G>
     SPH_LANE_INLINE void pairAccelerationLanes
     (
         const vec& ui,
         const double rhoi,
-        const laneGeometry<D>& g,
-        lanePack a[D]
+        const G& g,
+        typename G::pack a[D]
     ) const
     {
-        const lanePack uDotX = this->uDotXLanes(ui, g);
-        const lanePack s =
-            c_*laneGather(m_, g.j)/(rhoi + laneGather(rho_, g.j))*uDotX
-           /(g.r2 + eta2_)*g.F;
+        typedef typename G::pack P;
+        typedef typename G::scalar T;
+        const P uDotX = this->uDotXLanes(ui, g);
+        const P s =
+            T(c_)*laneGather(m_, g)/(T(rhoi) + laneGather(rho_, g))*uDotX
+           /(g.r2 + T(eta2_))*g.F;
         for (int d = 0; d < D; ++d) a[d] = s*g.rij[d];
     }
 };

@@ -78,19 +78,23 @@ public:
     }
 
     //- The same on a block of pairs
+    template<class G>
     SPH_LANE_INLINE void pairAccelerationLanes
     (
         const vec& ui,
         const double rhoi,
-        const laneGeometry<D>& g,
-        lanePack a[D]
+        const G& g,
+        typename G::pack a[D]
     ) const
     {
-        const lanePack vr = this->uDotXLanes(ui, g);
-        const lanePack mu = h_*laneMin(vr, laneSplat(0.0))/(g.r2 + eta2_);
-        const lanePack Pi =
-            (-alphaC0_*mu + beta_*mu*mu)/(0.5*(rhoi + laneGather(rho_, g.j)));
-        const lanePack s = -laneGather(m_, g.j)*Pi*g.F;
+        typedef typename G::pack P;
+        typedef typename G::scalar T;
+        const P vr = this->uDotXLanes(ui, g);
+        const P mu = T(h_)*laneMin(vr, laneSplat<P>(0.0))/(g.r2 + T(eta2_));
+        const P Pi =
+            (-T(alphaC0_)*mu + T(beta_)*mu*mu)
+           /(0.5*(T(rhoi) + laneGather(rho_, g)));
+        const P s = -laneGather(m_, g)*Pi*g.F;
         for (int d = 0; d < D; ++d) a[d] = s*g.rij[d];
     }
 };

@@ -52,9 +52,10 @@ public:
     };
 
     //- For the derived terms with a lane form (pairAccelerationLanes)
+    template<class P>
     struct laneAccumulator
     {
-        lanePack accV[D];
+        P accV[D];
     };
 
     explicit viscosityTerm(const evaluationState<D>& s)
@@ -67,16 +68,18 @@ public:
     {}
 
     //- (u_i - u_j) . x_ij on a block of pairs (u_j: Uw)
-    SPH_LANE_INLINE lanePack uDotXLanes
+    template<class G>
+    SPH_LANE_INLINE typename G::pack uDotXLanes
     (
         const vec& ui,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        lanePack s = {};
+        typedef typename G::pack P;
+        P s = {};
         for (int d = 0; d < D; ++d)
         {
-            s += (ui[d] - laneGather(Uw_, g.j, d))*g.rij[d];
+            s += laneGatherDiffFrom(ui[d], Uw_, g, d)*g.rij[d];
         }
         return s;
     }
@@ -96,15 +99,15 @@ public:
         );
     }
 
-    template<class LaneAccumulator, class Accumulator>
+    template<class LaneAccumulator, class Accumulator, class G>
     SPH_LANE_INLINE void pairLanes
     (
         LaneAccumulator& la,
         const Accumulator& acc,
-        const laneGeometry<D>& g
+        const G& g
     ) const
     {
-        lanePack a[D];
+        typename G::pack a[D];
         static_cast<const Derived&>(*this).pairAccelerationLanes
         (
             acc.ui, acc.rhoi, g, a
