@@ -114,7 +114,7 @@ double maxDiff(const std::vector<Vec<D>>& a, const std::vector<Vec<D>>& b)
 //  by one in double; returns the largest differences over the largest
 //  rates
 template<int D, class... Terms>
-std::pair<double, double> lanesAgainstOneByOneIn
+std::pair<double, double> lanesAgainstOneByOne
 (
     termLattice<D>& L,
     const bool single,
@@ -154,17 +154,6 @@ std::pair<double, double> lanesAgainstOneByOneIn
         if (L.ps.type[i] == fluidParticle) sums[i] -= g;
     }
     return {da/maxAbs<D>(sums), dr/ra};
-}
-
-//- The same in double
-template<int D, class... Terms>
-std::pair<double, double> lanesAgainstOneByOne
-(
-    termLattice<D>& L,
-    const Terms&... terms
-)
-{
-    return lanesAgainstOneByOneIn<D>(L, false, terms...);
 }
 
 
@@ -221,13 +210,29 @@ void gatherAgreement(const double hdx)
 }
 
 
+//  single: the lanes in single precision (pairPrecision mixed), which agree
+//  to the float round-off and differ from double (the float path ran);
+//  offset: the lattice moved along x, far from the origin (x_ij formed in
+//  double before rounding keeps its resolution, where float positions
+//  would not)
 template<int D>
-void termAgreement(const double hdx)
+void termAgreement
+(
+    const double hdx,
+    const bool single = false,
+    const double offset = 0
+)
 {
     termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
     prepare(L);
+    if (offset != 0)
+    {
+        for (label i = 0; i < L.ps.size(); ++i) L.ps.x[i][0] += offset;
+        L.cells.build(L.ps.x, L.ps.size(), L.R);
+        L.update();
+    }
     const evaluationState<D> s(L.state());
-    const double tol = 1e-12;
+    const double tol = single ? 2e-6 : 1e-12;
 
     modelEntries e;
     e.viscosity = "type artificial; alpha 0.1;";
@@ -249,7 +254,7 @@ void termAgreement(const double hdx)
 
     const auto d1 = lanesAgainstOneByOne<D>
     (
-        L, continuityTerm<D, false>(s, false),
+        L, single, continuityTerm<D, false>(s, false),
         viscosityModels::artificialViscosity::term<D>(av, s),
         densityDiffusions::fourtakas::term<D>(ft, s),
         pressureGradientTerm<D>(s, false, false)
@@ -259,7 +264,7 @@ void termAgreement(const double hdx)
 
     const auto d2 = lanesAgainstOneByOne<D>
     (
-        L, continuityTerm<D, true>(s, false),
+        L, single, continuityTerm<D, true>(s, false),
         viscosityModels::laminarViscosity::term<D>(lv, s),
         densityDiffusions::molteniColagrossi::term<D>(mc, s),
         pressureGradientTerm<D>(s, false, false)
@@ -274,7 +279,7 @@ void termAgreement(const double hdx)
     const caseModels m5(e5);
     const auto d5 = lanesAgainstOneByOne<D>
     (
-        L, continuityTerm<D, false>(s, false),
+        L, single, continuityTerm<D, false>(s, false),
         viscosityModels::monaghanClearyViscosity::term<D>
         (
             dynamic_cast<const viscosityModels::monaghanClearyViscosity&>
@@ -290,7 +295,7 @@ void termAgreement(const double hdx)
     const caseModels m6(e6);
     const auto d6 = lanesAgainstOneByOne<D>
     (
-        L, continuityTerm<D, false>(s, false),
+        L, single, continuityTerm<D, false>(s, false),
         viscosityModels::monaghanGingold::term<D>
         (
             dynamic_cast<const viscosityModels::monaghanGingold&>
@@ -322,7 +327,7 @@ void termAgreement(const double hdx)
     });
     const auto d3 = lanesAgainstOneByOne<D>
     (
-        L, continuityTerm<D, false>(s, false),
+        L, single, continuityTerm<D, false>(s, false),
         densityDiffusions::antuono::term<D>(an, s)
     );
     EXPECT_LT(d3.second, tol) << "continuity + Antuono, drho/dt";
@@ -337,7 +342,7 @@ void termAgreement(const double hdx)
     L.update();
     const auto d4 = lanesAgainstOneByOne<D>
     (
-        L, renormalisationTerm<D>(s, true), kernelSumsTerm<D>(s, 1.0),
+        L, single, renormalisationTerm<D>(s, true), kernelSumsTerm<D>(s, 1.0),
         continuityTerm<D, true>(s, true),
         viscosityModels::artificialViscosity::term<D>(av, s),
         pressureGradientTerm<D>(s, true, true)
@@ -345,98 +350,22 @@ void termAgreement(const double hdx)
     EXPECT_LT(d4.first, tol) << "corrected pressure gradient with TIC";
     EXPECT_LT(d4.second, tol) << "corrected continuity";
 
-    std::cout << "    " << D << "D h/dx " << hdx << ": lanes against one by one "
+    if (single)
+    {
+        // (the double lanes agree to 1e-15)
+        EXPECT_GT(d1.first, 1e-12) << "dU/dt not in single precision";
+        EXPECT_GT(d1.second, 1e-12) << "drho/dt not in single precision";
+        EXPECT_GT(d4.first, 1e-12) << "dU/dt not in single precision";
+        EXPECT_GT(d4.second, 1e-12) << "drho/dt not in single precision";
+    }
+    std::cout << "    " << D << "D h/dx " << hdx
+        << (single ? ", single precision" : "")
+        << (offset != 0 ? ", far from the origin" : "")
+        << ": lanes against one by one "
         << d1.first << " " << d1.second << " " << d2.first << " " << d2.second
         << " " << d3.second << " " << d4.first << " " << d4.second
         << " (relative)" << std::endl;
 }
-
-//- The lanes in single precision (pairPrecision mixed) against the pairs
-//  one by one in double: the rates of the benchmark's list and of the
-//  laminar, Monaghan, Antuono and kernel-corrected lists agree to the
-//  float round-off (below tol of the largest rate) and differ from the
-//  double rates (the float path ran); the lattice moved by offset along x
-//  (far from the origin: x_ij formed in double before rounding keeps its
-//  resolution, where float positions would not)
-template<int D>
-void singlePrecisionAgreement(const double hdx, const double offset)
-{
-    termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
-    prepare(L);
-    // (with an expansion: the corrected continuity of the velocity of
-    // prepare() alone, free of divergence, is round-off)
-    const Vec<D> c = centre(L);
-    for (label i = 0; i < L.ps.nOwned; ++i) L.ps.U[i] += 0.5*(L.ps.x[i] - c);
-    for (label i = 0; i < L.ps.size(); ++i) L.ps.x[i][0] += offset;
-    L.cells.build(L.ps.x, L.ps.size(), L.R);
-    L.update();
-    const evaluationState<D> s(L.state());
-    const double tol = 2e-6;
-
-    modelEntries e;
-    e.viscosity = "type artificial; alpha 0.1;";
-    e.diffusion = "type fourtakas; delta 0.1;";
-    const caseModels m(e);
-    const auto& av =
-        dynamic_cast<const viscosityModels::artificialViscosity&>(m.viscosity());
-    const auto& ft =
-        dynamic_cast<const densityDiffusions::fourtakas&>(m.diffusion());
-    modelEntries e2;
-    e2.viscosity = "type laminar; nu 1e-3; normalise yes;";
-    e2.diffusion = "type antuono; delta 0.1;";
-    const caseModels m2(e2);
-    const auto& lv =
-        dynamic_cast<const viscosityModels::laminarViscosity&>(m2.viscosity());
-    modelEntries e3;
-    e3.viscosity = "type monaghanGingold; alpha 0.1; beta 0.2;";
-    const caseModels m3(e3);
-    const auto& mg =
-        dynamic_cast<const viscosityModels::monaghanGingold&>(m3.viscosity());
-
-    std::vector<std::pair<double, double>> d;
-    d.push_back
-    (
-        lanesAgainstOneByOneIn<D>
-        (
-            L, true, continuityTerm<D, false>(s, false),
-            viscosityModels::artificialViscosity::term<D>(av, s),
-            densityDiffusions::fourtakas::term<D>(ft, s),
-            pressureGradientTerm<D>(s, false, false)
-        )
-    );
-    d.push_back
-    (
-        lanesAgainstOneByOneIn<D>
-        (
-            L, true, continuityTerm<D, true>(s, false),
-            viscosityModels::laminarViscosity::term<D>(lv, s),
-            viscosityModels::monaghanGingold::term<D>(mg, s),
-            pressureGradientTerm<D>(s, false, false)
-        )
-    );
-    d.push_back
-    (
-        lanesAgainstOneByOneIn<D>
-        (
-            L, true, renormalisationTerm<D>(s, true), kernelSumsTerm<D>(s, 1.0),
-            continuityTerm<D, true>(s, true),
-            viscosityModels::artificialViscosity::term<D>(av, s),
-            pressureGradientTerm<D>(s, true, true)
-        )
-    );
-    std::cout << "    " << D << "D h/dx " << hdx << ", x + " << offset
-        << ": single lanes against double pairs";
-    for (const auto& r : d)
-    {
-        EXPECT_LT(r.first, tol) << "dU/dt";
-        EXPECT_LT(r.second, tol) << "drho/dt";
-        EXPECT_GT(r.first, 1e-12) << "dU/dt not in single precision";
-        EXPECT_GT(r.second, 1e-12) << "drho/dt not in single precision";
-        std::cout << " " << r.first << " " << r.second;
-    }
-    std::cout << " (relative)" << std::endl;
-}
-
 
 //- The kernel sums and the delta-plus shifting sums (fields written by
 //  their finish()) with lanes and one by one
@@ -640,14 +569,14 @@ TEST(pairLanes, lanesMatchOneByOne2D) { termAgreement<2>(1.414); termAgreement<2
 TEST(pairLanes, lanesMatchOneByOne3D) { termAgreement<3>(1.414); termAgreement<3>(2); }
 TEST(pairLanes, singlePrecisionMatchesDouble2D)
 {
-    singlePrecisionAgreement<2>(1.414, 0);
-    singlePrecisionAgreement<2>(3, 0);
-    singlePrecisionAgreement<2>(1.414, 1e4);
+    termAgreement<2>(1.414, true);
+    termAgreement<2>(3, true);
+    termAgreement<2>(1.414, true, 1e4);
 }
 TEST(pairLanes, singlePrecisionMatchesDouble3D)
 {
-    singlePrecisionAgreement<3>(2, 0);
-    singlePrecisionAgreement<3>(2, 1e4);
+    termAgreement<3>(2, true);
+    termAgreement<3>(2, true, 1e4);
 }
 TEST(pairLanes, shiftingSumsMatchOneByOne2D) { shiftingSumsAgreement<2>(1.414); shiftingSumsAgreement<2>(3); }
 TEST(pairLanes, shiftingSumsMatchOneByOne3D) { shiftingSumsAgreement<3>(2); }

@@ -282,7 +282,7 @@ void fusedLoop
                     if (single)
                     {
                         padded = buf.padTo(i, padded, laneWidth<float>, R2);
-                        kern.template passSingle<needsW>(V, nb, padded, buf);
+                        kern.template pass<needsW, float>(V, nb, padded, buf);
                         detail::particleLanes<D, float>
                         (
                             buf.single, buf.j.data(), padded, sums, terms...

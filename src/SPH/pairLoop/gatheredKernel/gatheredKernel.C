@@ -1,6 +1,7 @@
 // This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 #include "gatheredKernel.H"
 #include <cmath>
+#include <type_traits>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -11,10 +12,22 @@ namespace SPH
 namespace detail
 {
 
-//- r, F(r), V_j, F V_j (and W(r)) of the gathered pairs [0, nb), the null
-//  pairs [nb, padded) zero (their r is the support radius, so that a term
-//  dividing by r stays finite)
-template<class Function, int D, bool needsW>
+//- The pair arrays of precision T of a list: the buffer's own (double) or
+//  its single-precision copy
+template<class T, int D>
+inline pairArrays<T, D>& pairArraysOf(pairBuffer<D>& buf)
+{
+    if constexpr (std::is_same<T, double>::value) return buf;
+    else return buf.single;
+}
+
+
+//- r, F(r), V_j, F V_j (and W(r)) of the gathered pairs [0, nb) in
+//  precision T, the null pairs [nb, padded) zero (their r is the support
+//  radius, so that a term dividing by r stays finite).  In float (the
+//  list's single-precision copy) r^2 and x_ij, formed in double by the
+//  gather, are rounded once.
+template<class Function, int D, bool needsW, class T>
 __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 void shapePass
 (
@@ -25,95 +38,55 @@ void shapePass
     pairBuffer<D>& buf
 )
 {
+    constexpr bool single = !std::is_same<T, double>::value;
     const kernelEval<Function, D> kern(scale);
+    pairArrays<T, D>& out = pairArraysOf<T>(buf);
     const label* __restrict__ jb = buf.j.data();
     const double* __restrict__ r2b = buf.r2.data();
-    double* __restrict__ rb = buf.r.data();
-    double* __restrict__ Fb = buf.F.data();
-    double* __restrict__ FVb = buf.FV.data();
-    double* __restrict__ Vb = buf.Vj.data();
-    double* __restrict__ Wb = buf.W.data();
+    // (the double list's r^2 is the gather's own)
+    T* __restrict__ r2o = single ? out.r2.data() : nullptr;
+    T* __restrict__ ro = out.r.data();
+    T* __restrict__ Fo = out.F.data();
+    T* __restrict__ FVo = out.FV.data();
+    T* __restrict__ Vo = out.Vj.data();
+    T* __restrict__ Wo = out.W.data();
 
     // Over whole blocks (no scalar remainder), the null pairs (r = R, V_i)
     // set again below
     #pragma omp simd
     for (label q = 0; q < padded; ++q)
     {
-        const double r = std::sqrt(r2b[q]);
-        const double F = kern.F(r);
-        const double Vj = V[jb[q]];
-        rb[q] = r;
-        Fb[q] = F;
-        Vb[q] = Vj;
-        FVb[q] = F*Vj;
-        if constexpr (needsW) Wb[q] = kern.W(r);
+        const T r2 = T(r2b[q]);
+        const T r = std::sqrt(r2);
+        const T F = kern.F(r);
+        const T Vj = T(V[jb[q]]);
+        if constexpr (single) r2o[q] = r2;
+        ro[q] = r;
+        Fo[q] = F;
+        Vo[q] = Vj;
+        FVo[q] = F*Vj;
+        if constexpr (needsW) Wo[q] = kern.W(r);
+    }
+    if constexpr (single)
+    {
+        // One loop per component: the pointers of an array are not
+        // restrict (the null pairs' x_ij are 0)
+        for (int d = 0; d < D; ++d)
+        {
+            const double* __restrict__ rijb = buf.rij[d].data();
+            T* __restrict__ rijo = out.rij[d].data();
+            #pragma omp simd
+            for (label q = 0; q < padded; ++q) rijo[q] = T(rijb[q]);
+        }
     }
     for (label q = nb; q < padded; ++q)
     {
-        rb[q] = kern.R;
-        Fb[q] = 0;
-        Vb[q] = 0;
-        FVb[q] = 0;
-        Wb[q] = 0;
-    }
-}
-
-
-//- The same in single precision into buf.single: r^2 and x_ij (formed in
-//  double by the gather) rounded once, r, F, V_j, F V_j (and W) in float
-template<class Function, int D, bool needsW>
-__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
-void shapePassSingle
-(
-    const kernelScale& scale,
-    const double* __restrict__ V,
-    const label nb,
-    const label padded,
-    pairBuffer<D>& buf
-)
-{
-    const kernelEval<Function, D> kern(scale);
-    pairArrays<float, D>& s = buf.single;
-    const label* __restrict__ jb = buf.j.data();
-    const double* __restrict__ r2b = buf.r2.data();
-    float* __restrict__ r2s = s.r2.data();
-    float* __restrict__ rs = s.r.data();
-    float* __restrict__ Fs = s.F.data();
-    float* __restrict__ FVs = s.FV.data();
-    float* __restrict__ Vs = s.Vj.data();
-    float* __restrict__ Ws = s.W.data();
-
-    #pragma omp simd
-    for (label q = 0; q < padded; ++q)
-    {
-        const float r2 = float(r2b[q]);
-        const float r = std::sqrt(r2);
-        const float F = kern.F(r);
-        const float Vj = float(V[jb[q]]);
-        r2s[q] = r2;
-        rs[q] = r;
-        Fs[q] = F;
-        Vs[q] = Vj;
-        FVs[q] = F*Vj;
-        if constexpr (needsW) Ws[q] = kern.W(r);
-    }
-    // (one loop per component: the pointers of an array are not restrict)
-    for (int d = 0; d < D; ++d)
-    {
-        const double* __restrict__ rijb = buf.rij[d].data();
-        float* __restrict__ rijs = s.rij[d].data();
-        // (the null pairs' x_ij are 0)
-        #pragma omp simd
-        for (label q = 0; q < padded; ++q) rijs[q] = float(rijb[q]);
-    }
-    for (label q = nb; q < padded; ++q)
-    {
-        r2s[q] = float(kern.R2);
-        rs[q] = float(kern.R);
-        Fs[q] = 0;
-        Vs[q] = 0;
-        FVs[q] = 0;
-        Ws[q] = 0;
+        if constexpr (single) r2o[q] = T(kern.R2);
+        ro[q] = T(kern.R);
+        Fo[q] = 0;
+        Vo[q] = 0;
+        FVo[q] = 0;
+        Wo[q] = 0;
     }
 }
 
@@ -147,10 +120,7 @@ Foam::SPH::gatheredKernel<D>::gatheredKernel
     model_(model),
     scale_(),
     W_(nullptr),
-    passF_(nullptr),
-    passFW_(nullptr),
-    passSingleF_(nullptr),
-    passSingleFW_(nullptr),
+    pass_{{nullptr, nullptr}, {nullptr, nullptr}},
     single_(single)
 {
     visitType<kernelTypes>
@@ -161,10 +131,10 @@ Foam::SPH::gatheredKernel<D>::gatheredKernel
             typedef typename std::decay_t<decltype(shapeModel)>::function shape;
             scale_ = kernelEval<shape, D>(h);
             W_ = &detail::shapeW<shape, D>;
-            passF_ = &detail::shapePass<shape, D, false>;
-            passFW_ = &detail::shapePass<shape, D, true>;
-            passSingleF_ = &detail::shapePassSingle<shape, D, false>;
-            passSingleFW_ = &detail::shapePassSingle<shape, D, true>;
+            pass_[0][0] = &detail::shapePass<shape, D, false, double>;
+            pass_[0][1] = &detail::shapePass<shape, D, true, double>;
+            pass_[1][0] = &detail::shapePass<shape, D, false, float>;
+            pass_[1][1] = &detail::shapePass<shape, D, true, float>;
         }
     );
 }

@@ -8,7 +8,7 @@ Description
     one call per particle fills r, F(r), V_j, F V_j (and W(r)) of the whole
     list (pass<needsW>()), in double or, for the mixed pair arithmetic
     (pairPrecision mixed), in single precision into the list's float
-    arrays (passSingle<needsW>(): x_ij and r^2 are formed in double by the
+    arrays (pass<needsW, float>(): x_ij and r^2 are formed in double by the
     gather and rounded once, so a pair far from the origin keeps the
     resolution of its separation).  That call goes to the shape's own pass, compiled
     with the shape inlined for generic x86-64, x86-64-v3 and v4 (chosen by
@@ -38,6 +38,7 @@ License
 
 #include "kernelDispatch.H"
 #include "neighbourGather.H"
+#include <type_traits>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -64,10 +65,8 @@ private:
     const kernel& model_;
     kernelScale scale_;
     double (*W_)(const kernelScale&, double);
-    passFunction passF_;
-    passFunction passFW_;
-    passFunction passSingleF_;
-    passFunction passSingleFW_;
+    //- The passes [single precision][needsW]
+    passFunction pass_[2][2];
 
     //- The pair arithmetic in single precision
     bool single_;
@@ -93,8 +92,10 @@ public:
     //- W(0)
     double W0() const { return W_(scale_, 0); }
 
-    //- The kernel pass of a gathered list
-    template<bool needsW>
+    //- The kernel pass of a gathered list in precision T (double: the
+    //  list's own arrays; float: its single-precision copy buf.single,
+    //  padded to whole float blocks)
+    template<bool needsW, class T = double>
     void pass
     (
         const double* V,
@@ -103,21 +104,7 @@ public:
         pairBuffer<D>& buf
     ) const
     {
-        (needsW ? passFW_ : passF_)(scale_, V, nb, padded, buf);
-    }
-
-    //- The same into the single-precision arrays (buf.single): padded a
-    //  whole number of float blocks
-    template<bool needsW>
-    void passSingle
-    (
-        const double* V,
-        const label nb,
-        const label padded,
-        pairBuffer<D>& buf
-    ) const
-    {
-        (needsW ? passSingleFW_ : passSingleF_)(scale_, V, nb, padded, buf);
+        pass_[std::is_same<T, float>::value][needsW](scale_, V, nb, padded, buf);
     }
 
     //- fn(K) with the inline evaluator K of the shape
