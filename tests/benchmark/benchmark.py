@@ -59,7 +59,8 @@ ap.add_argument("--busy", action="store_true",
 ap.add_argument("--against", default="",
                 help="another build's platforms directory (bin/, lib/), run alternately with this one")
 ap.add_argument("--precision", default="double", choices=["double", "mixed"],
-                help="this build's pairPrecision (mixed: the pair arithmetic in single precision); an --against "
+                help="this build's pairPrecision (mixed: the pair arithmetic in single precision; needs a build with "
+                     "./Allwmake --mixed-precision); an --against "
                      "build runs without the entry (its default, double)")
 ap.add_argument("--adapt-threads", default="yes", choices=["yes", "no"],
                 help="sphProperties adaptThreads (the thread count follows the cores obtained)")

@@ -69,7 +69,8 @@ usage: tests/study/study.py [--quick] [--out DIR] [--only CASE[:KERNEL[:HDX[:SCH
               (the other resolutions' rows are kept)
     --precision  pairPrecision of every run: double (default) or mixed
               (the pair arithmetic in single precision; results in the
-              default folder with the suffix _mixed)
+              default folder with the suffix _mixed; mixed needs a build
+              with ./Allwmake --mixed-precision)
 """
 import argparse
 import os

@@ -13,7 +13,8 @@ Description
                 every term has a lane form (pairLanes.H):
                     pairLanes() of every term on blocks of 8 pairs in
                     double, or of 16 in float where the kernel's pass is
-                    single precision (pairPrecision mixed), reduceLanes()
+                    single precision (pairPrecision mixed, in a build
+                    with SPH_MIXED_PRECISION: see below), reduceLanes()
                     into double sums (compiled for generic x86-64,
                     x86-64-v3 and v4, chosen by the CPU at load time)
                 otherwise: pair() of every term for each pair of the
@@ -25,6 +26,13 @@ Description
     list does), so it is compiled once per term list and dimension.  The
     instantiation has no virtual calls and no branches on options: a term
     that is off is not in the list.
+
+    The float lanes are compiled only where SPH_MIXED_PRECISION is defined
+    (SPH_MIXED_PRECISION=1 ./Allwmake for libSPH; the unit tests always):
+    they double the library's build time, and run slower than double on
+    the machines measured (doc/benchmark.md).  singleLanesBuilt() says
+    whether libSPH has them; without, sphSettings refuses pairPrecision
+    mixed.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -52,6 +60,13 @@ namespace Foam
 {
 namespace SPH
 {
+
+//- Whether this translation unit compiles the single-precision lanes
+#ifdef SPH_MIXED_PRECISION
+constexpr bool singleLanesCompiled = true;
+#else
+constexpr bool singleLanesCompiled = false;
+#endif
 
 //- Selects every particle, scans every neighbour list
 struct everyParticle
@@ -279,14 +294,19 @@ void fusedLoop
                 const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
                 if constexpr (lanes)
                 {
-                    if (single)
+                    // (a build without the float lanes runs double)
+                    if (singleLanesCompiled && single)
                     {
                         padded = buf.padTo(i, padded, laneWidth<float>, R2);
                         kern.template pass<needsW, float>(V, nb, padded, buf);
-                        detail::particleLanes<D, float>
-                        (
-                            buf.single, buf.j.data(), padded, sums, terms...
-                        );
+                        if constexpr (singleLanesCompiled)
+                        {
+                            detail::particleLanes<D, float>
+                            (
+                                buf.single, buf.j.data(), padded, sums,
+                                terms...
+                            );
+                        }
                     }
                     else
                     {

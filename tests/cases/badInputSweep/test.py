@@ -302,6 +302,14 @@ def inside_wall():
     open(p, "w").write("\n".join(lines))
 
 
+# A libSPH built without the single-precision lanes (the default; Allwmake
+# records the setting) refuses pairPrecision mixed
+settings = os.path.join(os.environ["SPH_LIBBIN"], "..", "buildSettings")
+if os.path.exists(settings) and open(settings).read().strip() == "SPH_MIXED_PRECISION=":
+    inputs.append(("pairPrecision mixed in a build without single-precision lanes",
+                   sph(setv(["pairPrecision"], "mixed")),
+                   [r"Entry 'pairPrecision'", r"SPH_MIXED_PRECISION", SPHP]))
+
 for k, (name, f, pats) in enumerate(inputs):
     if name == "fluid particle inside the wall":
         inputs[k] = (name, inside_wall, [r"lies inside the wall", r"wall particle \d+"])

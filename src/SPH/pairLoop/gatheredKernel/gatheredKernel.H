@@ -115,6 +115,12 @@ public:
     }
 };
 
+
+//- Whether libSPH's pair loops have the single-precision lanes (built with
+//  SPH_MIXED_PRECISION=1 ./Allwmake; fusedLoop.H).  Without them the loops
+//  run double whatever the kernel's precision.
+bool singleLanesBuilt();
+
 } // End namespace SPH
 } // End namespace Foam
 

@@ -17,5 +17,12 @@ namespace SPH
         const gatheredKernel<2>&, const schemeModels&, particleSet<2>&,
         const cellList<2>&, const double
     );
+
+    // Here, with the loops: a change of SPH_MIXED_PRECISION (Allwmake
+    // touches fusedLoop.H) rebuilds this with them
+    bool singleLanesBuilt()
+    {
+        return singleLanesCompiled;
+    }
 }
 }

@@ -2,6 +2,7 @@
 #include "sphSettings.H"
 #include "dictionaryCheck.H"
 #include "threadPolicy.H"
+#include "gatheredKernel.H"
 #include "uniformDimensionedFields.H"
 #include <cmath>
 
@@ -217,6 +218,14 @@ void Foam::SPH::sphSettings::readModels()
         (
             dict, "pairPrecision", "double", "mixed"
         );
+    if (mixedPrecision_ && !singleLanesBuilt())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'pairPrecision' is mixed, but this libSPH was built"
+            << " without the single-precision pair lanes: rebuild with"
+            << " SPH_MIXED_PRECISION=1 ./Allwmake, or set pairPrecision"
+            << " double" << exit(FatalIOError);
+    }
     if (summationDensity_ && diffusion_->type() != "none")
     {
         FatalIOErrorInFunction(dict)

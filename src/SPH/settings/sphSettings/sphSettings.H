@@ -87,7 +87,9 @@ Usage
                      double (the loop is bound by the neighbours'
                      reads, not the arithmetic) and, in flows whose
                      disorder grows, not within 1 % of double's
-                     errors: for comparisons (doc/benchmark.md)  | no  | double
+                     errors: for comparisons (doc/benchmark.md).
+                     Needs a libSPH built with
+                     SPH_MIXED_PRECISION=1 ./Allwmake           | no  | double
         domain     | min, max [m], periodic (directions)       | no  | particle box + 25 %
         movingWalls | wall bodies and their motions (see
                      Foam::SPH::movingWalls, Foam::SPH::bodyMotion) | no | none
