@@ -15,9 +15,7 @@ Description
       with lanes: Antuono's renormalised density gradient (the matrix M and
       the gradient sums in lanes), the density by summation.
     - in single precision (pairPrecision mixed) the lanes' rates are the
-      double ones to float round-off, also far from the origin;
-    - the neighbours' records the rate loop's lanes read (laneRecords.H)
-      hold the particles' fields bit for bit, through every transpose.
+      double ones to float round-off, also far from the origin.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -37,12 +35,9 @@ License
 #include "transportVelocityShiftingTerm.H"
 #include "shiftCorrectionTerm.H"
 #include "densitySummationTerm.H"
-#include "laneRecords.H"
 
 #include <gtest/gtest.h>
 #include <algorithm>
-#include <cstdlib>
-#include <cstring>
 
 using namespace sphTest;
 
@@ -565,104 +560,9 @@ void prePassAgreement(const double hdx)
         << ds << " (relative)" << std::endl;
 }
 
-//- The neighbours' records (laneRecords.H): every transpose (AVX-512,
-//  AVX2, lane by lane; each is portable code, run here whatever the CPU)
-//  gives the fields of the records' particles bit for bit, and so does
-//  every gather of a block with records (|m|, the fluid flag from the sign
-//  of m, the differences); halo entries and massless walls included
-template<int D>
-void recordAgreement()
-{
-    particleSet<D> ps;
-    const label n = 53;
-    ps.resize(n);
-    ps.nOwned = 41;
-    std::srand(7);
-    const auto rnd = []() { return std::rand()/double(RAND_MAX) - 0.5; };
-    for (label i = 0; i < n; ++i)
-    {
-        for (int d = 0; d < D; ++d)
-        {
-            ps.U[i][d] = rnd();
-            ps.Uw[i][d] = rnd();
-        }
-        ps.rho[i] = 1000*(1 + 0.01*rnd());
-        ps.p[i] = 1e3*rnd();
-        ps.type[i] = (i % 3 == 0) ? wallParticle : fluidParticle;
-        ps.m[i] = (i % 9 == 0) ? 0.0 : 0.01*(1 + rnd());
-    }
-    std::vector<double> rec;
-    buildLaneRecords(ps, rec);
-
-    typedef laneGeometry<D, double, false> plain;
-    typedef laneGeometry<D, double, true> recorded;
-    const auto same = [](const lanePack a, const lanePack b)
-    {
-        return std::memcmp(&a, &b, sizeof(a)) == 0;
-    };
-    label j[pairLanes];
-    for (int block = 0; block < 40; ++block)
-    {
-        for (int l = 0; l < pairLanes; ++l) j[l] = std::rand() % n;
-        j[pairLanes - 1] = n - 1;
-        plain a;
-        a.j = j;
-        for (int isa = 0; isa < 3; ++isa)
-        {
-            recorded b;
-            b.j = j;
-            detail::loadRecords<laneRecord<D>::width>(rec.data(), j, isa, b.rec);
-            const auto check = [&](const char* what, const lanePack x, const lanePack y)
-            {
-                EXPECT_TRUE(same(x, y)) << what << ", transpose " << isa;
-            };
-            const auto* U = ps.U.data();
-            const auto* Uw = ps.Uw.data();
-            for (int d = 0; d < D; ++d)
-            {
-                check("u", laneGather<laneField::U>(U, b, d), laneGather(U, a, d));
-                check("u_w", laneGather<laneField::Uw>(Uw, b, d), laneGather(Uw, a, d));
-                check
-                (
-                    "u_i - u_j",
-                    laneGatherDiffFrom<laneField::U>(0.3, U, b, d),
-                    laneGatherDiffFrom(0.3, U, a, d)
-                );
-                check
-                (
-                    "u_w,j - u_i",
-                    laneGatherDiff<laneField::Uw>(Uw, b, d, 0.2),
-                    laneGatherDiff(Uw, a, d, 0.2)
-                );
-            }
-            const double* rho = ps.rho.data();
-            check("rho", laneGather<laneField::rho>(rho, b), laneGather(rho, a));
-            check
-            (
-                "rho_j - rho_i",
-                laneGatherDiff<laneField::rho>(rho, b, 1000.5),
-                laneGatherDiff(rho, a, 1000.5)
-            );
-            check("p", laneGather<laneField::p>(ps.p.data(), b), laneGather(ps.p.data(), a));
-            check("m", laneGather<laneField::m>(ps.m.data(), b), laneGather(ps.m.data(), a));
-            check
-            (
-                "fluid", laneIsFluid(ps.type.data(), b),
-                laneIs(ps.type.data(), a, fluidParticle)
-            );
-        }
-    }
-    // The records of 2D hold m and the fluid flag, those of 3D do not
-    EXPECT_EQ(laneFromRecord<recorded>(laneField::m), D == 2);
-    EXPECT_TRUE(laneFromRecord<recorded>(laneField::rho));
-    EXPECT_FALSE(laneFromRecord<plain>(laneField::rho));
-}
-
 } // End anonymous namespace
 
 
-TEST(pairLanes, recordsHoldTheFields2D) { recordAgreement<2>(); }
-TEST(pairLanes, recordsHoldTheFields3D) { recordAgreement<3>(); }
 TEST(pairLanes, gatherImplementationsAgree2D) { gatherAgreement<2>(1.414); gatherAgreement<2>(3); }
 TEST(pairLanes, gatherImplementationsAgree3D) { gatherAgreement<3>(1.414); gatherAgreement<3>(2); }
 TEST(pairLanes, lanesMatchOneByOne2D) { termAgreement<2>(1.414); termAgreement<2>(3); }

@@ -47,7 +47,6 @@ License
 #include "pairLanes.H"
 #include "neighbourGather.H"
 #include "gatheredKernel.H"
-#include "laneRecords.H"
 #include "threadRanges.H"
 #include <tuple>
 #include <cmath>
@@ -160,26 +159,22 @@ SPH_LANE_INLINE void reduceLanesAll
 }
 
 //- The lanes of one particle's gathered list [0, padded) in precision T
-//  (the pair arrays a, the neighbours j): blocks, reduction; records: the
-//  blocks read the neighbours' records rec (laneRecords.H, with the
-//  transpose isa).  Compiled for the generic x86-64 and for x86-64-v3
-//  (AVX2, FMA) and v4 (AVX-512), the loader choosing by the CPU (the
-//  distributed library runs on any x86-64).
-template<int D, class T, bool records, class Sums, class... Terms>
+//  (the pair arrays a, the neighbours j): blocks, reduction.  Compiled for
+//  the generic x86-64 and for x86-64-v3 (AVX2, FMA) and v4 (AVX-512), the
+//  loader choosing by the CPU (the distributed library runs on any x86-64).
+template<int D, class T, class Sums, class... Terms>
 __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 void particleLanes
 (
     const pairArrays<T, D>& a,
     const label* j,
     const label padded,
-    const double* rec,
-    const int isa,
     Sums& sums,
     const Terms&... terms
 )
 {
     constexpr bool needsW = (false || ... || Terms::needsW);
-    typedef laneGeometry<D, T, records> geometry;
+    typedef laneGeometry<D, T> geometry;
     typedef typename geometry::pack pack;
 
     std::tuple<typename Terms::template laneAccumulator<pack>...> lanes{};
@@ -196,10 +191,6 @@ void particleLanes
         g.FV = laneLoad(a.FV.data() + q);
         g.Vj = laneLoad(a.Vj.data() + q);
         if constexpr (needsW) g.W = laneLoad(a.W.data() + q);
-        if constexpr (records)
-        {
-            loadRecords<laneRecord<D>::width>(rec, g.j, isa, g.rec);
-        }
         pairLanesAll<D>(lanes, sums, g, seq, terms...);
     }
     reduceLanesAll(sums, lanes, seq, terms...);
@@ -232,107 +223,6 @@ void particlePairs
         g.FV = buf.FV[q];
         if constexpr (needsW) g.W = buf.W[q];
         pairAll<D>(sums, g, seq, terms...);
-    }
-}
-
-//- The loop of fusedLoop (below); records: the double lanes read the
-//  neighbours' records rec (laneRecords.H)
-template
-<
-    int D, bool records,
-    class Select, class Scan, class Init, class Store, class Skip,
-    class... Terms
->
-void fusedLoopOver
-(
-    const double* rec,
-    const cellList<D>& cells,
-    const std::vector<Vec<D>>& x,
-    const double* __restrict__ V,
-    const label n,
-    const threadRanges& ranges,
-    const gatheredKernel<D>& kern,
-    const Select& select,
-    const Scan& scan,
-    const Init& init,
-    const Store& store,
-    const Skip& skip,
-    const Terms&... terms
-)
-{
-    typedef termSums<Terms...> sumsType;
-    constexpr bool needsW = (false || ... || Terms::needsW);
-    constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
-    const auto seq = std::index_sequence_for<Terms...>();
-    const Vec<D>* __restrict__ p = x.data();
-    // (a list without lanes is evaluated pair by pair, in double)
-    const bool single = kern.single();
-    const double R2 = kern.R()*kern.R();
-    const int isa = records ? laneRecordIsa() : 0;
-
-    #pragma omp parallel
-    {
-        // One list per thread, kept between loops
-        static thread_local pairBuffer<D> buf;
-
-        // The thread's own range, the same as the other loops of the step
-        label b, e;
-        ranges.range(n, b, e);
-        const double start = omp_get_wtime();
-        for (label i = b; i < e; ++i)
-        {
-            if (!select(i))
-            {
-                skip(i);
-                continue;
-            }
-            sumsType sums;
-            beginAll<D>(i, sums, seq, terms...);
-
-            if (scan(i))
-            {
-                label padded = 0;
-                const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
-                if constexpr (lanes)
-                {
-                    // (a build without the float lanes runs double)
-                    if (singleLanesCompiled && single)
-                    {
-                        padded = buf.padTo(i, padded, laneWidth<float>, R2);
-                        kern.template pass<needsW, float>(V, nb, padded, buf);
-                        if constexpr (singleLanesCompiled)
-                        {
-                            particleLanes<D, float, false>
-                            (
-                                buf.single, buf.j.data(), padded, nullptr,
-                                isa, sums, terms...
-                            );
-                        }
-                    }
-                    else
-                    {
-                        kern.template pass<needsW>(V, nb, padded, buf);
-                        particleLanes<D, double, records>
-                        (
-                            buf, buf.j.data(), padded, rec, isa, sums,
-                            terms...
-                        );
-                    }
-                }
-                else
-                {
-                    kern.template pass<needsW>(V, nb, padded, buf);
-                    particlePairs<D>(buf, nb, sums, terms...);
-                }
-            }
-
-            particleRates<D> out;
-            init(i, out);
-            finishAll<D>(i, sums, out, seq, terms...);
-            store(i, out);
-        }
-        // (the next split of the ranges follows the times)
-        ranges.addBusy(n, omp_get_wtime() - start);
     }
 }
 
@@ -370,44 +260,78 @@ void fusedLoop
     const Terms&... terms
 )
 {
-    detail::fusedLoopOver<D, false>
-    (
-        nullptr, cells, x, V, n, ranges, kern, select, scan, init, store, skip,
-        terms...
-    );
-}
+    typedef termSums<Terms...> sumsType;
+    constexpr bool needsW = (false || ... || Terms::needsW);
+    constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
+    const auto seq = std::index_sequence_for<Terms...>();
+    const Vec<D>* __restrict__ p = x.data();
+    // (a list without lanes is evaluated pair by pair, in double)
+    const bool single = kern.single();
+    const double R2 = kern.R()*kern.R();
 
+    #pragma omp parallel
+    {
+        // One list per thread, kept between loops
+        static thread_local pairBuffer<D> buf;
 
-//- fusedLoop whose double lanes read the neighbours' fields from their
-//  records rec (laneRecords.H: built from the particles' fields now)
-template
-<
-    int D,
-    class Select, class Scan, class Init, class Store, class Skip,
-    class... Terms
->
-void fusedLoopOnRecords
-(
-    const double* rec,
-    const cellList<D>& cells,
-    const std::vector<Vec<D>>& x,
-    const double* __restrict__ V,
-    const label n,
-    const threadRanges& ranges,
-    const gatheredKernel<D>& kern,
-    const Select& select,
-    const Scan& scan,
-    const Init& init,
-    const Store& store,
-    const Skip& skip,
-    const Terms&... terms
-)
-{
-    detail::fusedLoopOver<D, true>
-    (
-        rec, cells, x, V, n, ranges, kern, select, scan, init, store, skip,
-        terms...
-    );
+        // The thread's own range, the same as the other loops of the step
+        label b, e;
+        ranges.range(n, b, e);
+        const double start = omp_get_wtime();
+        for (label i = b; i < e; ++i)
+        {
+            if (!select(i))
+            {
+                skip(i);
+                continue;
+            }
+            sumsType sums;
+            detail::beginAll<D>(i, sums, seq, terms...);
+
+            if (scan(i))
+            {
+                label padded = 0;
+                const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
+                if constexpr (lanes)
+                {
+                    // (a build without the float lanes runs double)
+                    if (singleLanesCompiled && single)
+                    {
+                        padded = buf.padTo(i, padded, laneWidth<float>, R2);
+                        kern.template pass<needsW, float>(V, nb, padded, buf);
+                        if constexpr (singleLanesCompiled)
+                        {
+                            detail::particleLanes<D, float>
+                            (
+                                buf.single, buf.j.data(), padded, sums,
+                                terms...
+                            );
+                        }
+                    }
+                    else
+                    {
+                        kern.template pass<needsW>(V, nb, padded, buf);
+                        detail::particleLanes<D, double>
+                        (
+                            buf, buf.j.data(), padded, sums, terms...
+                        );
+                    }
+                }
+                else
+                {
+                    kern.template pass<needsW>(V, nb, padded, buf);
+                    detail::particlePairs<D>(buf, nb, sums, terms...);
+                }
+            }
+
+            particleRates<D> out;
+            init(i, out);
+            detail::finishAll<D>(i, sums, out, seq, terms...);
+            store(i, out);
+        }
+        // (the next split of the ranges follows the times)
+        ranges.addBusy(n, omp_get_wtime() - start);
+    }
 }
 
 } // End namespace SPH

@@ -18,16 +18,6 @@ Description
     The lanes' partial sums are added into double sums per particle
     (laneSum).
 
-    In the rate loop (double) the fields most terms read, u, u_w, rho, p
-    (and m with the fluid flag in 2D), come instead from one record per
-    particle (laneRecord, built before the loop: laneRecords.H): a block
-    loads the 8 records of its neighbours whole and transposes them into
-    packs (g.rec), once for every term of the list, in place of a
-    lane-by-lane gather of each field by each term (the gathers were most
-    of the lanes' time).  A term names the field it reads
-    (laneGather<laneField::rho>(rho_, g)): from the record where the block
-    has one, else gathered; the values are the same.
-
     A term that has a lane form sets hasLanes and provides
 
     \verbatim
@@ -71,7 +61,6 @@ License
 
 #include "sphVector.H"
 #include "label.H"
-#include "particleSet.H"
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -119,68 +108,19 @@ using laneElement = std::remove_cv_t<std::remove_reference_t<decltype(P{}[0])>>;
 #define SPH_LANE_INLINE __attribute__((always_inline)) inline
 
 
-//- The fields a block can take from the neighbours' records
-enum class laneField { none, U, Uw, rho, p, m };
-
-//- The record of one particle: its slots (-1: not in the record) and
-//  width in doubles.  2D: u, u_w, rho, p and m, m with its sign bit set
-//  for a particle that is not fluid (the fluid flag: |m| is m exactly).
-//  3D: u, u_w, rho, p (m and the type are gathered).  Whole records are
-//  loaded 8 doubles at a time (the 2D record's eighth is the next one's).
-template<int D> struct laneRecord;
-
-template<> struct laneRecord<2>
-{
-    static constexpr int width = 7;
-    static constexpr int slot(const laneField f)
-    {
-        return f == laneField::U ? 0 : f == laneField::Uw ? 2
-             : f == laneField::rho ? 4 : f == laneField::p ? 5
-             : f == laneField::m ? 6 : -1;
-    }
-};
-
-template<> struct laneRecord<3>
-{
-    static constexpr int width = 8;
-    static constexpr int slot(const laneField f)
-    {
-        return f == laneField::U ? 0 : f == laneField::Uw ? 3
-             : f == laneField::rho ? 6 : f == laneField::p ? 7 : -1;
-    }
-};
-
-//- Doubles per transposed block of records
-constexpr int laneRecordSlots = 8;
-
-
-//- The geometry and kernel values of one block of pairs, in precision T;
-//  records: the neighbours' records transposed into rec (double only)
-template<int D, class T = double, bool records = false>
+//- The geometry and kernel values of one block of pairs, in precision T
+template<int D, class T = double>
 struct laneGeometry
 {
     typedef T scalar;
     typedef typename lanePackOf<T>::type pack;
     static constexpr int width = laneWidth<T>;
-    static constexpr int dim = D;
-    static constexpr bool hasRecords = records;
-    static_assert(!records || std::is_same<T, double>::value, "double");
 
     //- Neighbour indices (width of them)
     const label* j;
     pack rij[D];
     pack r2, r, F, FV, Vj, W;
-
-    //- Slot s of the neighbours' records
-    pack rec[records ? laneRecordSlots : 1];
 };
-
-//- Whether block G takes field f from its records
-template<class G>
-constexpr bool laneFromRecord(const laneField f)
-{
-    return G::hasRecords && laneRecord<G::dim>::slot(f) >= 0;
-}
 
 
 template<class T>
@@ -260,43 +200,15 @@ SPH_LANE_INLINE typename G::pack laneFetchBlock
 } // End namespace detail
 
 
-namespace detail
-{
-
-//- |v| of a double pack (the sign bit cleared: exact)
-SPH_LANE_INLINE lanePack laneAbs(const lanePack v)
-{
-    typedef long long bits __attribute__((vector_size(laneBytes)));
-    const bits magnitude = bits{} + 0x7fffffffffffffffLL;
-    return lanePack(bits(v) & magnitude);
-}
-
-//- 1 where the sign bit of v is clear, else 0
-SPH_LANE_INLINE lanePack laneSignClear(const lanePack v)
-{
-    typedef long long bits __attribute__((vector_size(laneBytes)));
-    return lanePack(bits(laneSplat(1.0)) & (bits(v) >= 0));
-}
-
-} // End namespace detail
-
-
-//- f_j of the block (F: the field, taken from the block's records where
-//  they hold it)
-template<laneField F = laneField::none, class G>
+//- f_j of the block
+template<class G>
 SPH_LANE_INLINE typename G::pack laneGather
 (
     const double* __restrict__ f,
     const G& g
 )
 {
-    if constexpr (laneFromRecord<G>(F))
-    {
-        constexpr int s = laneRecord<G::dim>::slot(F);
-        if constexpr (F == laneField::m) return detail::laneAbs(g.rec[s]);
-        else return g.rec[s];
-    }
-    else if constexpr (std::is_same<typename G::scalar, double>::value)
+    if constexpr (std::is_same<typename G::scalar, double>::value)
     {
         return detail::laneFetch([=](const label j) { return f[j]; }, g.j);
     }
@@ -307,7 +219,7 @@ SPH_LANE_INLINE typename G::pack laneGather
 }
 
 //- Component d of a vector field
-template<laneField F = laneField::none, int D, class G>
+template<int D, class G>
 SPH_LANE_INLINE typename G::pack laneGather
 (
     const Vec<D>* __restrict__ f,
@@ -316,11 +228,7 @@ SPH_LANE_INLINE typename G::pack laneGather
 )
 {
     const auto fetch = [=](const label j) { return f[j][d]; };
-    if constexpr (laneFromRecord<G>(F))
-    {
-        return g.rec[laneRecord<G::dim>::slot(F) + d];
-    }
-    else if constexpr (std::is_same<typename G::scalar, double>::value)
+    if constexpr (std::is_same<typename G::scalar, double>::value)
     {
         return detail::laneFetch(fetch, g.j);
     }
@@ -331,7 +239,7 @@ SPH_LANE_INLINE typename G::pack laneGather
 }
 
 //- f_j - fi of the block, the difference formed in double
-template<laneField F = laneField::none, class G>
+template<class G>
 SPH_LANE_INLINE typename G::pack laneGatherDiff
 (
     const double* __restrict__ f,
@@ -339,18 +247,11 @@ SPH_LANE_INLINE typename G::pack laneGatherDiff
     const double fi
 )
 {
-    if constexpr (laneFromRecord<G>(F))
-    {
-        return laneGather<F>(f, g) - fi;
-    }
-    else
-    {
-        return detail::laneFetchBlock([=](const label j) { return f[j]; }, g, fi);
-    }
+    return detail::laneFetchBlock([=](const label j) { return f[j]; }, g, fi);
 }
 
 //- Component d of f_j - fi, formed in double
-template<laneField F = laneField::none, int D, class G>
+template<int D, class G>
 SPH_LANE_INLINE typename G::pack laneGatherDiff
 (
     const Vec<D>* __restrict__ f,
@@ -359,18 +260,11 @@ SPH_LANE_INLINE typename G::pack laneGatherDiff
     const double fi
 )
 {
-    if constexpr (laneFromRecord<G>(F))
-    {
-        return laneGather<F>(f, g, d) - fi;
-    }
-    else
-    {
-        return detail::laneFetchBlock([=](const label j) { return f[j][d]; }, g, fi);
-    }
+    return detail::laneFetchBlock([=](const label j) { return f[j][d]; }, g, fi);
 }
 
 //- Component d of fi - f_j, formed in double
-template<laneField F = laneField::none, int D, class G>
+template<int D, class G>
 SPH_LANE_INLINE typename G::pack laneGatherDiffFrom
 (
     const double fi,
@@ -379,17 +273,10 @@ SPH_LANE_INLINE typename G::pack laneGatherDiffFrom
     const int d
 )
 {
-    if constexpr (laneFromRecord<G>(F))
-    {
-        return fi - laneGather<F>(f, g, d);
-    }
-    else
-    {
-        return detail::laneFetchBlock<true>
-        (
-            [=](const label j) { return f[j][d]; }, g, fi
-        );
-    }
+    return detail::laneFetchBlock<true>
+    (
+        [=](const label j) { return f[j][d]; }, g, fi
+    );
 }
 
 //- 1 where flag[j_l] == value, else 0
@@ -410,25 +297,6 @@ SPH_LANE_INLINE typename G::pack laneIs
         v[l] = T(flag[g.j[l]] == value);
     }
     return v;
-}
-
-//- 1 where neighbour j_l is a fluid particle (type: the particles' types),
-//  else 0: from the sign of the record's m where the block has it
-template<class G>
-SPH_LANE_INLINE typename G::pack laneIsFluid
-(
-    const std::uint8_t* __restrict__ type,
-    const G& g
-)
-{
-    if constexpr (laneFromRecord<G>(laneField::m))
-    {
-        return detail::laneSignClear(g.rec[laneRecord<G::dim>::slot(laneField::m)]);
-    }
-    else
-    {
-        return laneIs(type, g, fluidParticle);
-    }
 }
 
 template<class P>

@@ -158,8 +158,8 @@ public:
     {
         typedef typename G::pack P;
         // Fluid neighbours only: FV of the others set to zero
-        const P FVf = g.FV*laneIsFluid(type_, g);
-        const P dr = laneGatherDiff<laneField::rho>(rho_, g, acc.rhoi)*FVf;
+        const P FVf = g.FV*laneIs(type_, g, fluidParticle);
+        const P dr = laneGatherDiff(rho_, g, acc.rhoi)*FVf;
         for (int a = 0; a < D; ++a) la.gr[a] += dr*g.rij[a];
         int k = 0;
         for (int a = 0; a < D; ++a)

@@ -103,12 +103,12 @@ public:
     ) const
     {
         typedef typename G::pack P;
-        P psi = -2.0*laneGatherDiff<laneField::rho>(rho_, g, acc.rhoi);
+        P psi = -2.0*laneGatherDiff(rho_, g, acc.rhoi);
         if constexpr (Correction::corrects)
         {
             psi -= correction_.valueLanes(acc.ci, g);
         }
-        la.diff += psi*g.FV*laneIsFluid(type_, g);
+        la.diff += psi*g.FV*laneIs(type_, g, fluidParticle);
     }
 
     template<class P>

@@ -53,16 +53,8 @@ void rateLoop
     const bool wallRates = s.wallRates;
     const vec g = s.g;
 
-    // The neighbours' records of the double lanes, from the fields now
-    constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
-    if (lanes && !(singleLanesCompiled && kern.single()))
-    {
-        buildLaneRecords(ps, ps.laneRecords);
-    }
-
-    fusedLoopOnRecords<D>
+    fusedLoop<D>
     (
-        ps.laneRecords.data(),
         cells, ps.x, s.V(), ps.nOwned, ps.ranges, kern,
         [=](const label i) { return type[i] == fluidParticle || wallRates; },
         everyParticle(),

@@ -103,7 +103,7 @@ public:
         typedef typename G::pack P;
         for (int a = 0; a < D; ++a)
         {
-            const P uij = laneGatherDiffFrom<laneField::U>(acc.ui[a], U_, g, a);
+            const P uij = laneGatherDiffFrom(acc.ui[a], U_, g, a);
             if constexpr (Tensor)
             {
                 for (int b = 0; b < D; ++b)

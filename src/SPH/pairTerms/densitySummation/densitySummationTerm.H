@@ -90,7 +90,7 @@ public:
         const G& g
     ) const
     {
-        la.sum += laneGather<laneField::m>(m_, g)*g.W;
+        la.sum += laneGather(m_, g)*g.W;
     }
 
     template<class P>

@@ -138,7 +138,7 @@ public:
     ) const
     {
         typedef typename G::pack P;
-        const P s = (laneSplat<P>(acc.pi) + laneGather<laneField::p>(p_, g))*g.FV;
+        const P s = (laneSplat<P>(acc.pi) + laneGather(p_, g))*g.FV;
         for (int d = 0; d < D; ++d) la.accP[d] += s*g.rij[d];
     }
 

@@ -148,10 +148,6 @@ public:
     //  changed count until then)
     threadRanges ranges;
 
-    //- Scratch of the rate loop: the neighbours' records of its lanes
-    //  (laneRecords.H), rebuilt at each evaluation
-    std::vector<double> laneRecords;
-
 
     // Member Functions
 

@@ -137,10 +137,10 @@ public:
         for (int d = 0; d < D; ++d) gW[d] = g.FV*g.rij[d];
         for (int k = 0; k < D; ++k)
         {
-            const P du = laneGatherDiff<laneField::Uw>(Uw_, g, k, acc.ui[k]);
+            const P du = laneGatherDiff(Uw_, g, k, acc.ui[k]);
             for (int d = 0; d < D; ++d) la.gradU[k][d] += du*gW[d];
         }
-        const P dRho = laneGatherDiff<laneField::rho>(rho_, g, acc.rhoi);
+        const P dRho = laneGatherDiff(rho_, g, acc.rhoi);
         for (int d = 0; d < D; ++d) la.gradRho[d] += dRho*gW[d];
     }
 

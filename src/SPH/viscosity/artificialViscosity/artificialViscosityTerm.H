@@ -88,10 +88,9 @@ public:
         typedef typename G::pack P;
         typedef typename G::scalar T;
         const P vr = laneMin(this->uDotXLanes(ui, g), laneSplat<P>(0.0));
-        const P mj = laneGather<laneField::m>(m_, g);
-        const P rhoj = laneGather<laneField::rho>(rho_, g);
         const P mPiF =
-            mj*T(alphaHc0_)*vr*g.F/((g.r2 + T(eta2_))*0.5*(T(rhoi) + rhoj));
+            laneGather(m_, g)*T(alphaHc0_)*vr*g.F
+           /((g.r2 + T(eta2_))*0.5*(T(rhoi) + laneGather(rho_, g)));
         for (int d = 0; d < D; ++d) a[d] = mPiF*g.rij[d];
     }
 };

@@ -156,13 +156,13 @@ public:
     {
         typedef typename G::pack P;
         typedef typename G::scalar T;
-        const P rhoj = laneGather<laneField::rho>(rho_, g);
+        const P rhoj = laneGather(rho_, g);
         const P c =
-            laneGather<laneField::m>(m_, g)*T(nu_)*(T(rhoi) + rhoj)/(T(rhoi)*rhoj)*g.F*g.r2
+            laneGather(m_, g)*T(nu_)*(T(rhoi) + rhoj)/(T(rhoi)*rhoj)*g.F*g.r2
            /(g.r2 + T(eta2_));
         for (int d = 0; d < D; ++d)
         {
-            a[d] = c*laneGatherDiffFrom<laneField::Uw>(ui[d], Uw_, g, d);
+            a[d] = c*laneGatherDiffFrom(ui[d], Uw_, g, d);
         }
     }
 };

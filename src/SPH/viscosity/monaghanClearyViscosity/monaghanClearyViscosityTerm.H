@@ -85,9 +85,9 @@ public:
         typedef typename G::pack P;
         typedef typename G::scalar T;
         const P uDotX = this->uDotXLanes(ui, g);
-        const P mj = laneGather<laneField::m>(m_, g);
-        const P rhoj = laneGather<laneField::rho>(rho_, g);
-        const P s = T(c_)*mj/(T(rhoi) + rhoj)*uDotX/(g.r2 + T(eta2_))*g.F;
+        const P s =
+            T(c_)*laneGather(m_, g)/(T(rhoi) + laneGather(rho_, g))*uDotX
+           /(g.r2 + T(eta2_))*g.F;
         for (int d = 0; d < D; ++d) a[d] = s*g.rij[d];
     }
 };

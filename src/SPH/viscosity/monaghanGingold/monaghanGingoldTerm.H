@@ -93,8 +93,8 @@ public:
         const P mu = T(h_)*laneMin(vr, laneSplat<P>(0.0))/(g.r2 + T(eta2_));
         const P Pi =
             (-T(alphaC0_)*mu + T(beta_)*mu*mu)
-           /(0.5*(T(rhoi) + laneGather<laneField::rho>(rho_, g)));
-        const P s = -laneGather<laneField::m>(m_, g)*Pi*g.F;
+           /(0.5*(T(rhoi) + laneGather(rho_, g)));
+        const P s = -laneGather(m_, g)*Pi*g.F;
         for (int d = 0; d < D; ++d) a[d] = s*g.rij[d];
     }
 };

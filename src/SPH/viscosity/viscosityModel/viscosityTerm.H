@@ -79,7 +79,7 @@ public:
         P s = {};
         for (int d = 0; d < D; ++d)
         {
-            s += laneGatherDiffFrom<laneField::Uw>(ui[d], Uw_, g, d)*g.rij[d];
+            s += laneGatherDiffFrom(ui[d], Uw_, g, d)*g.rij[d];
         }
         return s;
     }
