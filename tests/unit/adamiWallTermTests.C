@@ -24,6 +24,11 @@ Description
     every wall particle with fluid in its support.  Shepard's extrapolation
     misses it by O(gamma dx) (checked, so that the test can fail).
 
+    The wall guard (adamiWall::guard): fluid particles pushed into the
+    bottom wall come back to its surface with no velocity into it, along
+    both of its paths (gathered lists, and the scan of the cells for
+    points moved since the cell list was built), which agree to 1e-12.
+
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
 
@@ -213,8 +218,111 @@ void checkMirror(const double hdx)
         << D << "D Shepard's extrapolation misses the continued profile";
 }
 
+
+//- The wall guard (adamiWall::guard) on the column: every other particle
+//  of the first fluid row pushed 0.3 dx into the wall, moving into it at
+//  0.5 m/s, must come back to the wall surface y_s = yWall with no
+//  velocity into the wall, the rest unchanged.  Once with the cell list
+//  built on the pushed positions (cellList::unmoved: the guard takes the
+//  gathered lists) and once with the list built before the push (moved
+//  points: the guard scans the cells); both must agree to 1e-12.
+template<int D>
+void checkGuard(const double hdx)
+{
+    const double rho0 = 1000;
+    const int nWall = 5;
+    modelEntries e;
+    e.walls = "type adami;";
+    const caseModels models(e, rho0);
+    termLattice<D> L("wendlandC2", hdx, columnSize<D>(), 0.01, slabPeriodic<D>(), rho0, 20);
+    const double yWall = nWall*L.dx;
+    particleSet<D>& ps = L.ps;
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        ps.type[i] = ps.x[i][1] < yWall ? wallParticle : fluidParticle;
+        ps.rho[i] = rho0;
+        ps.p[i] = 0;
+        ps.U[i] = Vec<D>::zero();
+        ps.U[i][0] = 0.1;
+    }
+    L.passes(models, false);
+    const auto& walls =
+        dynamic_cast<const wallBoundaries::adamiWall&>(models.walls());
+    const cellList<D> before = L.cells;
+
+    std::vector<label> pushed;
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        const bool firstRow = std::abs(ps.x[i][1] - (yWall + 0.5*L.dx)) < 1e-9;
+        if (ps.type[i] == fluidParticle && firstRow && (i % 2 == 0))
+        {
+            ps.x[i][1] -= 0.8*L.dx;
+            ps.U[i][1] = -0.5;
+            pushed.push_back(i);
+        }
+    }
+    ASSERT_GT(pushed.size(), 3u);
+    ps.updateHalos();
+    const particleSet<D> start(ps);
+
+    std::vector<particleSet<D>> result;
+    for (const bool rebuilt : {true, false})
+    {
+        ps = start;
+        cellList<D> cells = before;
+        if (rebuilt) cells.build(ps.x, ps.size(), L.R);
+        EXPECT_EQ(cells.unmoved(ps.x), rebuilt) << D << "D cellList::unmoved";
+        const label count0 = walls.guardCorrections();
+        L.withKernel
+        (
+            [&](const auto& kern)
+            {
+                kern.visit
+                (
+                    [&](const auto& K) { walls.guard(K, ps, cells, L.dx); }
+                );
+            }
+        );
+        EXPECT_EQ(walls.guardCorrections() - count0, label(pushed.size()))
+            << D << "D guard corrections (rebuilt " << rebuilt << ")";
+        for (const label i : pushed)
+        {
+            EXPECT_NEAR(ps.x[i][1], yWall, 1e-9*L.dx)
+                << D << "D guarded particle " << i << " back at the surface";
+            EXPECT_GE(ps.U[i][1], -1e-12) << D << "D no velocity into the wall";
+            EXPECT_NEAR(ps.U[i][0], 0.1, 1e-9) << D << "D tangential velocity kept";
+        }
+        label changed = 0;
+        for (label i = 0; i < ps.nOwned; ++i)
+        {
+            const bool was = std::find(pushed.begin(), pushed.end(), i) != pushed.end();
+            if (!was) changed += mag(ps.x[i] - start.x[i]) > 0;
+        }
+        EXPECT_EQ(changed, 0) << D << "D particles not pushed stay";
+        result.push_back(ps);
+    }
+    double maxDiff = 0;
+    for (label i = 0; i < ps.nOwned; ++i)
+    {
+        maxDiff = std::max(maxDiff, mag(result[0].x[i] - result[1].x[i])/L.dx);
+        maxDiff = std::max(maxDiff, mag(result[0].U[i] - result[1].U[i]));
+    }
+    EXPECT_LT(maxDiff, 1e-12)
+        << D << "D guard with gathered lists against the scan of the cells";
+}
+
 } // End anonymous namespace
 
+
+TEST(adamiWallTerm, guardBringsParticlesBack2D)
+{
+    checkGuard<2>(2.0);
+}
+
+TEST(adamiWallTerm, guardBringsParticlesBack3D)
+{
+    checkGuard<3>(1.3);
+}
 
 TEST(adamiWallTerm, hydrostaticWallPressure2D)
 {

@@ -16,6 +16,7 @@ License
 
 #include "sphTestHelpers.H"
 #include "bruteForceNeighbours.H"
+#include "neighbourGather.H"
 #include <random>
 #include <algorithm>
 
@@ -98,6 +99,37 @@ void checkNeighbours
     EXPECT_EQ(nMismatch, 0) << what;
     // A meaningful test: tens of neighbours per particle
     EXPECT_GT(double(nPairs)/n, 10.0) << what;
+
+    // The pair loops' gathered lists (the scalar and, where the CPU has
+    // it, the AVX-512 gather) at both cell sizes: the brute-force sets
+    for (int reach = 1; reach <= 2; ++reach)
+    {
+        cellList<D> near;
+        near.setReach(reach);
+        near.build(ps.x, ps.size(), R);
+        pairBuffer<D> buf;
+        label nWrong = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            for (int impl = 0; impl < 1 + int(avx512Gather()); ++impl)
+            {
+                label padded = 0;
+                const label nb = impl
+                    ? gatherNeighboursAvx512<D>(near, ps.x.data(), i, buf, padded)
+                    : gatherNeighboursScalar<D>(near, ps.x.data(), i, buf, padded);
+                std::vector<label> got;
+                for (label q = 0; q < nb; ++q)
+                {
+                    const label j = buf.j[q];
+                    got.push_back(j < n ? j : ps.haloSource[j - n]);
+                }
+                std::sort(got.begin(), got.end());
+                nWrong += got != ref[i];
+                nWrong += padded % pairLanes != 0 || padded < nb;
+            }
+        }
+        EXPECT_EQ(nWrong, 0) << what << ": gathered lists, reach " << reach;
+    }
 }
 
 
@@ -158,6 +190,15 @@ TEST(cellList, matchesBruteForce3D)
     checkNeighbours<3>(x, R, {{false, false, false}}, lo, hi, "3D, not periodic");
     checkNeighbours<3>(x, R, {{true, false, true}}, lo, hi, "3D, periodic x z");
     checkNeighbours<3>(x, R, {{true, true, true}}, lo, hi, "3D, periodic x y z");
+
+    // A flat cloud (one layer of cells along z, of zero thickness)
+    std::vector<Vec<3>> flat = randomPoints<3>(4000, lo, hi, 778u);
+    for (auto& p : flat) p[2] = 0.5;
+    checkNeighbours<3>
+    (
+        flat, std::sqrt(30.0/(M_PI*4000)), {{false, false, false}}, lo, hi,
+        "3D, flat"
+    );
 }
 
 

@@ -198,21 +198,40 @@ void particleLanes
 
 
 //- The pairs [0, nb) of one particle's gathered list one by one, in the
-//  list's order (the terms without a lane form)
+//  list's order (the terms without a lane form); a term alone in its list
+//  that filters its neighbours (pairTerm.H) gets those it visits
 template<int D, class Sums, class... Terms>
 void particlePairs
 (
-    const pairBuffer<D>& buf,
-    const label nb,
+    pairBuffer<D>& buf,
+    label nb,
     Sums& sums,
     const Terms&... terms
 )
 {
     constexpr bool needsW = (false || ... || Terms::needsW);
+    constexpr bool filter =
+        sizeof...(Terms) == 1 && (true && ... && filtersNeighbours<Terms>::value);
     const auto seq = std::index_sequence_for<Terms...>();
 
-    for (label q = 0; q < nb; ++q)
+    // The entries visited: kept first, every entry written and the count
+    // advanced by the test (which neighbours pass is unpredictable)
+    label* __restrict__ kept = buf.kept.data();
+    if constexpr (filter)
     {
+        const auto& term = std::get<0>(std::forward_as_tuple(terms...));
+        label m = 0;
+        for (label q = 0; q < nb; ++q)
+        {
+            kept[m] = q;
+            m += label(term.visits(buf.j[q]));
+        }
+        nb = m;
+    }
+
+    for (label k = 0; k < nb; ++k)
+    {
+        const label q = filter ? kept[k] : k;
         pairGeometry<D> g;
         g.j = buf.j[q];
         for (int d = 0; d < D; ++d) g.rij[d] = buf.rij[d][q];

@@ -48,6 +48,11 @@ Description
     pairLanes, reduceLanes: pairLanes.H), the same formula on a block of
     pairs; the loop vectorises the lists whose terms all have it.
 
+    A term alone in its list that reads only some neighbours (the wall
+    pre-pass: the fluid ones) may say which (visits(j), with
+    filtersNeighbours set); the loop then keeps those first, with no
+    branch per neighbour, and calls pair() on them only.
+
     Terms are finished in list order, so a term that reads another's sums
     (the kernel correction reads the renormalisation matrix) comes after it.
     grad_i W_ij = F_ij x_ij, x_ij = x_i - x_j, V_j = m_j/rho_j.
@@ -155,6 +160,17 @@ public:
 
 
 //- A term with nothing to add (the 'none' models)
+//- Whether term T says which neighbours it visits (visits(j))
+template<class T, class = void>
+struct filtersNeighbours : std::false_type {};
+
+template<class T>
+struct filtersNeighbours<T, std::enable_if_t<T::filtersNeighbours>>
+:
+    std::true_type
+{};
+
+
 template<int D>
 struct emptyTerm
 {

@@ -35,6 +35,7 @@ License
 #include "pairTerm.H"
 #include "renormalisationTerm.H"
 #include "wallSpin.H"
+#include "neighbourGather.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -75,6 +76,9 @@ public:
 
     static constexpr bool needsW = true;
 
+    //- Only the fluid neighbours are visited (pairTerm.H)
+    static constexpr bool filtersNeighbours = true;
+
     struct accumulator
     {
         double sumW;
@@ -112,6 +116,12 @@ public:
     inline bool selects(const label i) const
     {
         return ps_.type[i] == wallParticle;
+    }
+
+    //- From their fluid neighbours
+    inline bool visits(const label j) const
+    {
+        return ps_.type[j] == fluidParticle;
     }
 
     inline void begin(const label, accumulator& acc) const
@@ -318,39 +328,78 @@ void adamiWall::guard
     const std::vector<double>* buffer =
         ps.hasScalar("openBoundary") ? &ps.scalarField("openBoundary") : nullptr;
 
-    #pragma omp parallel for schedule(dynamic, 64) reduction(+: nFixed)
-    for (label i = 0; i < n; ++i)
+    // Where nothing has moved since the cell list was built (no shifting,
+    // no open boundary), the neighbours are gathered as the pair loops
+    // gather them: the same list, from the sorted positions, vectorised
+    const bool gathered = cells.unmoved(ps.x);
+
+    #pragma omp parallel reduction(+: nFixed)
     {
-        if (!nearWall_[i] || type[i] != fluidParticle) continue;
-        if (buffer && (*buffer)[i] >= 0) continue;
-        const vec xi = ps.x[i];
-        vec gW = vec::zero();
-        double best = GREAT;
-        label jw = -1;
-        cells.forNeighbours
-        (
-            xi, ps.x,
-            [&](const label j, const vec& rij, const double r2)
+        pairBuffer<D> buf;
+        std::vector<label> walls;
+
+        #pragma omp for schedule(dynamic, 64)
+        for (label i = 0; i < n; ++i)
+        {
+            if (!nearWall_[i] || type[i] != fluidParticle) continue;
+            if (buffer && (*buffer)[i] >= 0) continue;
+            const vec xi = ps.x[i];
+            vec gW = vec::zero();
+            double best = GREAT;
+            label jw = -1;
+            const auto add = [&](const label j, const vec& rij, const double r2)
             {
-                if (type[j] != wallParticle) return;
                 gW += (kern.F(std::sqrt(r2))*V[j])*rij;
                 if (r2 < best) { best = r2; jw = j; }
+            };
+            if (gathered)
+            {
+                label padded = 0;
+                const label nb =
+                    gatherNeighbours<D>(cells, ps.x.data(), i, buf, padded);
+                // The walls among them (no branch per neighbour: fluid and
+                // wall alternate unpredictably), in the list's order
+                walls.resize(nb);
+                label nw = 0;
+                for (label q = 0; q < nb; ++q)
+                {
+                    walls[nw] = q;
+                    nw += label(type[buf.j[q]] == wallParticle);
+                }
+                for (label w = 0; w < nw; ++w)
+                {
+                    const label q = walls[w];
+                    vec rij;
+                    for (int d = 0; d < D; ++d) rij[d] = buf.rij[d][q];
+                    add(buf.j[q], rij, buf.r2[q]);
+                }
             }
-        );
-        const double g = mag(gW);
-        if (jw < 0 || !(g > 0)) continue;
-        // Unit normal out of the wall (grad_i W points toward the walls)
-        const vec nw = (-1.0/g)*gW;
-        // Distance to the wall surface, half a spacing beyond the nearest
-        // wall particle's centre
-        const double d = dot(xi - ps.x[jw], nw) - halfDx;
-        if (d < 0)
-        {
-            ps.x[i] = xi - d*nw;
-            // The velocity into the wall, relative to a moving one
-            const double un = dot(ps.U[i] - ps.U[jw], nw);
-            if (un < 0) ps.U[i] -= un*nw;
-            ++nFixed;
+            else
+            {
+                cells.forNeighbours
+                (
+                    xi, ps.x,
+                    [&](const label j, const vec& rij, const double r2)
+                    {
+                        if (type[j] == wallParticle) add(j, rij, r2);
+                    }
+                );
+            }
+            const double g = mag(gW);
+            if (jw < 0 || !(g > 0)) continue;
+            // Unit normal out of the wall (grad_i W points toward the walls)
+            const vec nw = (-1.0/g)*gW;
+            // Distance to the wall surface, half a spacing beyond the nearest
+            // wall particle's centre
+            const double d = dot(xi - ps.x[jw], nw) - halfDx;
+            if (d < 0)
+            {
+                ps.x[i] = xi - d*nw;
+                // The velocity into the wall, relative to a moving one
+                const double un = dot(ps.U[i] - ps.U[jw], nw);
+                if (un < 0) ps.U[i] -= un*nw;
+                ++nFixed;
+            }
         }
     }
     guardCount_ += nFixed;

@@ -196,6 +196,27 @@ public:
     //  (still so after the points are permuted with order())
     const double* sortedCoord(const int d) const { return sorted_[d].data(); }
 
+    //- Whether the points x are all where they were at build(), bitwise:
+    //  then sortedCoord() holds their positions, and a gathered list
+    //  (neighbourGather.H) has forNeighbours' neighbours, order, rij and
+    //  r^2.  (One pass over the points; the loops after the step ask, as
+    //  shifting or an open boundary may have moved some.)
+    bool unmoved(const std::vector<vec>& x) const
+    {
+        const label n = label(order_.size());
+        if (label(x.size()) < n) return false;
+        int same = 1;
+        #pragma omp parallel for schedule(static) reduction(&: same)
+        for (label k = 0; k < n; ++k)
+        {
+            for (int d = 0; d < D; ++d)
+            {
+                same &= int(x[order_[k]][d] == sorted_[d][k]);
+            }
+        }
+        return same;
+    }
+
     //- Points in cell order: entry k of the sorted set is point order()[k]
     const std::vector<label>& order() const { return order_; }
 

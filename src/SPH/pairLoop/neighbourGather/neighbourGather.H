@@ -71,6 +71,8 @@ struct pairBuffer
 {
     std::vector<label> j;
     pairArrays<float, D> single;
+    //- The entries a filtering term visits (fusedLoop.H)
+    std::vector<label> kept;
 
     //- Room for n candidates, the largest block of padding and a vector's
     //  overrun (grows only)
@@ -82,6 +84,7 @@ struct pairBuffer
         j.resize(m);
         this->resize(m);
         single.resize(m);
+        kept.resize(m);
     }
 
     //- More null pairs (j = i, x_ij = 0, r^2 = R2), from padded to a whole
