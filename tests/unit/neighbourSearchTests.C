@@ -109,6 +109,33 @@ void checkNeighbours
         near.build(ps.x, ps.size(), R);
         pairBuffer<D> buf;
         label nWrong = 0;
+        // Every third point (by its source) marked: the lists of the
+        // marked rows only (markedOnly) hold every marked neighbour
+        const auto source = [&](const label j)
+        {
+            return j < n ? j : ps.haloSource[j - n];
+        };
+        std::vector<std::uint8_t> flag(ps.size());
+        for (label j = 0; j < ps.size(); ++j) flag[j] = source(j) % 3 == 0;
+        near.countMarked(flag.data(), 1);
+        label nMarked = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            std::vector<label> want;
+            for (const label j : ref[i]) if (j % 3 == 0) want.push_back(j);
+            label padded = 0;
+            const label nb =
+                gatherNeighbours<D>(near, ps.x.data(), i, buf, padded, true);
+            std::vector<label> got;
+            for (label q = 0; q < nb; ++q)
+            {
+                if (flag[buf.j[q]]) got.push_back(source(buf.j[q]));
+            }
+            std::sort(got.begin(), got.end());
+            nMarked += label(want.size());
+            nWrong += got != want;
+        }
+        EXPECT_GT(nMarked, 3*n) << what;
         for (label i = 0; i < n; ++i)
         {
             for (int impl = 0; impl < 1 + int(avx512Gather()); ++impl)

@@ -282,6 +282,10 @@ void fusedLoop
     typedef termSums<Terms...> sumsType;
     constexpr bool needsW = (false || ... || Terms::needsW);
     constexpr bool lanes = (true && ... && hasLaneForm<Terms>::value);
+    // (a term alone that visits only the marked points: the rows without
+    // any are not gathered)
+    constexpr bool markedOnly =
+        sizeof...(Terms) == 1 && (true && ... && visitsMarkedOnly<Terms>::value);
     const auto seq = std::index_sequence_for<Terms...>();
     const Vec<D>* __restrict__ p = x.data();
     // (a list without lanes is evaluated pair by pair, in double)
@@ -310,7 +314,8 @@ void fusedLoop
             if (scan(i))
             {
                 label padded = 0;
-                const label nb = gatherNeighbours<D>(cells, p, i, buf, padded);
+                const label nb =
+                    gatherNeighbours<D>(cells, p, i, buf, padded, markedOnly);
                 if constexpr (lanes)
                 {
                     // (a build without the float lanes runs double)

@@ -51,7 +51,10 @@ Description
     A term alone in its list that reads only some neighbours (the wall
     pre-pass: the fluid ones) may say which (visits(j), with
     filtersNeighbours set); the loop then keeps those first, with no
-    branch per neighbour, and calls pair() on them only.
+    branch per neighbour, and calls pair() on them only.  If they are the
+    points marked in the cell list (cellList::countMarked, called by the
+    caller before the loop), visitsMarkedOnly lets the gather leave out
+    the rows of cells with none.
 
     Terms are finished in list order, so a term that reads another's sums
     (the kernel correction reads the renormalisation matrix) comes after it.
@@ -166,6 +169,17 @@ struct filtersNeighbours : std::false_type {};
 
 template<class T>
 struct filtersNeighbours<T, std::enable_if_t<T::filtersNeighbours>>
+:
+    std::true_type
+{};
+
+
+//- Whether term T visits only the cell list's marked points
+template<class T, class = void>
+struct visitsMarkedOnly : std::false_type {};
+
+template<class T>
+struct visitsMarkedOnly<T, std::enable_if_t<T::visitsMarkedOnly>>
 :
     std::true_type
 {};

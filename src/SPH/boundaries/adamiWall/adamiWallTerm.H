@@ -76,8 +76,10 @@ public:
 
     static constexpr bool needsW = true;
 
-    //- Only the fluid neighbours are visited (pairTerm.H)
+    //- Only the fluid neighbours are visited (pairTerm.H): the points the
+    //  pre-pass marks in the cell list (countMarked, ratePassesI.H)
     static constexpr bool filtersNeighbours = true;
+    static constexpr bool visitsMarkedOnly = true;
 
     struct accumulator
     {

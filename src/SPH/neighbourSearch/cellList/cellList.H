@@ -292,6 +292,12 @@ public:
         }
     }
 
+    //- Is a marked point among the sorted positions [b, e)?
+    inline bool anyMarked(const label b, const label e) const
+    {
+        return markedBefore_[e] > markedBefore_[b];
+    }
+
     //- Is a marked point in the cells around x?  One look-up per row of
     //  cells instead of a distance per candidate: a superset of the
     //  marked points within R
@@ -301,7 +307,7 @@ public:
         const int nr = candidateRanges(x, b, e);
         for (int r = 0; r < nr; ++r)
         {
-            if (markedBefore_[e[r]] > markedBefore_[b[r]]) return true;
+            if (anyMarked(b[r], e[r])) return true;
         }
         return false;
     }

@@ -31,9 +31,26 @@ struct listView
     double* rb[D];
     const double* xs[D];
 
-    listView(const cellList<D>& cells, const Vec<D>& xi, pairBuffer<D>& buf)
+    listView
+    (
+        const cellList<D>& cells,
+        const Vec<D>& xi,
+        pairBuffer<D>& buf,
+        const bool markedOnly
+    )
     {
         nr = cells.candidateRanges(xi, b, e);
+        if (markedOnly)
+        {
+            int kept = 0;
+            for (int r = 0; r < nr; ++r)
+            {
+                b[kept] = b[r];
+                e[kept] = e[r];
+                kept += int(cells.anyMarked(b[r], e[r]));
+            }
+            nr = kept;
+        }
         label total = 0;
         for (int r = 0; r < nr; ++r) total += e[r] - b[r];
         buf.reserve(total);
@@ -86,11 +103,12 @@ label gatherNeighboursScalar
     const Vec<D>* __restrict__ p,
     const label i,
     pairBuffer<D>& buf,
-    label& padded
+    label& padded,
+    const bool markedOnly
 )
 {
     const Vec<D> xi = p[i];
-    const listView<D> v(cells, xi, buf);
+    const listView<D> v(cells, xi, buf, markedOnly);
     const label* __restrict__ ord = v.ord;
     label* __restrict__ jb = v.jb;
     double* __restrict__ r2b = v.r2b;
@@ -132,13 +150,14 @@ label gatherNeighboursAvx512
     const Vec<D>* __restrict__ p,
     const label i,
     pairBuffer<D>& buf,
-    label& padded
+    label& padded,
+    const bool markedOnly
 )
 {
     static_assert(sizeof(label) == 4, "32-bit labels");
 
     const Vec<D> xi = p[i];
-    const listView<D> v(cells, xi, buf);
+    const listView<D> v(cells, xi, buf, markedOnly);
     const label* __restrict__ ord = v.ord;
     label* __restrict__ jb = v.jb;
     double* __restrict__ r2b = v.r2b;
@@ -190,9 +209,9 @@ label gatherNeighboursAvx512
 }
 
 template label gatherNeighboursAvx512<2>
-(const cellList<2>&, const Vec<2>*, label, pairBuffer<2>&, label&);
+(const cellList<2>&, const Vec<2>*, label, pairBuffer<2>&, label&, bool);
 template label gatherNeighboursAvx512<3>
-(const cellList<3>&, const Vec<3>*, label, pairBuffer<3>&, label&);
+(const cellList<3>&, const Vec<3>*, label, pairBuffer<3>&, label&, bool);
 
 #pragma GCC pop_options
 
@@ -204,20 +223,21 @@ label gatherNeighbours
     const Vec<D>* p,
     const label i,
     pairBuffer<D>& buf,
-    label& padded
+    label& padded,
+    const bool markedOnly
 )
 {
     return avx512Gather()
-        ? gatherNeighboursAvx512<D>(cells, p, i, buf, padded)
-        : gatherNeighboursScalar<D>(cells, p, i, buf, padded);
+        ? gatherNeighboursAvx512<D>(cells, p, i, buf, padded, markedOnly)
+        : gatherNeighboursScalar<D>(cells, p, i, buf, padded, markedOnly);
 }
 
 
 #define SPH_gatherInstances(D)                                                \
     template label gatherNeighbours<D>                                        \
-    (const cellList<D>&, const Vec<D>*, label, pairBuffer<D>&, label&);       \
+    (const cellList<D>&, const Vec<D>*, label, pairBuffer<D>&, label&, bool); \
     template label gatherNeighboursScalar<D>                                  \
-    (const cellList<D>&, const Vec<D>*, label, pairBuffer<D>&, label&);
+    (const cellList<D>&, const Vec<D>*, label, pairBuffer<D>&, label&, bool);
 
 SPH_gatherInstances(2)
 SPH_gatherInstances(3)

@@ -110,7 +110,9 @@ struct pairBuffer
 
 
 //- The list of particle i (positions p, the cell list built on them);
-//  returns the count of neighbours, padded: the padded count
+//  returns the count of neighbours, padded: the padded count.  markedOnly:
+//  the rows of cells with no marked point (cellList::countMarked) are
+//  left out, for a loop that visits only the marked neighbours.
 template<int D>
 label gatherNeighbours
 (
@@ -118,7 +120,8 @@ label gatherNeighbours
     const Vec<D>* p,
     const label i,
     pairBuffer<D>& buf,
-    label& padded
+    label& padded,
+    const bool markedOnly = false
 );
 
 //- The scalar implementation
@@ -129,7 +132,8 @@ label gatherNeighboursScalar
     const Vec<D>* p,
     const label i,
     pairBuffer<D>& buf,
-    label& padded
+    label& padded,
+    const bool markedOnly = false
 );
 
 //- The AVX-512 implementation (only where avx512Gather())
@@ -140,7 +144,8 @@ label gatherNeighboursAvx512
     const Vec<D>* p,
     const label i,
     pairBuffer<D>& buf,
-    label& padded
+    label& padded,
+    const bool markedOnly = false
 );
 
 //- Whether this CPU runs the AVX-512 implementation
