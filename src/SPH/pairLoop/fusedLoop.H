@@ -18,7 +18,10 @@ Description
                     into double sums (compiled for generic x86-64,
                     x86-64-v3 and v4, chosen by the CPU at load time)
                 otherwise: pair() of every term for each pair of the
-                    list, in list order
+                    list, in list order (a term alone that filters its
+                    neighbours, the wall pre-pass: for those it visits,
+                    kept first; one that visits only the cell list's
+                    marked points: the rows without any not gathered)
             finish() of every term in list order into the rates,
             store(i, rates)
 
