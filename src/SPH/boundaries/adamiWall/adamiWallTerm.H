@@ -337,8 +337,9 @@ void adamiWall::guard
 
     #pragma omp parallel reduction(+: nFixed)
     {
-        pairBuffer<D> buf;
-        std::vector<label> walls;
+        // (each thread's, kept between steps: no allocation per step)
+        static thread_local pairBuffer<D> buf;
+        static thread_local std::vector<label> walls;
 
         #pragma omp for schedule(dynamic, 64)
         for (label i = 0; i < n; ++i)
