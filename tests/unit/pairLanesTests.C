@@ -92,6 +92,20 @@ void prepare(termLattice<D>& L)
 }
 
 
+//- The particles stored in cell order (as the solver keeps them in 2D
+//  without halos), so that a loop with lanes takes the row path where
+//  this CPU runs it
+template<int D>
+void storeInCellOrder(termLattice<D>& L)
+{
+    L.ps.permute(L.cells.order());
+    L.cells.markSorted();
+    L.update();
+    EXPECT_TRUE(L.cells.inStorageOrder());
+    EXPECT_EQ(rowPathApplies(L.cells, false), D == 2 && rowLanesCpu());
+}
+
+
 template<int D>
 double maxAbs(const std::vector<Vec<D>>& a)
 {
@@ -215,12 +229,15 @@ void gatherAgreement(const double hdx)
 //  offset: the lattice moved along x, far from the origin (x_ij formed in
 //  double before rounding keeps its resolution, where float positions
 //  would not)
+//  sorted: the particles stored in cell order (the row path, in 2D on a
+//  CPU that runs it)
 template<int D>
 void termAgreement
 (
     const double hdx,
     const bool single = false,
-    const double offset = 0
+    const double offset = 0,
+    const bool sorted = false
 )
 {
     termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
@@ -231,6 +248,8 @@ void termAgreement
         L.cells.build(L.ps.x, L.ps.size(), L.R);
         L.update();
     }
+    if (sorted) storeInCellOrder(L);
+    else EXPECT_FALSE(rowPathApplies(L.cells, single));
     const evaluationState<D> s(L.state());
     const double tol = single ? 2e-6 : 1e-12;
 
@@ -361,6 +380,7 @@ void termAgreement
     std::cout << "    " << D << "D h/dx " << hdx
         << (single ? ", single precision" : "")
         << (offset != 0 ? ", far from the origin" : "")
+        << (sorted && rowPathApplies(L.cells, single) ? ", row path" : "")
         << ": lanes against one by one "
         << d1.first << " " << d1.second << " " << d2.first << " " << d2.second
         << " " << d3.second << " " << d4.first << " " << d4.second
@@ -370,10 +390,11 @@ void termAgreement
 //- The kernel sums and the delta-plus shifting sums (fields written by
 //  their finish()) with lanes and one by one
 template<int D>
-void shiftingSumsAgreement(const double hdx)
+void shiftingSumsAgreement(const double hdx, const bool sorted = false)
 {
     termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
     prepare(L);
+    if (sorted) storeInCellOrder(L);
     const evaluationState<D> s(L.state());
     modelEntries e;
     e.shifting = "type deltaPlus; closePairRadius 0.8;";
@@ -510,10 +531,11 @@ void prePass(termLattice<D>& L, const Term& term, const int pass)
 
 
 template<int D>
-void prePassAgreement(const double hdx)
+void prePassAgreement(const double hdx, const bool sorted = false)
 {
     termLattice<D> L("wendlandC2", hdx, lanesBlock<D>(), 0.01);
     prepare(L);
+    if (sorted) storeInCellOrder(L);
     const double tol = 1e-12;
 
     // Antuono's renormalised density gradient
@@ -567,6 +589,17 @@ TEST(pairLanes, gatherImplementationsAgree2D) { gatherAgreement<2>(1.414); gathe
 TEST(pairLanes, gatherImplementationsAgree3D) { gatherAgreement<3>(1.414); gatherAgreement<3>(2); }
 TEST(pairLanes, lanesMatchOneByOne2D) { termAgreement<2>(1.414); termAgreement<2>(3); }
 TEST(pairLanes, lanesMatchOneByOne3D) { termAgreement<3>(1.414); termAgreement<3>(2); }
+TEST(pairLanes, rowPathMatchesOneByOne2D)
+{
+    // (the one-by-one loop gathers a list; the lanes take the row path)
+    termAgreement<2>(1.414, false, 0, true);
+    termAgreement<2>(3, false, 0, true);
+    termAgreement<2>(1.414, false, 1e4, true);
+    shiftingSumsAgreement<2>(1.414, true);
+    shiftingSumsAgreement<2>(3, true);
+    prePassAgreement<2>(1.414, true);
+    prePassAgreement<2>(3, true);
+}
 TEST(pairLanes, singlePrecisionMatchesDouble2D)
 {
     termAgreement<2>(1.414, true);

@@ -71,6 +71,17 @@ constexpr bool singleLanesCompiled = true;
 constexpr bool singleLanesCompiled = false;
 #endif
 
+//- Whether a loop with lanes takes the row path (particleRowLanes): 2D,
+//  double, the points stored in cell order, on a CPU it is compiled for
+template<int D>
+inline bool rowPathApplies(const cellList<D>& cells, const bool single)
+{
+    return
+        D == 2 && !(singleLanesCompiled && single)
+     && rowLanesEnabled() && cells.inStorageOrder()
+     && cells.nPoints() >= pairLanes && rowLanesCpu();
+}
+
 //- Selects every particle, scans every neighbour list
 struct everyParticle
 {
@@ -200,6 +211,117 @@ void particleLanes
 }
 
 
+// The row path: compiled for x86-64-v4 only (rowLanesCpu(); a target
+// attribute on a template does not reach its instances with this compiler,
+// the pragma does)
+#pragma GCC push_options
+#pragma GCC target("arch=x86-64-v4")
+
+//- The neighbours of particle i in blocks of 8 particles that are
+//  neighbours in memory (points stored in cell order: sorted position k
+//  is particle k), not gathered into a list.  Each row of cells around
+//  x_i, [b, e), is cut into blocks [k, k + 8) (the last block of the cloud
+//  moved back to end at n, its lanes before k masked); a lane is a pair
+//  where b <= j < e, j != i and r^2 < R^2, else a null pair.  A block's
+//  x_ij and r^2 go to the slots of buf, one kernel pass fills r, F (and W)
+//  of every slot, and the terms' lanes read each per-j field of a block
+//  with one contiguous load (laneRowGeometry).  More pairs are evaluated
+//  than the gathered list's (the candidates, not the neighbours), with no
+//  list to compact and no field read lane by lane: in 2D that pays,
+//  in 3D (5 times as many candidates as neighbours) it does not
+//  (doc/benchmark.md).
+template<int D, class Sums, class... Terms>
+void particleRowLanes
+(
+    const cellList<D>& cells,
+    const label i,
+    const double* __restrict__ V,
+    const gatheredKernel<D>& kern,
+    pairBuffer<D>& buf,
+    Sums& sums,
+    const Terms&... terms
+)
+{
+    constexpr bool needsW = (false || ... || Terms::needsW);
+    constexpr int w = pairLanes;
+    typedef laneRowGeometry<D> geometry;
+    const auto seq = std::index_sequence_for<Terms...>();
+
+    const label n = cells.nPoints();
+    const double R2 = kern.R()*kern.R();
+    const double* xs[D];
+    Vec<D> xi;
+    for (int d = 0; d < D; ++d)
+    {
+        xs[d] = cells.sortedCoord(d);
+        xi[d] = xs[d][i];
+    }
+    label b[cellList<D>::maxRanges], e[cellList<D>::maxRanges];
+    const int nr = cells.candidateRanges(xi, b, e);
+    label total = 0;
+    for (int r = 0; r < nr; ++r) total += e[r] - b[r];
+    buf.reserve(total + w*nr);
+
+    double* __restrict__ rb[D];
+    for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
+    double* __restrict__ r2b = buf.r2.data();
+    label* __restrict__ sb = buf.rowStart.data();
+    const lanePack lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    lanePack xiv[D];
+    for (int d = 0; d < D; ++d) xiv[d] = laneSplat(xi[d]);
+    const lanePack zero = laneSplat(0.0);
+    const lanePack R2v = laneSplat(R2);
+
+    label m = 0;
+    for (int r = 0; r < nr; ++r)
+    {
+        const double er = double(e[r]);
+        for (label k = b[r]; k < e[r]; k += w)
+        {
+            const label s0 = std::min<label>(k, n - w);
+            const lanePack L = lane + double(s0);
+            const auto live = (L >= double(k)) & (L < er) & (L != double(i));
+            lanePack rij[D];
+            lanePack r2 = zero;
+            for (int d = 0; d < D; ++d)
+            {
+                rij[d] = xiv[d] - laneLoad(xs[d] + s0);
+                r2 += rij[d]*rij[d];
+            }
+            const auto in = live & (r2 < R2v);
+            for (int d = 0; d < D; ++d)
+            {
+                const lanePack v = in ? rij[d] : zero;
+                std::memcpy(rb[d] + m, &v, sizeof(v));
+            }
+            const lanePack r2m = in ? r2 : R2v;
+            std::memcpy(r2b + m, &r2m, sizeof(r2m));
+            sb[m/w] = s0;
+            m += w;
+        }
+    }
+    kern.template rowPass<needsW>(m, buf);
+
+    std::tuple<typename Terms::template laneAccumulator<lanePack>...> lanes{};
+    for (label q = 0; q < m; q += w)
+    {
+        geometry g;
+        g.j0 = sb[q/w];
+        for (int d = 0; d < D; ++d) g.rij[d] = laneLoad(buf.rij[d].data() + q);
+        g.r2 = laneLoad(buf.r2.data() + q);
+        g.r = laneLoad(buf.r.data() + q);
+        g.F = laneLoad(buf.F.data() + q);
+        g.Vj = laneLoad(V + g.j0);
+        g.FV = g.F*g.Vj;
+        if constexpr (needsW) g.W = laneLoad(buf.W.data() + q);
+        pairLanesAll<D>(lanes, sums, g, seq, terms...);
+    }
+    reduceLanesAll(sums, lanes, seq, terms...);
+}
+
+#pragma GCC pop_options
+
+
 //- The pairs [0, nb) of one particle's gathered list one by one, in the
 //  list's order (the terms without a lane form); a term alone in its list
 //  that filters its neighbours (pairTerm.H) gets those it visits
@@ -294,6 +416,7 @@ void fusedLoop
     // (a list without lanes is evaluated pair by pair, in double)
     const bool single = kern.single();
     const double R2 = kern.R()*kern.R();
+    const bool rows = lanes && rowPathApplies(cells, single);
 
     #pragma omp parallel
     {
@@ -314,7 +437,20 @@ void fusedLoop
             sumsType sums;
             detail::beginAll<D>(i, sums, seq, terms...);
 
-            if (scan(i))
+            const bool visit = scan(i);
+            bool rowDone = false;
+            if constexpr (lanes && D == 2)
+            {
+                if (visit && rows)
+                {
+                    detail::particleRowLanes<D>
+                    (
+                        cells, i, V, kern, buf, sums, terms...
+                    );
+                    rowDone = true;
+                }
+            }
+            if (visit && !rowDone)
             {
                 label padded = 0;
                 const label nb =

@@ -115,9 +115,30 @@ struct laneGeometry
     typedef T scalar;
     typedef typename lanePackOf<T>::type pack;
     static constexpr int width = laneWidth<T>;
+    //- The neighbours are listed by index (j), not a run of particles
+    static constexpr bool contiguous = false;
 
     //- Neighbour indices (width of them)
     const label* j;
+    pack rij[D];
+    pack r2, r, F, FV, Vj, W;
+};
+
+
+//- A block of the row path (fusedLoop.H, double): the neighbours are the
+//  particles j0 .. j0 + 7 in storage, some of them masked (F = F V_j = W =
+//  0, x_ij = 0, r^2 = R^2: a null pair, whatever particle the lane holds),
+//  so that a field of the block is one contiguous load
+template<int D>
+struct laneRowGeometry
+{
+    typedef double scalar;
+    typedef lanePack pack;
+    static constexpr int width = pairLanes;
+    static constexpr bool contiguous = true;
+
+    //- The first particle of the block
+    label j0;
     pack rij[D];
     pack r2, r, F, FV, Vj, W;
 };
@@ -141,6 +162,33 @@ SPH_LANE_INLINE P laneSplat(const double s)
 
 namespace detail
 {
+
+//- Component d of the vectors f[0 .. 7] (one pack per component: the
+//  vectors' components are interleaved in memory)
+template<int D>
+SPH_LANE_INLINE lanePack laneRowComponent
+(
+    const Vec<D>* __restrict__ f,
+    const int d
+)
+{
+    static_assert(sizeof(Vec<D>) == D*sizeof(double), "packed vectors");
+    const double* __restrict__ c = f[0].c;
+    if constexpr (D == 2)
+    {
+        const lanePack lo = laneLoad(c);
+        const lanePack hi = laneLoad(c + pairLanes);
+        return d == 0
+            ? __builtin_shufflevector(lo, hi, 0, 2, 4, 6, 8, 10, 12, 14)
+            : __builtin_shufflevector(lo, hi, 1, 3, 5, 7, 9, 11, 13, 15);
+    }
+    else
+    {
+        lanePack v;
+        for (int l = 0; l < pairLanes; ++l) v[l] = c[D*l + d];
+        return v;
+    }
+}
 
 //- f_j of 8 lanes in double (j: their indices)
 template<class Fetch>
@@ -208,7 +256,11 @@ SPH_LANE_INLINE typename G::pack laneGather
     const G& g
 )
 {
-    if constexpr (std::is_same<typename G::scalar, double>::value)
+    if constexpr (G::contiguous)
+    {
+        return laneLoad(f + g.j0);
+    }
+    else if constexpr (std::is_same<typename G::scalar, double>::value)
     {
         return detail::laneFetch([=](const label j) { return f[j]; }, g.j);
     }
@@ -227,14 +279,21 @@ SPH_LANE_INLINE typename G::pack laneGather
     const int d
 )
 {
-    const auto fetch = [=](const label j) { return f[j][d]; };
-    if constexpr (std::is_same<typename G::scalar, double>::value)
+    if constexpr (G::contiguous)
     {
-        return detail::laneFetch(fetch, g.j);
+        return detail::laneRowComponent<D>(f + g.j0, d);
     }
     else
     {
-        return detail::laneFetchBlock(fetch, g, 0.0);
+        const auto fetch = [=](const label j) { return f[j][d]; };
+        if constexpr (std::is_same<typename G::scalar, double>::value)
+        {
+            return detail::laneFetch(fetch, g.j);
+        }
+        else
+        {
+            return detail::laneFetchBlock(fetch, g, 0.0);
+        }
     }
 }
 
@@ -247,7 +306,14 @@ SPH_LANE_INLINE typename G::pack laneGatherDiff
     const double fi
 )
 {
-    return detail::laneFetchBlock([=](const label j) { return f[j]; }, g, fi);
+    if constexpr (G::contiguous)
+    {
+        return laneLoad(f + g.j0) - fi;
+    }
+    else
+    {
+        return detail::laneFetchBlock([=](const label j) { return f[j]; }, g, fi);
+    }
 }
 
 //- Component d of f_j - fi, formed in double
@@ -260,7 +326,14 @@ SPH_LANE_INLINE typename G::pack laneGatherDiff
     const double fi
 )
 {
-    return detail::laneFetchBlock([=](const label j) { return f[j][d]; }, g, fi);
+    if constexpr (G::contiguous)
+    {
+        return detail::laneRowComponent<D>(f + g.j0, d) - fi;
+    }
+    else
+    {
+        return detail::laneFetchBlock([=](const label j) { return f[j][d]; }, g, fi);
+    }
 }
 
 //- Component d of fi - f_j, formed in double
@@ -273,10 +346,17 @@ SPH_LANE_INLINE typename G::pack laneGatherDiffFrom
     const int d
 )
 {
-    return detail::laneFetchBlock<true>
-    (
-        [=](const label j) { return f[j][d]; }, g, fi
-    );
+    if constexpr (G::contiguous)
+    {
+        return fi - detail::laneRowComponent<D>(f + g.j0, d);
+    }
+    else
+    {
+        return detail::laneFetchBlock<true>
+        (
+            [=](const label j) { return f[j][d]; }, g, fi
+        );
+    }
 }
 
 //- 1 where flag[j_l] == value, else 0
@@ -291,12 +371,28 @@ SPH_LANE_INLINE typename G::pack laneIs
     // (the test's value converted, not branched on: a wall among the
     // fluid neighbours is not predictable)
     typedef typename G::scalar T;
-    typename G::pack v;
-    for (int l = 0; l < G::width; ++l)
+    if constexpr (G::contiguous)
     {
-        v[l] = T(flag[g.j[l]] == value);
+        // (the 8 flags as one word, each lane shifting its byte down)
+        typedef std::uint64_t words __attribute__((vector_size(laneBytes)));
+        static_assert(G::width == 8, "a byte per lane of a 64-bit word");
+        std::uint64_t b;
+        std::memcpy(&b, flag + g.j0, sizeof(b));
+        const words shift = {0, 8, 16, 24, 32, 40, 48, 56};
+        const words w = ((words{} + b) >> shift) & 0xff;
+        return w == words{} + std::uint64_t(value)
+            ? laneSplat<typename G::pack>(1.0)
+            : laneSplat<typename G::pack>(0.0);
     }
-    return v;
+    else
+    {
+        typename G::pack v;
+        for (int l = 0; l < G::width; ++l)
+        {
+            v[l] = T(flag[g.j[l]] == value);
+        }
+        return v;
+    }
 }
 
 template<class P>

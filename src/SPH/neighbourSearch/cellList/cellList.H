@@ -70,6 +70,8 @@ private:
     //  order()[k] at [d][k]): the candidates of a row of cells are
     //  contiguous there
     std::vector<double> sorted_[D];
+    //- The points are stored in cell order (markSorted() since build())
+    bool storageOrder_ = false;
 
 public:
 
@@ -94,6 +96,7 @@ public:
     )
     {
         R_ = R;
+        storageOrder_ = false;
         double lo[D], hi[D];
         for (int d = 0; d < D; ++d)
         {
@@ -224,7 +227,16 @@ public:
     void markSorted()
     {
         for (label k = 0; k < label(order_.size()); ++k) order_[k] = k;
+        storageOrder_ = true;
     }
+
+    //- Whether the points are stored in cell order (markSorted() after
+    //  the last build()): sorted position k is point k, and the candidates
+    //  of a row of cells are a run of points in memory
+    bool inStorageOrder() const { return storageOrder_; }
+
+    //- Points in the list
+    label nPoints() const { return label(order_.size()); }
 
     label nCells() const { return nCells_; }
 

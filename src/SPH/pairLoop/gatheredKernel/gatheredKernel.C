@@ -91,6 +91,35 @@ void shapePass
 }
 
 
+template<class Function, int D, bool needsW>
+__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+void shapeRowPass
+(
+    const kernelScale& scale,
+    const label m,
+    pairBuffer<D>& buf
+)
+{
+    const kernelEval<Function, D> kern(scale);
+    const double R2 = kern.R2;
+    const double* __restrict__ r2b = buf.r2.data();
+    double* __restrict__ ro = buf.r.data();
+    double* __restrict__ Fo = buf.F.data();
+    double* __restrict__ Wo = buf.W.data();
+
+    #pragma omp simd
+    for (label q = 0; q < m; ++q)
+    {
+        const double r2 = r2b[q];
+        const double r = std::sqrt(r2);
+        const bool in = r2 < R2;
+        ro[q] = r;
+        Fo[q] = in ? kern.F(r) : 0.0;
+        if constexpr (needsW) Wo[q] = in ? kern.W(r) : 0.0;
+    }
+}
+
+
 template<class Function, int D>
 double shapeW(const kernelScale& scale, const double r)
 {
@@ -121,6 +150,7 @@ Foam::SPH::gatheredKernel<D>::gatheredKernel
     scale_(),
     W_(nullptr),
     pass_{{nullptr, nullptr}, {nullptr, nullptr}},
+    rowPass_{nullptr, nullptr},
     single_(single)
 {
     visitType<kernelTypes>
@@ -135,6 +165,8 @@ Foam::SPH::gatheredKernel<D>::gatheredKernel
             pass_[0][1] = &detail::shapePass<shape, D, true, double>;
             pass_[1][0] = &detail::shapePass<shape, D, false, float>;
             pass_[1][1] = &detail::shapePass<shape, D, true, float>;
+            rowPass_[0] = &detail::shapeRowPass<shape, D, false>;
+            rowPass_[1] = &detail::shapeRowPass<shape, D, true>;
         }
     );
 }

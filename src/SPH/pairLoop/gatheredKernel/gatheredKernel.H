@@ -60,6 +60,13 @@ public:
         pairBuffer<D>& buf
     );
 
+    //- Fills r, F (and W) of the row path's slots [0, m) from their r^2,
+    //  F = W = 0 where r^2 >= R^2 (its masked lanes)
+    typedef void (*rowPassFunction)
+    (
+        const kernelScale&, label m, pairBuffer<D>& buf
+    );
+
 private:
 
     const kernel& model_;
@@ -67,6 +74,8 @@ private:
     double (*W_)(const kernelScale&, double);
     //- The passes [single precision][needsW]
     passFunction pass_[2][2];
+    //- The row path's passes [needsW]
+    rowPassFunction rowPass_[2];
 
     //- The pair arithmetic in single precision
     bool single_;
@@ -105,6 +114,14 @@ public:
     ) const
     {
         pass_[std::is_same<T, float>::value][needsW](scale_, V, nb, padded, buf);
+    }
+
+    //- The kernel pass of the row path's slots [0, m) (fusedLoop.H: x_ij
+    //  and V_j are the loop's, r^2 = R^2 in a masked lane)
+    template<bool needsW>
+    void rowPass(const label m, pairBuffer<D>& buf) const
+    {
+        rowPass_[needsW](scale_, m, buf);
     }
 
     //- fn(K) with the inline evaluator K of the shape

@@ -6,6 +6,7 @@ License
 
 #include "neighbourGather.H"
 #include <immintrin.h>
+#include <atomic>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,6 +93,30 @@ bool cpuHasAvx512()
 bool avx512Gather()
 {
     static const bool has = cpuHasAvx512();
+    return has;
+}
+
+
+namespace
+{
+    std::atomic<bool> rowLanesOn(true);
+}
+
+bool rowLanesEnabled()
+{
+    return rowLanesOn.load(std::memory_order_relaxed);
+}
+
+void setRowLanes(const bool on)
+{
+    rowLanesOn.store(on, std::memory_order_relaxed);
+}
+
+
+bool rowLanesCpu()
+{
+    static const bool has =
+        (__builtin_cpu_init(), __builtin_cpu_supports("x86-64-v4") != 0);
     return has;
 }
 

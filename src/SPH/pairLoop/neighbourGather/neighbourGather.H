@@ -73,6 +73,8 @@ struct pairBuffer
     pairArrays<float, D> single;
     //- The entries a filtering term visits (fusedLoop.H)
     std::vector<label> kept;
+    //- The first particle of each block of the row path (fusedLoop.H)
+    std::vector<label> rowStart;
 
     //- Room for n candidates, the largest block of padding and a vector's
     //  overrun (grows only)
@@ -85,6 +87,7 @@ struct pairBuffer
         this->resize(m);
         single.resize(m);
         kept.resize(m);
+        rowStart.resize(m/pairLanes + 1);
     }
 
     //- More null pairs (j = i, x_ij = 0, r^2 = R2), from padded to a whole
@@ -150,6 +153,16 @@ label gatherNeighboursAvx512
 
 //- Whether this CPU runs the AVX-512 implementation
 bool avx512Gather();
+
+//- Whether this CPU runs the pair loops' row path (fusedLoop.H: compiled
+//  for x86-64-v4 only)
+bool rowLanesCpu();
+
+//- Whether the loops may take the row path where it applies (on by
+//  default; setRowLanes(false): the gathered lists always, for a
+//  comparison)
+bool rowLanesEnabled();
+void setRowLanes(const bool on);
 
 } // End namespace SPH
 } // End namespace Foam

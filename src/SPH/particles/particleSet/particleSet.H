@@ -42,6 +42,7 @@ License
 #include "threadRanges.H"
 #include <cstdlib>
 #include <vector>
+#include <cstring>
 #include <map>
 #include <cstdint>
 #include <type_traits>
@@ -64,31 +65,99 @@ enum particleType : std::uint8_t
 namespace detail
 {
 
-//- Reorder the first order.size() entries of f: new entry k is old entry
-//  order[k].  Through one scratch buffer kept between calls and shared by
-//  every field type (its size is that of the largest field), so that
-//  reordering allocates nothing once the sizes are steady and holds one
-//  field's worth of memory, not one per type
+//- A reordering of the first order.size() entries of the fields: new
+//  entry k is old entry order[k].  Where it has few runs of consecutive
+//  entries (the particles were in cell order before: only those that
+//  changed cells break a run), a field is reordered by block copies of the
+//  runs; otherwise entry by entry.  Through one scratch buffer kept
+//  between calls and shared by every field type (its size is that of the
+//  largest field), so that reordering allocates nothing once the sizes are
+//  steady and holds one field's worth of memory, not one per type.
+class fieldPermutation
+{
+    const std::vector<label>& order_;
+    //- The first new entry of each run, then n (empty: entry by entry)
+    std::vector<label> runStart_;
+
+public:
+
+    explicit fieldPermutation(const std::vector<label>& order)
+    :
+        order_(order)
+    {
+        const label n = label(order.size());
+        // (more runs than n/16: the copies would be short, and the list
+        // is kept small)
+        const label most = n/16;
+        label runs = 0;
+        for (label k = 1; k < n; ++k) runs += (order[k] != order[k - 1] + 1);
+        if (n == 0 || runs + 1 > most) return;
+        runStart_.reserve(runs + 2);
+        runStart_.push_back(0);
+        for (label k = 1; k < n; ++k)
+        {
+            if (order[k] != order[k - 1] + 1) runStart_.push_back(k);
+        }
+        runStart_.push_back(n);
+    }
+
+    const std::vector<label>& order() const { return order_; }
+
+    //- Runs of consecutive entries (0: reordered entry by entry)
+    label nRuns() const
+    {
+        return runStart_.empty() ? 0 : label(runStart_.size()) - 1;
+    }
+
+    template<class T>
+    void apply(std::vector<T>& f) const
+    {
+        static_assert
+        (
+            std::is_trivially_copyable<T>::value
+         && alignof(T) <= alignof(double),
+            "fields are plain values"
+        );
+        static std::vector<double> scratch;
+        const label n = label(order_.size());
+        const std::size_t words =
+            (n*sizeof(T) + sizeof(double) - 1)/sizeof(double);
+        if (scratch.size() < words) scratch.resize(words);
+        T* __restrict__ g = reinterpret_cast<T*>(scratch.data());
+        T* __restrict__ d = f.data();
+        const label* __restrict__ o = order_.data();
+        const label nr = nRuns();
+        if (nr)
+        {
+            const label* __restrict__ rs = runStart_.data();
+            #pragma omp parallel for schedule(static)
+            for (label r = 0; r < nr; ++r)
+            {
+                std::memcpy(g + rs[r], d + o[rs[r]], (rs[r + 1] - rs[r])*sizeof(T));
+            }
+        }
+        else
+        {
+            #pragma omp parallel for schedule(static)
+            for (label k = 0; k < n; ++k) g[k] = d[o[k]];
+        }
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < n; ++k) d[k] = g[k];
+    }
+};
+
+
+//- Reorder the first order.size() entries of f (fieldPermutation)
+template<class T>
+void permuteField(std::vector<T>& f, const fieldPermutation& perm)
+{
+    perm.apply(f);
+}
+
 template<class T>
 void permuteField(std::vector<T>& f, const std::vector<label>& order)
 {
-    static_assert
-    (
-        std::is_trivially_copyable<T>::value
-     && alignof(T) <= alignof(double),
-        "fields are plain values"
-    );
-    static std::vector<double> scratch;
-    const label n = label(order.size());
-    const std::size_t words = (n*sizeof(T) + sizeof(double) - 1)/sizeof(double);
-    if (scratch.size() < words) scratch.resize(words);
-    T* __restrict__ g = reinterpret_cast<T*>(scratch.data());
-    T* __restrict__ d = f.data();
-    const label* __restrict__ o = order.data();
-    #pragma omp parallel for schedule(static)
-    for (label k = 0; k < n; ++k) g[k] = d[o[k]];
-    #pragma omp parallel for schedule(static)
-    for (label k = 0; k < n; ++k) d[k] = g[k];
+    fieldPermutation(order).apply(f);
 }
 
 } // End namespace detail
@@ -284,8 +353,13 @@ public:
         //  Halos are dropped (rebuild them after).
         void permute(const std::vector<label>& order)
         {
+            permute(detail::fieldPermutation(order));
+        }
+
+        void permute(const detail::fieldPermutation& order)
+        {
             clearHalos();
-            const label n = label(order.size());
+            const label n = label(order.order().size());
             detail::permuteField(x, order); detail::permuteField(U, order);
             detail::permuteField(Uw, order); detail::permuteField(rho, order);
             detail::permuteField(p, order); detail::permuteField(m, order);

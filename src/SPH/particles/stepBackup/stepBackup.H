@@ -117,7 +117,12 @@ public:
         //  order[k], particleSet::permute): follow them
         void permute(const std::vector<label>& order)
         {
-            if (label(order.size()) != n_) return;
+            permute(detail::fieldPermutation(order));
+        }
+
+        void permute(const detail::fieldPermutation& order)
+        {
+            if (label(order.order().size()) != n_) return;
             detail::permuteField(x_, order);
             detail::permuteField(U_, order);
             detail::permuteField(rho_, order);

@@ -3,6 +3,7 @@
 #include "particleStateIO.H"
 #include "startChecks.H"
 #include "vtkCloudWriter.H"
+#include "neighbourGather.H"
 #include "PstreamReduceOps.H"
 #include <cmath>
 
@@ -72,15 +73,27 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     // indexes the nearly sorted particles through its order()), then add the
     // halos
     ps_.clearHalos();
-    const bool reorder = (evaluations_++ % reorderInterval == 0);
     const bool halos = domain_ || box_.any();
+    // The pair loops' row path (fusedLoop.H) reads the neighbours' fields
+    // as runs of particles in memory: in 2D, without halos (they are
+    // appended after the owned particles), in double, on a CPU it is
+    // compiled for, the particles are kept in cell order at every
+    // evaluation (the reorder costs less than the gathers it saves:
+    // doc/benchmark.md)
+    const bool rowLayout =
+        D == 2 && !halos && !settings_.mixedPrecision()
+     && rowLanesCpu() && rowLanesEnabled();
+    const bool reorder =
+        rowLayout || (evaluations_ % reorderInterval == 0);
+    ++evaluations_;
     // (with halos the cells are built again after them: the owned
     // particles' cells only for their order)
     if (reorder || !halos) cells_.build(ps_.x, ps_.nOwned, R, ps_.ranges);
     if (reorder)
     {
-        ps_.permute(cells_.order());
-        backup_.permute(cells_.order());
+        const detail::fieldPermutation order(cells_.order());
+        ps_.permute(order);
+        backup_.permute(order);
         if (domain_) domain_->permute(cells_.order());
     }
     // Each thread's range of the owned particles, for every loop until the

@@ -103,7 +103,9 @@ private:
         cellList<D> cells_;
 
         //- Evaluations so far, and how often the particles are reordered in
-        //  cell order (memory locality decays slowly: every step is waste)
+        //  cell order (memory locality decays slowly: every step is waste),
+        //  unless the pair loops' row path needs them in cell order at
+        //  every evaluation (rowLayout())
         label evaluations_;
         static const label reorderInterval = 10;
 
