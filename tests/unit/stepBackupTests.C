@@ -23,6 +23,7 @@ License
 #include <random>
 #include <algorithm>
 #include <numeric>
+#include <omp.h>
 
 using namespace sphTest;
 
@@ -125,6 +126,32 @@ void permuteEveryField()
         if (keep[i]) expectEntry(ps, k++, before, i);
     }
     ASSERT_EQ(k, ps.nOwned);
+
+    // A reorder of particles nearly in cell order (a few moved, the rest in
+    // runs): block copies of the runs, on 1 to 3 threads
+    std::vector<label> near(ps.nOwned);
+    std::iota(near.begin(), near.end(), 0);
+    std::uniform_int_distribution<label> pick(0, ps.nOwned - 1);
+    for (int m = 0; m < 40; ++m)
+    {
+        const label from = pick(gen), to = pick(gen);
+        const label v = near[from];
+        near.erase(near.begin() + from);
+        near.insert(near.begin() + to, v);
+    }
+    const detail::fieldPermutation perm(near);
+    EXPECT_GT(perm.nRuns(), 40);
+    EXPECT_LT(perm.nRuns(), 200);
+    EXPECT_EQ(detail::fieldPermutation(randomOrder(ps.nOwned, gen)).nRuns(), 0);
+    const int threads = omp_get_max_threads();
+    for (int T = 1; T <= 3; ++T)
+    {
+        omp_set_num_threads(T);
+        particleSet<D> q(ps);
+        q.permute(perm);
+        for (label j = 0; j < q.nOwned; ++j) expectEntry(q, j, ps, near[j]);
+    }
+    omp_set_num_threads(threads);
 }
 
 

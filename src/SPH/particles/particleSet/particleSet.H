@@ -43,6 +43,7 @@ License
 #include <cstdlib>
 #include <vector>
 #include <cstring>
+#include <algorithm>
 #include <map>
 #include <cstdint>
 #include <type_traits>
@@ -89,14 +90,20 @@ public:
         // (more runs than n/16: the copies would be short, and the list
         // is kept small)
         const label most = n/16;
-        label runs = 0;
-        for (label k = 1; k < n; ++k) runs += (order[k] != order[k - 1] + 1);
-        if (n == 0 || runs + 1 > most) return;
-        runStart_.reserve(runs + 2);
+        if (n == 0) return;
+        runStart_.reserve(most + 2);
         runStart_.push_back(0);
         for (label k = 1; k < n; ++k)
         {
-            if (order[k] != order[k - 1] + 1) runStart_.push_back(k);
+            if (order[k] != order[k - 1] + 1)
+            {
+                if (label(runStart_.size()) > most)
+                {
+                    runStart_.clear();
+                    return;
+                }
+                runStart_.push_back(k);
+            }
         }
         runStart_.push_back(n);
     }
@@ -129,11 +136,25 @@ public:
         const label nr = nRuns();
         if (nr)
         {
+            // Each thread the runs' parts within its share of the new
+            // entries (the runs' lengths vary: a split of the runs would
+            // not balance)
             const label* __restrict__ rs = runStart_.data();
-            #pragma omp parallel for schedule(static)
-            for (label r = 0; r < nr; ++r)
+            #pragma omp parallel
             {
-                std::memcpy(g + rs[r], d + o[rs[r]], (rs[r + 1] - rs[r])*sizeof(T));
+                const label nt = omp_get_num_threads();
+                const label t = omp_get_thread_num();
+                const label k0 = n*t/nt, k1 = n*(t + 1)/nt;
+                label r = label(std::upper_bound(rs, rs + nr + 1, k0) - rs) - 1;
+                for (; r < nr && rs[r] < k1; ++r)
+                {
+                    const label b = std::max(rs[r], k0);
+                    const label e = std::min(rs[r + 1], k1);
+                    if (e > b)
+                    {
+                        std::memcpy(g + b, d + o[rs[r]] + (b - rs[r]), (e - b)*sizeof(T));
+                    }
+                }
             }
         }
         else

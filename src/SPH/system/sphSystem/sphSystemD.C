@@ -83,9 +83,8 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     const bool rowLayout =
         D == 2 && !halos && !settings_.mixedPrecision()
      && rowLanesCpu() && rowLanesEnabled();
-    const bool reorder =
-        rowLayout || (evaluations_ % reorderInterval == 0);
-    ++evaluations_;
+    const bool periodic = (evaluations_++ % reorderInterval == 0);
+    const bool reorder = rowLayout || periodic;
     // (with halos the cells are built again after them: the owned
     // particles' cells only for their order)
     if (reorder || !halos) cells_.build(ps_.x, ps_.nOwned, R, ps_.ranges);
@@ -97,10 +96,12 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
         if (domain_) domain_->permute(cells_.order());
     }
     // Each thread's range of the owned particles, for every loop until the
-    // next reorder: the walls weigh what the rate loop gives them (all of
-    // a fluid particle's work where it evolves their density, else about
-    // a quarter: the wall pre-pass near the fluid only)
-    if (reorder || !ps_.ranges.valid(ps_.nOwned))
+    // next periodic reorder (a serial pass: not at every reorder of the
+    // row layout, which moves few particles): the walls weigh what the
+    // rate loop gives them (all of a fluid particle's work where it
+    // evolves their density, else about a quarter: the wall pre-pass near
+    // the fluid only)
+    if (periodic || !ps_.ranges.valid(ps_.nOwned))
     {
         ps_.ranges.update
         (
