@@ -103,6 +103,10 @@ void storeInCellOrder(termLattice<D>& L)
     L.update();
     EXPECT_TRUE(L.cells.inStorageOrder());
     EXPECT_EQ(rowPathApplies(L.cells, false), D == 2 && rowLanesCpu());
+    // (switched off: the gathered lists, for a comparison)
+    setRowLanes(false);
+    EXPECT_FALSE(rowPathApplies(L.cells, false));
+    setRowLanes(true);
 }
 
 

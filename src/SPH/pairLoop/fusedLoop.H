@@ -6,7 +6,13 @@ Description
         for each owned i (OpenMP: each thread its range of threadRanges):
             select(i) false: skip(i), next
             accumulators of every term value-initialised, begin(i)
-            scan(i) true:
+            scan(i) true, the row path (2D, double, the points stored in
+            cell order, a CPU with x86-64-v4; particleRowLanes): no list,
+                each row of cells around x_i cut into blocks of 8 particles
+                neighbouring in memory, the others masked to null pairs,
+                one kernel pass over the blocks, the terms' lanes with each
+                per-j field read by one contiguous load
+            scan(i) true, otherwise:
                 the neighbours j != i within the support gathered into a
                 compact list (neighbourGather.H), r, F, F V_j (and W) in
                 one vectorised pass of the kernel (gatheredKernel.H), then

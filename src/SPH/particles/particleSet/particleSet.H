@@ -70,10 +70,9 @@ namespace detail
 //  entry k is old entry order[k].  Where it has few runs of consecutive
 //  entries (the particles were in cell order before: only those that
 //  changed cells break a run), a field is reordered by block copies of the
-//  runs; otherwise entry by entry.  Through one scratch buffer kept
-//  between calls and shared by every field type (its size is that of the
-//  largest field), so that reordering allocates nothing once the sizes are
-//  steady and holds one field's worth of memory, not one per type.
+//  runs; otherwise entry by entry.  Through a scratch buffer per field
+//  type kept between calls, so that reordering allocates nothing once the
+//  sizes are steady.
 class fieldPermutation
 {
     const std::vector<label>& order_;

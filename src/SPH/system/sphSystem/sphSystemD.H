@@ -105,7 +105,7 @@ private:
         //- Evaluations so far, and how often the particles are reordered in
         //  cell order (memory locality decays slowly: every step is waste),
         //  unless the pair loops' row path needs them in cell order at
-        //  every evaluation (rowLayout())
+        //  every evaluation (updateNeighbours)
         label evaluations_;
         static const label reorderInterval = 10;
 
