@@ -16,7 +16,10 @@ Description
     before it is rounded, so that a field far from zero (a density near
     rho0, a velocity on a moving frame) keeps the digits of its difference.
     The lanes' partial sums are added into double sums per particle
-    (laneSum).
+    (laneSum).  In the row path (fusedLoop.H: 2D, the particles stored in
+    cell order) a block is 8 particles neighbouring in memory, some masked
+    to null pairs (laneRowGeometry), and the helpers read each of its
+    fields with one contiguous load.
 
     A term that has a lane form sets hasLanes and provides
 
