@@ -83,9 +83,8 @@ template<int D>
 inline bool rowPathApplies(const cellList<D>& cells, const bool single)
 {
     return
-        D == 2 && !(singleLanesCompiled && single)
-     && rowLanesEnabled() && cells.inStorageOrder()
-     && cells.nPoints() >= pairLanes && rowLanesCpu();
+        rowPathAvailable(D, singleLanesCompiled && single)
+     && cells.inStorageOrder() && cells.nPoints() >= pairLanes;
 }
 
 //- Selects every particle, scans every neighbour list

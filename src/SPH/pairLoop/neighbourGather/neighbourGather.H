@@ -164,6 +164,14 @@ bool rowLanesCpu();
 bool rowLanesEnabled();
 void setRowLanes(const bool on);
 
+//- Whether a D-dimensional run can take the row path (single: the pair
+//  arithmetic in single precision): 2D, double, switched on, a CPU it is
+//  compiled for.  It then needs the points stored in cell order.
+inline bool rowPathAvailable(const int D, const bool single)
+{
+    return D == 2 && !single && rowLanesEnabled() && rowLanesCpu();
+}
+
 } // End namespace SPH
 } // End namespace Foam
 

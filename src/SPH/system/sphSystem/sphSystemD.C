@@ -81,8 +81,7 @@ void Foam::SPH::sphSystemD<D>::updateNeighbours()
     // evaluation (the reorder costs less than the gathers it saves:
     // doc/benchmark.md)
     const bool rowLayout =
-        D == 2 && !halos && !settings_.mixedPrecision()
-     && rowLanesCpu() && rowLanesEnabled();
+        !halos && rowPathAvailable(D, settings_.mixedPrecision());
     const bool periodic = (evaluations_++ % reorderInterval == 0);
     const bool reorder = rowLayout || periodic;
     // (with halos the cells are built again after them: the owned
