@@ -1,15 +1,16 @@
 /*---------------------------------------------------------------------------*\
 Description
     The blow-up backup of a step (stepBackup) and the reorder of a particle
-    set (particleSet::permute through one scratch buffer for every field
-    type):
+    set (particleSet::permute through one spare buffer per field type,
+    swapped with each field in turn):
       - permute gives entry k = old entry order[k] for every field, base and
         extra, of every type (vectors, scalars, bytes, labels), also when
         the fields are reordered one after the other through the same
-        scratch, and compact() keeps the chosen entries in their order;
+        spare, and compact() keeps the chosen entries in their order;
       - a backup taken before a "step" that changes x, U, rho, p and the
         rates and reorders the particles (twice, as the evaluations of a
-        step may) rebuilds exactly the state before the step in the new
+        step may; the backup composes the reorders into its index, its
+        fields stay) rebuilds exactly the state before the step in the new
         order: x, U, rho, p and the rates from the backup, mass, type and id
         from the set; without rates it registers none.
 

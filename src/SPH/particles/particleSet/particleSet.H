@@ -70,9 +70,10 @@ namespace detail
 //  entry k is old entry order[k].  Where it has few runs of consecutive
 //  entries (the particles were in cell order before: only those that
 //  changed cells break a run), a field is reordered by block copies of the
-//  runs; otherwise entry by entry.  Through a scratch buffer per field
-//  type kept between calls, so that reordering allocates nothing once the
-//  sizes are steady.
+//  runs; otherwise entry by entry.  The entries are written once, into a
+//  spare buffer that then takes the field's place (the field's old buffer
+//  is the spare of the next field of its type), so that a reorder is one
+//  pass over each field and allocates nothing once the sizes are steady.
 class fieldPermutation
 {
     const std::vector<label>& order_;
@@ -120,17 +121,21 @@ public:
     {
         static_assert
         (
-            std::is_trivially_copyable<T>::value
-         && alignof(T) <= alignof(double),
+            std::is_trivially_copyable<T>::value,
             "fields are plain values"
         );
-        static std::vector<double> scratch;
+        static std::vector<T> spare;
         const label n = label(order_.size());
-        const std::size_t words =
-            (n*sizeof(T) + sizeof(double) - 1)/sizeof(double);
-        if (scratch.size() < words) scratch.resize(words);
-        T* __restrict__ g = reinterpret_cast<T*>(scratch.data());
-        T* __restrict__ d = f.data();
+        // (the capacity kept: a field that grows for its halos after the
+        // reorder does not reallocate)
+        if (spare.capacity() < f.capacity())
+        {
+            spare.clear();
+            spare.reserve(f.capacity());
+        }
+        spare.resize(f.size());
+        T* __restrict__ g = spare.data();
+        const T* __restrict__ d = f.data();
         const label* __restrict__ o = order_.data();
         const label nr = nRuns();
         if (nr)
@@ -161,8 +166,9 @@ public:
             #pragma omp parallel for schedule(static)
             for (label k = 0; k < n; ++k) g[k] = d[o[k]];
         }
-        #pragma omp parallel for schedule(static)
-        for (label k = 0; k < n; ++k) d[k] = g[k];
+        // (entries past the reordered ones, if any, stay as they were)
+        std::copy(f.begin() + n, f.end(), spare.begin() + n);
+        f.swap(spare);
     }
 };
 

@@ -13,13 +13,14 @@ Description
 
     Mass, type and id do not change during a step; they are taken from the
     particle set when the state is rebuilt (state()).  A reorder of the
-    particles during the step (the evaluation's cell order) is applied to
-    the backup as well (permute()), so that entry i of the backup is always
-    entry i of the particle set.
+    particles during the step (the evaluation's cell order) moves no field
+    of the backup: it is composed into the backup's index of each entry of
+    the particle set (permute(); 4 bytes per particle against the 40 to 72
+    of the fields), which state() follows.
 
     Against a copy of the whole particle set (every field and extra) this
     halves the bytes copied per step and the memory held: in 2D with
-    kickDriftKick 76 bytes per particle instead of 133.
+    kickDriftKick 76 bytes per particle (and the index's 4) instead of 133.
 
 SourceFiles
     (header only)
@@ -52,6 +53,10 @@ private:
 
     std::vector<vec> x_, U_, dUdt_;
     std::vector<double> rho_, p_, dRhodt_;
+
+    //- Entry i of the particle set is entry at_[i] of the backup (empty:
+    //  entry i; reorders since take() compose into it)
+    std::vector<label> at_;
 
     //- Owned particles in the backup; the rates are kept
     label n_ = 0;
@@ -102,6 +107,7 @@ public:
             rates_ = withRates;
             time_ = t;
             timeIndex_ = timeIndex;
+            at_.clear();
             copyOwned(x_, ps.x, n_, ps.ranges);
             copyOwned(U_, ps.U, n_, ps.ranges);
             copyOwned(rho_, ps.rho, n_, ps.ranges);
@@ -123,19 +129,15 @@ public:
         void permute(const detail::fieldPermutation& order)
         {
             if (label(order.order().size()) != n_) return;
-            detail::permuteField(x_, order);
-            detail::permuteField(U_, order);
-            detail::permuteField(rho_, order);
-            detail::permuteField(p_, order);
-            if (rates_)
+            if (at_.empty())
             {
-                detail::permuteField(dUdt_, order);
-                detail::permuteField(dRhodt_, order);
+                at_ = order.order();
+            }
+            else
+            {
+                detail::permuteField(at_, order);
             }
         }
-
-        //- Positions kept (owned order; empty before the first step)
-        const std::vector<vec>& x() const { return x_; }
 
         scalar time() const { return time_; }
         label timeIndex() const { return timeIndex_; }
@@ -153,21 +155,27 @@ public:
             particleSet<D> s;
             s.resize(n_);
             s.nOwned = n_;
+            const bool moved = !at_.empty();
+            // (sized n_ with s; registered only with the rates)
+            std::vector<vec>* dUdt = rates_ ? &s.addVector("dUdt") : nullptr;
+            std::vector<double>* dRhodt =
+                rates_ ? &s.addScalar("dRhodt") : nullptr;
             for (label i = 0; i < n_; ++i)
             {
-                s.x[i] = x_[i];
-                s.U[i] = U_[i];
-                s.Uw[i] = U_[i];
-                s.rho[i] = rho_[i];
-                s.p[i] = p_[i];
+                const label k = moved ? at_[i] : i;
+                s.x[i] = x_[k];
+                s.U[i] = U_[k];
+                s.Uw[i] = U_[k];
+                s.rho[i] = rho_[k];
+                s.p[i] = p_[k];
                 s.m[i] = ps.m[i];
                 s.type[i] = ps.type[i];
                 s.id[i] = ps.id[i];
-            }
-            if (rates_)
-            {
-                s.addVector("dUdt") = dUdt_;
-                s.addScalar("dRhodt") = dRhodt_;
+                if (rates_)
+                {
+                    (*dUdt)[i] = dUdt_[k];
+                    (*dRhodt)[i] = dRhodt_[k];
+                }
             }
             // The particles' bodies and open boundaries (they change only
             // at the end of a step, after the state is checked)
