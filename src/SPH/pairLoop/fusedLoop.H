@@ -62,6 +62,7 @@ License
 #include <utility>
 #include <vector>
 #include <algorithm>
+#include <immintrin.h>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -302,7 +303,11 @@ void particleRowLanes
             const lanePack r2m = in ? r2 : R2v;
             std::memcpy(r2b + m, &r2m, sizeof(r2m));
             sb[m/w] = s0;
-            m += w;
+            // A block with no pair is dropped (its slots written over by
+            // the next): a quarter of a row's blocks in 2D, the outer
+            // rows' ends.  With no branch (which blocks are empty is not
+            // predictable)
+            m += _mm512_test_epi64_mask(__m512i(in), __m512i(in)) ? w : 0;
         }
     }
     kern.template rowPass<needsW>(m, buf);

@@ -410,16 +410,25 @@ SPH_LANE_INLINE P laneMax(const P a, const P b)
     return a > b ? a : b;
 }
 
-//- The lanes' sum in double, in a fixed order (a float pack: its halves
-//  added in double, then the 8 lanes in lane order)
+//- The lanes' sum in double, in a fixed order: halves added pairwise,
+//  (0 + 4) + (2 + 6) and (1 + 5) + (3 + 7), then those two (three
+//  dependent adds, not eight: it ends every particle's loop); a float
+//  pack's halves first added in double
 template<class P>
 SPH_LANE_INLINE double laneSum(const P v)
 {
     if constexpr (std::is_same<laneElement<P>, double>::value)
     {
-        double s = 0;
-        for (int l = 0; l < pairLanes; ++l) s += v[l];
-        return s;
+        static_assert(pairLanes == 8, "the tree is written for 8 lanes");
+        typedef double quarter __attribute__((vector_size(4*sizeof(double))));
+        typedef double pair __attribute__((vector_size(2*sizeof(double))));
+        const quarter h =
+            __builtin_shufflevector(v, v, 0, 1, 2, 3)
+          + __builtin_shufflevector(v, v, 4, 5, 6, 7);
+        const pair q =
+            __builtin_shufflevector(h, h, 0, 1)
+          + __builtin_shufflevector(h, h, 2, 3);
+        return q[0] + q[1];
     }
     else
     {
