@@ -13,10 +13,12 @@ Description
         the same weight shrinks to where the predicted times are equal;
         without times, or for a changed count, the weights alone;
       - the cell list built on 2 to 4 threads (each thread the cells and
-        sorted positions of its range, with or without the ranges, with
-        and without halos, the points nearly in cell order as between
-        reorders) is the one 1 thread builds: the same order, sorted
-        positions and candidate ranges, bit for bit.
+        sorted positions of its range and the points of a range of cells,
+        with or without the ranges, with and without halos, the points
+        nearly in cell order as between reorders or in random order) is
+        the one 1 thread builds: the same order, sorted positions and
+        candidate ranges, bit for bit; and that order is the points
+        stably sorted by their cells.
 
 License
     This file is part of sphFoam, GPL-3.0-or-later (see LICENSE).
@@ -27,6 +29,8 @@ License
 #include "threadRanges.H"
 #include "cellList.H"
 #include <random>
+#include <numeric>
+#include <algorithm>
 
 using namespace sphTest;
 
@@ -231,14 +235,36 @@ TEST(threadRanges, cellListTheSameWithRanges)
         x = y;
     }
     const std::vector<std::uint8_t> type(randomTypes(nOwned, gen));
+    // The same points in random order: the threads' first cells are then
+    // in no order
+    std::vector<Vec<2>> shuffled(x);
+    std::shuffle(shuffled.begin(), shuffled.end(), gen);
 
+    for (const auto* points : {&x, &shuffled})
     for (const label m : {nOwned, n})
     {
-        // The reference: one thread
+        const std::vector<Vec<2>>& pts = *points;
+        const bool mixed = (points == &shuffled);
+        // The reference: one thread, whose order is the points stably
+        // sorted by their cells
         cellList<2> serial;
         {
             const threadCount one(1);
-            serial.build(x, m, R);
+            serial.build(pts, m, R);
+        }
+        {
+            std::vector<label> expected(m);
+            std::iota(expected.begin(), expected.end(), 0);
+            std::stable_sort
+            (
+                expected.begin(), expected.end(),
+                [&](const label a, const label b)
+                {
+                    return serial.cellIndex(pts[a]) < serial.cellIndex(pts[b]);
+                }
+            );
+            EXPECT_EQ(expected, serial.order())
+                << m << " points" << (mixed ? ", shuffled" : "");
         }
         for (const int T : {2, 3, 4})
         {
@@ -246,10 +272,12 @@ TEST(threadRanges, cellListTheSameWithRanges)
             threadRanges r;
             r.update(type.data(), nOwned, 0.25);
             cellList<2> plain, ranged;
-            plain.build(x, m, R);
-            ranged.build(x, m, R, r);
+            plain.build(pts, m, R);
+            ranged.build(pts, m, R, r);
             const std::string what =
-                std::to_string(m) + " points, " + std::to_string(T) + " threads";
+                std::to_string(m) + " points, "
+              + (mixed ? "shuffled, " : "")
+              + std::to_string(T) + " threads";
             for (const cellList<2>* c : {&plain, &ranged})
             {
                 EXPECT_EQ(serial.order(), c->order()) << what;
@@ -267,8 +295,8 @@ TEST(threadRanges, cellListTheSameWithRanges)
                 for (label i = 0; i < m; i += 97)
                 {
                     label b0[5], e0[5], b1[5], e1[5];
-                    const int n0 = serial.candidateRanges(x[i], b0, e0);
-                    const int n1 = c->candidateRanges(x[i], b1, e1);
+                    const int n0 = serial.candidateRanges(pts[i], b0, e0);
+                    const int n1 = c->candidateRanges(pts[i], b1, e1);
                     ASSERT_EQ(n0, n1) << what;
                     for (int k = 0; k < n0; ++k)
                     {

@@ -34,6 +34,7 @@ License
 #include <cstdint>
 #include <algorithm>
 #include <limits>
+#include <omp.h>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -64,12 +65,97 @@ private:
     std::vector<label> order_;
     std::vector<label> cellOf_;
     std::vector<label> fill_;
+    //- Each thread's first cell (and nCells_) and count of points (at
+    //  [t + 1]) in the build's sort
+    std::vector<label> cells_, counts_;
     //- Marked points before sorted position k (countMarked)
     std::vector<label> markedBefore_;
     //- The points' coordinates in sorted order (component d of point
     //  order()[k] at [d][k]): the candidates of a row of cells are
     //  contiguous there
     std::vector<double> sorted_[D];
+
+
+    // Private Member Functions
+
+        //- The counting sort of cellOf_[0, n) on one thread: cellStart_,
+        //  order_ (fill_ its slots)
+        void serialSort(const label n)
+        {
+            std::fill(cellStart_.begin(), cellStart_.end(), 0);
+            for (label i = 0; i < n; ++i) ++cellStart_[cellOf_[i] + 1];
+            for (label c = 0; c < nCells_; ++c)
+            {
+                cellStart_[c + 1] += cellStart_[c];
+            }
+            std::copy(cellStart_.begin(), cellStart_.end() - 1, fill_.begin());
+            for (label i = 0; i < n; ++i) order_[fill_[cellOf_[i]]++] = i;
+        }
+
+        //- The same sort by the threads of a parallel region, each calling
+        //  it with the first point of its range (-1: none).  Each thread
+        //  sorts the points of a range of cells, [cells_[t], cells_[t + 1]),
+        //  from the cell of its range's first point (the ranges' points are
+        //  in about cell order, so that the shares are about even): their
+        //  counts, the running sums on from the counts of the cells before
+        //  its own, and the points' places.  It scans all points, in their
+        //  order, for those in its cells (a predictable test where they are
+        //  sorted), so that the order within a cell is the points' order,
+        //  as the serial sort's.  (The serial sort took a twentieth of a
+        //  2-thread step in 2D.)
+        void parallelSort(const label n, const label first)
+        {
+            const int nt = omp_get_num_threads();
+            const int t = omp_get_thread_num();
+            #pragma omp single
+            {
+                cells_.assign(nt + 1, 0);
+                counts_.assign(nt + 1, 0);
+            }
+            if (t > 0 && first >= 0) cells_[t] = cellOf_[first];
+            #pragma omp barrier
+            #pragma omp single
+            {
+                // (non-decreasing: points out of cell order give uneven
+                // shares, not overlapping ones)
+                for (int u = 1; u < nt; ++u)
+                {
+                    cells_[u] = std::max(cells_[u], cells_[u - 1]);
+                }
+                cells_[nt] = nCells_;
+            }
+            const label c0 = cells_[t], c1 = cells_[t + 1];
+            label* __restrict__ count = cellStart_.data() + 1;
+            const label* __restrict__ cell = cellOf_.data();
+            for (label c = c0; c < c1; ++c) count[c] = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                const label c = cell[i];
+                if (c >= c0 && c < c1) ++count[c];
+            }
+            label sum = 0;
+            for (label c = c0; c < c1; ++c)
+            {
+                sum += count[c];
+                count[c] = sum;
+            }
+            counts_[t + 1] = sum;
+            #pragma omp barrier
+            label before = 0;
+            for (int u = 0; u < t; ++u) before += counts_[u + 1];
+            for (label c = c0; c < c1; ++c) count[c] += before;
+            if (t == 0) cellStart_[0] = 0;
+            // (cellStart_[c0] is the previous thread's: before)
+            if (c1 > c0) fill_[c0] = before;
+            for (label c = c0 + 1; c < c1; ++c) fill_[c] = count[c - 1];
+            label* __restrict__ slot = fill_.data();
+            label* __restrict__ ord = order_.data();
+            for (label i = 0; i < n; ++i)
+            {
+                const label c = cell[i];
+                if (c >= c0 && c < c1) ord[slot[c]++] = i;
+            }
+        }
     //- The points are stored in cell order (markSorted() since build())
     bool storageOrder_ = false;
 
@@ -148,9 +234,15 @@ public:
             nCells_ *= nc_[d];
         }
 
-        // Counting sort
+        // Counting sort: each thread the cells of its range's points (as
+        // the pair loops' ranges, so that they are in its cache), then the
+        // sort: serialSort on one thread, parallelSort on more
         cellOf_.resize(n);
-        cellStart_.assign(nCells_ + 1, 0);
+        cellStart_.resize(nCells_ + 1);
+        order_.resize(n);
+        // Slots: a member, so that no large block is allocated (and page
+        // faulted in) every step
+        fill_.resize(nCells_);
         #pragma omp parallel
         {
             label part[4];
@@ -162,22 +254,15 @@ public:
                     cellOf_[i] = cellIndex(x[i]);
                 }
             }
-        }
-        for (label i = 0; i < n; ++i)
-        {
-            ++cellStart_[cellOf_[i] + 1];
-        }
-        for (label c = 0; c < nCells_; ++c)
-        {
-            cellStart_[c + 1] += cellStart_[c];
-        }
-        order_.resize(n);
-        // Slots: a member, so that no large block is allocated (and page
-        // faulted in) every step
-        fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
-        for (label i = 0; i < n; ++i)
-        {
-            order_[fill_[cellOf_[i]]++] = i;
+            #pragma omp barrier
+            if (omp_get_num_threads() == 1)
+            {
+                serialSort(n);
+            }
+            else
+            {
+                parallelSort(n, part[0] < part[1] ? part[0] : -1);
+            }
         }
         for (int d = 0; d < D; ++d) sorted_[d].resize(n);
         // (in cell order: between reorders position k is about particle k)
@@ -226,7 +311,9 @@ public:
     //- After the points have been permuted with order()
     void markSorted()
     {
-        for (label k = 0; k < label(order_.size()); ++k) order_[k] = k;
+        const label n = label(order_.size());
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < n; ++k) order_[k] = k;
         storageOrder_ = true;
     }
 
@@ -297,10 +384,34 @@ public:
         const label n = label(order_.size());
         markedBefore_.resize(n + 1);
         markedBefore_[0] = 0;
-        for (label k = 0; k < n; ++k)
+        // A scan in two passes over even shares: each thread counts its
+        // share, then runs its sums on from the counts of the shares
+        // before it (one pass on one thread)
+        #pragma omp parallel
         {
-            markedBefore_[k + 1] =
-                markedBefore_[k] + (flag[order_[k]] == value ? 1 : 0);
+            const int nt = omp_get_num_threads();
+            const int t = omp_get_thread_num();
+            const label k0 = label(std::int64_t(n)*t/nt);
+            const label k1 = label(std::int64_t(n)*(t + 1)/nt);
+            label before = 0;
+            if (nt > 1)
+            {
+                #pragma omp single
+                counts_.assign(nt + 1, 0);
+                label own = 0;
+                for (label k = k0; k < k1; ++k)
+                {
+                    own += (flag[order_[k]] == value ? 1 : 0);
+                }
+                counts_[t + 1] = own;
+                #pragma omp barrier
+                for (int u = 0; u < t; ++u) before += counts_[u + 1];
+            }
+            for (label k = k0; k < k1; ++k)
+            {
+                before += (flag[order_[k]] == value ? 1 : 0);
+                markedBefore_[k + 1] = before;
+            }
         }
     }
 

@@ -416,6 +416,8 @@ public:
         label nFluid() const
         {
             label n = 0;
+            // (asked at every step and evaluation: not a serial pass)
+            #pragma omp parallel for schedule(static) reduction(+: n)
             for (label i = 0; i < nOwned; ++i) n += (type[i] == fluidParticle);
             return n;
         }
