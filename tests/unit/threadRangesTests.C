@@ -244,7 +244,7 @@ TEST(threadRanges, cellListTheSameWithRanges)
     for (const label m : {nOwned, n})
     {
         const std::vector<Vec<2>>& pts = *points;
-        const bool mixed = (points == &shuffled);
+        const bool inRandomOrder = (points == &shuffled);
         // The reference: one thread, whose order is the points stably
         // sorted by their cells
         cellList<2> serial;
@@ -264,7 +264,7 @@ TEST(threadRanges, cellListTheSameWithRanges)
                 }
             );
             EXPECT_EQ(expected, serial.order())
-                << m << " points" << (mixed ? ", shuffled" : "");
+                << m << " points" << (inRandomOrder ? ", shuffled" : "");
         }
         for (const int T : {2, 3, 4})
         {
@@ -276,7 +276,7 @@ TEST(threadRanges, cellListTheSameWithRanges)
             ranged.build(pts, m, R, r);
             const std::string what =
                 std::to_string(m) + " points, "
-              + (mixed ? "shuffled, " : "")
+              + (inRandomOrder ? "shuffled, " : "")
               + std::to_string(T) + " threads";
             for (const cellList<2>* c : {&plain, &ranged})
             {

@@ -75,6 +75,9 @@ private:
     //  contiguous there
     std::vector<double> sorted_[D];
 
+    //- The points are stored in cell order (markSorted() since build())
+    bool storageOrder_ = false;
+
 
     // Private Member Functions
 
@@ -156,8 +159,6 @@ private:
                 if (c >= c0 && c < c1) ord[slot[c]++] = i;
             }
         }
-    //- The points are stored in cell order (markSorted() since build())
-    bool storageOrder_ = false;
 
 public:
 
