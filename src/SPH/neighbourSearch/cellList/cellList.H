@@ -65,8 +65,9 @@ private:
     std::vector<label> order_;
     std::vector<label> cellOf_;
     std::vector<label> fill_;
-    //- Each thread's first cell (and nCells_) and count of points (at
-    //  [t + 1]) in the build's sort
+    //- The threads' shares in a parallel pass: each thread's first cell
+    //  (and nCells_) in the build's sort; each thread's count (at [t + 1])
+    //  in that sort and in countMarked's scan
     std::vector<label> cells_, counts_;
     //- Marked points before sorted position k (countMarked)
     std::vector<label> markedBefore_;
