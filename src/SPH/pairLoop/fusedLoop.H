@@ -178,6 +178,131 @@ SPH_LANE_INLINE void reduceLanesAll
     (terms.reduceLanes(sums.template at<I>(), std::get<I>(lanes)), ...);
 }
 
+//- The packs of a lane accumulator (all its members are packs P)
+template<class Term, class P>
+constexpr int lanePacksOf()
+{
+    typedef typename Term::template laneAccumulator<P> packs;
+    typedef typename Term::template laneAccumulator<double> sums;
+    if constexpr (std::is_empty<packs>::value)
+    {
+        return 0;
+    }
+    else
+    {
+        static_assert
+        (
+            sizeof(packs)/sizeof(P) == sizeof(sums)/sizeof(double)
+         && sizeof(packs) % sizeof(P) == 0
+         && sizeof(sums) % sizeof(double) == 0,
+            "a lane accumulator holds packs only"
+        );
+        return int(sizeof(packs)/sizeof(P));
+    }
+}
+
+//- The double lanes of every term reduced together: the packs of all the
+//  lane accumulators, eight at a time, transposed and summed in three
+//  levels (7 pairs of shuffles and 7 adds for 8 packs, against 3 adds and
+//  their shuffles per pack), each sum laneSum's own tree, bitwise; then
+//  every term's reduceLanes on accumulators of doubles (laneSum of a
+//  double is itself)
+template<class Sums, class LaneSums, class... Terms, std::size_t... I>
+SPH_LANE_INLINE void reduceDoubleLanesAll
+(
+    Sums& sums,
+    const LaneSums& lanes,
+    std::index_sequence<I...> seq,
+    const Terms&... terms
+)
+{
+    constexpr int counts[] = {lanePacksOf<Terms, lanePack>()..., 0};
+    constexpr int K = (0 + ... + lanePacksOf<Terms, lanePack>());
+    if constexpr (K == 0)
+    {
+        reduceLanesAll(sums, lanes, seq, terms...);
+    }
+    else
+    {
+        constexpr int K8 = (K + pairLanes - 1)/pairLanes*pairLanes;
+        lanePack flat[K8];
+        int offsets[sizeof...(Terms) + 1] = {};
+        for (std::size_t t = 0; t < sizeof...(Terms); ++t)
+        {
+            offsets[t + 1] = offsets[t] + counts[t];
+        }
+        (
+            (
+                counts[I] > 0
+              ? (void)std::memcpy
+                (
+                    flat + offsets[I], &std::get<I>(lanes),
+                    counts[I]*sizeof(lanePack)
+                )
+              : (void)0
+            ),
+            ...
+        );
+        for (int k = K; k < K8; ++k) flat[k] = lanePack{};
+
+        double total[K8];
+        for (int k = 0; k < K8; k += pairLanes)
+        {
+            const lanePack* v = flat + k;
+            lanePack h[4], q[2];
+            for (int t = 0; t < 4; ++t)
+            {
+                h[t] =
+                    __builtin_shufflevector
+                    (
+                        v[2*t], v[2*t + 1], 0, 1, 2, 3, 8, 9, 10, 11
+                    )
+                  + __builtin_shufflevector
+                    (
+                        v[2*t], v[2*t + 1], 4, 5, 6, 7, 12, 13, 14, 15
+                    );
+            }
+            for (int t = 0; t < 2; ++t)
+            {
+                q[t] =
+                    __builtin_shufflevector
+                    (
+                        h[2*t], h[2*t + 1], 0, 1, 4, 5, 8, 9, 12, 13
+                    )
+                  + __builtin_shufflevector
+                    (
+                        h[2*t], h[2*t + 1], 2, 3, 6, 7, 10, 11, 14, 15
+                    );
+            }
+            const lanePack s =
+                __builtin_shufflevector
+                (
+                    q[0], q[1], 0, 2, 4, 6, 8, 10, 12, 14
+                )
+              + __builtin_shufflevector
+                (
+                    q[0], q[1], 1, 3, 5, 7, 9, 11, 13, 15
+                );
+            std::memcpy(total + k, &s, sizeof(s));
+        }
+
+        std::tuple<typename Terms::template laneAccumulator<double>...> reduced{};
+        (
+            (
+                counts[I] > 0
+              ? (void)std::memcpy
+                (
+                    &std::get<I>(reduced), total + offsets[I],
+                    counts[I]*sizeof(double)
+                )
+              : (void)0
+            ),
+            ...
+        );
+        reduceLanesAll(sums, reduced, seq, terms...);
+    }
+}
+
 //- The lanes of one particle's gathered list [0, padded) in precision T
 //  (the pair arrays a, the neighbours j): blocks, reduction.  Compiled for
 //  the generic x86-64 and for x86-64-v3 (AVX2, FMA) and v4 (AVX-512), the
@@ -213,7 +338,14 @@ void particleLanes
         if constexpr (needsW) g.W = laneLoad(a.W.data() + q);
         pairLanesAll<D>(lanes, sums, g, seq, terms...);
     }
-    reduceLanesAll(sums, lanes, seq, terms...);
+    if constexpr (std::is_same<T, double>::value)
+    {
+        reduceDoubleLanesAll(sums, lanes, seq, terms...);
+    }
+    else
+    {
+        reduceLanesAll(sums, lanes, seq, terms...);
+    }
 }
 
 
@@ -264,14 +396,31 @@ void particleRowLanes
     }
     label b[cellList<D>::maxRanges], e[cellList<D>::maxRanges];
     const int nr = cells.candidateRanges(xi, b, e);
-    label total = 0;
-    for (int r = 0; r < nr; ++r) total += e[r] - b[r];
-    buf.reserve(total + w*nr);
 
     double* __restrict__ rb[D];
+    double* __restrict__ r2b;
+    label* __restrict__ sb;
+    label slots = 0;
+    // The slots grown where a row could overrun them (rarely: the buffer
+    // is kept between particles), checked row by row: no pass over the
+    // rows before (the ranges' stores are then read back as scalars)
+    const auto grow = [&](const label need)
+    {
+        if (need > slots)
+        {
+            buf.reserve(need);
+            slots = label(buf.rowStart.size() - 1)*w;
+            for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
+            r2b = buf.r2.data();
+            sb = buf.rowStart.data();
+        }
+    };
+    slots = label(buf.rowStart.size()) > 0
+        ? std::min<label>(label(buf.rowStart.size() - 1)*w, label(buf.r2.size()))
+        : 0;
     for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
-    double* __restrict__ r2b = buf.r2.data();
-    label* __restrict__ sb = buf.rowStart.data();
+    r2b = buf.r2.data();
+    sb = buf.rowStart.data();
     const lanePack lane = {0, 1, 2, 3, 4, 5, 6, 7};
     lanePack xiv[D];
     for (int d = 0; d < D; ++d) xiv[d] = laneSplat(xi[d]);
@@ -281,6 +430,7 @@ void particleRowLanes
     label m = 0;
     for (int r = 0; r < nr; ++r)
     {
+        grow(m + e[r] - b[r] + w);
         const double er = double(e[r]);
         for (label k = b[r]; k < e[r]; k += w)
         {
@@ -326,7 +476,7 @@ void particleRowLanes
         if constexpr (needsW) g.W = laneLoad(buf.W.data() + q);
         pairLanesAll<D>(lanes, sums, g, seq, terms...);
     }
-    reduceLanesAll(sums, lanes, seq, terms...);
+    reduceDoubleLanesAll(sums, lanes, seq, terms...);
 }
 
 #pragma GCC pop_options

@@ -445,6 +445,13 @@ SPH_LANE_INLINE double laneSum(const P v)
 }
 
 
+//- A lane sum already reduced (fusedLoop.H's joint reduction hands the
+//  terms' reduceLanes accumulators of doubles)
+SPH_LANE_INLINE double laneSum(const double v)
+{
+    return v;
+}
+
 //- Whether term T has a lane form
 template<class T, class = void>
 struct hasLaneForm : std::false_type {};
