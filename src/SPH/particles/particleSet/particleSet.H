@@ -69,11 +69,13 @@ namespace detail
 //- A reordering of the first order.size() entries of the fields: new
 //  entry k is old entry order[k].  Where it has few runs of consecutive
 //  entries (the particles were in cell order before: only those that
-//  changed cells break a run), a field is reordered by block copies of the
-//  runs; otherwise entry by entry.  The entries are written once, into a
-//  spare buffer that then takes the field's place (the field's old buffer
-//  is the spare of the next field of its type), so that a reorder is one
-//  pass over each field and allocates nothing once the sizes are steady.
+//  changed cells break a run), a field is reordered in place by block
+//  copies of the runs that move, through a spare buffer: the runs that
+//  stay where they are (most of them, in a reorder every step) are not
+//  touched.  Otherwise entry by entry, written once into the spare, which
+//  then takes the field's place (the field's old buffer is the spare of
+//  the next field of its type).  A reorder allocates nothing once the
+//  sizes are steady.
 class fieldPermutation
 {
     const std::vector<label>& order_;
@@ -135,37 +137,55 @@ public:
         }
         spare.resize(f.size());
         T* __restrict__ g = spare.data();
-        const T* __restrict__ d = f.data();
         const label* __restrict__ o = order_.data();
         const label nr = nRuns();
         if (nr)
         {
-            // Each thread the runs' parts within its share of the new
-            // entries (the runs' lengths vary: a split of the runs would
-            // not balance)
+            // Only the runs that move (o[rs[r]] != rs[r]) are copied,
+            // into the spare and back (reordered every step, a field is
+            // mostly runs that stay where they are).  Each thread the
+            // runs' parts within its share of the new entries (the runs'
+            // lengths vary: a split of the runs would not balance); the
+            // copies back after every thread has read its sources
             const label* __restrict__ rs = runStart_.data();
+            T* fd = f.data();
             #pragma omp parallel
             {
                 const label nt = omp_get_num_threads();
                 const label t = omp_get_thread_num();
                 const label k0 = n*t/nt, k1 = n*(t + 1)/nt;
-                label r = label(std::upper_bound(rs, rs + nr + 1, k0) - rs) - 1;
-                for (; r < nr && rs[r] < k1; ++r)
+                const label r0 =
+                    label(std::upper_bound(rs, rs + nr + 1, k0) - rs) - 1;
+                for (label r = r0; r < nr && rs[r] < k1; ++r)
                 {
                     const label b = std::max(rs[r], k0);
                     const label e = std::min(rs[r + 1], k1);
-                    if (e > b)
+                    if (e > b && o[rs[r]] != rs[r])
                     {
-                        std::memcpy(g + b, d + o[rs[r]] + (b - rs[r]), (e - b)*sizeof(T));
+                        std::memcpy
+                        (
+                            g + b, fd + o[rs[r]] + (b - rs[r]),
+                            (e - b)*sizeof(T)
+                        );
+                    }
+                }
+                #pragma omp barrier
+                for (label r = r0; r < nr && rs[r] < k1; ++r)
+                {
+                    const label b = std::max(rs[r], k0);
+                    const label e = std::min(rs[r + 1], k1);
+                    if (e > b && o[rs[r]] != rs[r])
+                    {
+                        std::memcpy(fd + b, g + b, (e - b)*sizeof(T));
                     }
                 }
             }
+            return;
         }
-        else
-        {
-            #pragma omp parallel for schedule(static)
-            for (label k = 0; k < n; ++k) g[k] = d[o[k]];
-        }
+
+        const T* __restrict__ d = f.data();
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < n; ++k) g[k] = d[o[k]];
         // (entries past the reordered ones, if any, stay as they were)
         std::copy(f.begin() + n, f.end(), spare.begin() + n);
         f.swap(spare);
