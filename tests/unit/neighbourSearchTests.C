@@ -229,6 +229,48 @@ TEST(cellList, matchesBruteForce3D)
 }
 
 
+TEST(cellList, supportRangesCutTheCandidates3D)
+{
+    // The ranges within R hold every neighbour (matchesBruteForce3D, by
+    // the gathered lists), and in 3D a third fewer candidates than the
+    // 5 x 5 x 5 cells around each point; in 2D the same ranges
+    const label n = 10000;
+    const double R = std::cbrt(30.0/(4.0/3.0*M_PI*n));
+    const auto x = randomPoints<3>(n, filled<3>(0.0), filled<3>(1.0), 779u);
+    cellList<3> cells;
+    cells.setReach(2);
+    cells.build(x, n, R);
+    label b[cellList<3>::maxRanges], e[cellList<3>::maxRanges];
+    double all = 0, cut = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const int nAll = cells.candidateRanges(x[i], b, e);
+        for (int r = 0; r < nAll; ++r) all += e[r] - b[r];
+        const int nCut = cells.supportRanges(x[i], b, e);
+        EXPECT_LE(nCut, nAll);
+        for (int r = 0; r < nCut; ++r) cut += e[r] - b[r];
+    }
+    EXPECT_LT(cut, 0.8*all) << cut/n << " candidates per point, against " << all/n;
+
+    const auto y = randomPoints<2>(n, filled<2>(0.0), filled<2>(1.0), 780u);
+    cellList<2> flat;
+    flat.setReach(2);
+    flat.build(y, n, R);
+    label b2[cellList<2>::maxRanges], e2[cellList<2>::maxRanges];
+    label bb[cellList<2>::maxRanges], ee[cellList<2>::maxRanges];
+    for (label i = 0; i < n; ++i)
+    {
+        const int nr = flat.candidateRanges(y[i], b2, e2);
+        ASSERT_EQ(flat.supportRanges(y[i], bb, ee), nr);
+        for (int r = 0; r < nr; ++r)
+        {
+            EXPECT_EQ(bb[r], b2[r]);
+            EXPECT_EQ(ee[r], e2[r]);
+        }
+    }
+}
+
+
 TEST(cellList, matchesBruteForceClustered)
 {
     // Half the particles in a tiny cluster, half spread over a box 100

@@ -59,6 +59,8 @@ private:
     int reach_ = 1;
     vec lo_;
     vec invSize_;
+    //- The cells' sides (0 along an axis of zero extent)
+    vec side_;
     int nc_[D];
     label nCells_ = 0;
     std::vector<label> cellStart_;
@@ -166,7 +168,7 @@ public:
     //- Cells per support radius (1 or 2), used by the next build()
     void setReach(const int reach)
     {
-        reach_ = std::min(std::max(reach, 1), 2);
+        reach_ = std::min(std::max(reach, 1), maxReach);
     }
 
     int reach() const { return reach_; }
@@ -232,6 +234,7 @@ public:
         {
             const double side = (hi[d] - lo[d])/nc_[d];
             invSize_[d] = side > 0 ? 1.0/side : 0.0;
+            side_[d] = side;
             lo_[d] = lo[d];
             nCells_ *= nc_[d];
         }
@@ -334,7 +337,13 @@ public:
     //- Cell coordinate of x along d (clamped into the box)
     inline int cellCoord(const vec& x, const int d) const
     {
-        const int c = int((x[d] - lo_[d])*invSize_[d]);
+        return cellCoordOf(x[d], d);
+    }
+
+    //- Cell coordinate of the coordinate xd along d (clamped)
+    inline int cellCoordOf(const double xd, const int d) const
+    {
+        const int c = int((xd - lo_[d])*invSize_[d]);
         return std::min(std::max(c, 0), nc_[d] - 1);
     }
 
@@ -347,6 +356,9 @@ public:
         }
         return c;
     }
+
+    //- Most cells per support radius (setReach)
+    static constexpr int maxReach = 2;
 
     //- Most ranges candidateRanges() returns
     static constexpr int maxRanges = D == 2 ? 5 : 25;
@@ -377,6 +389,75 @@ public:
             }
         }
         return nr;
+    }
+
+    //- The ranges of candidateRanges() that can hold points within R of
+    //  x, in the same order.  In 3D a row of cells is dropped where its
+    //  (y, z) band is R or more from x, and a cell at either end of a row
+    //  where it is R or more from x (its squared gap along x added to the
+    //  band's): a third fewer candidates than the 5 x 5 x 5 cells, with
+    //  compares of squared gaps only.  In 2D (5 short rows: the cuts cost
+    //  about what they save) candidateRanges().
+    inline int supportRanges(const vec& x, label b[], label e[]) const
+    {
+        if constexpr (D == 2)
+        {
+            return candidateRanges(x, b, e);
+        }
+        else
+        {
+            constexpr int w = 2*maxReach + 1;
+            int c[D], c0[D], c1[D];
+            // Squared gaps from x to the cells c - reach .. c + reach
+            // along each axis (0 for its own), less a margin of 1e-9 of a
+            // cell (a point's cell is rounded at its edges)
+            double g2[D][w];
+            for (int d = 0; d < D; ++d)
+            {
+                c[d] = cellCoord(x, d);
+                c0[d] = std::max(c[d] - reach_, 0);
+                c1[d] = std::min(c[d] + reach_, nc_[d] - 1);
+                const double side = side_[d];
+                const double left = x[d] - (lo_[d] + c[d]*side);
+                const double right = side - left;
+                g2[d][reach_] = 0;
+                for (int k = 1; k <= reach_; ++k)
+                {
+                    const double gl =
+                        std::max(left + (k - 1)*side - 1e-9*side, 0.0);
+                    const double gr =
+                        std::max(right + (k - 1)*side - 1e-9*side, 0.0);
+                    g2[d][reach_ - k] = gl*gl;
+                    g2[d][reach_ + k] = gr*gr;
+                }
+            }
+            const double R2 = R_*R_;
+            const int o = reach_;
+            int nr = 0;
+            for (int cz = c0[2]; cz <= c1[2]; ++cz)
+            {
+                for (int cy = c0[1]; cy <= c1[1]; ++cy)
+                {
+                    const double r2 = g2[1][cy - c[1] + o] + g2[2][cz - c[2] + o];
+                    if (r2 >= R2) continue;
+                    // (the gaps grow away from x: the cells cut from each
+                    // end are counted)
+                    int x0 = c[0] - reach_, x1 = c[0] + reach_;
+                    for (int k = 0; k < reach_; ++k)
+                    {
+                        x0 += int(r2 + g2[0][k] >= R2);
+                        x1 -= int(r2 + g2[0][2*reach_ - k] >= R2);
+                    }
+                    x0 = std::max(x0, c0[0]);
+                    x1 = std::min(x1, c1[0]);
+                    const label row = (label(cz)*nc_[1] + cy)*nc_[0];
+                    b[nr] = cellStart_[row + x0];
+                    e[nr] = cellStart_[row + x1 + 1];
+                    ++nr;
+                }
+            }
+            return nr;
+        }
     }
 
     //- Count the points with flag[j] == value in sorted order, for

@@ -40,7 +40,7 @@ struct listView
         const bool markedOnly
     )
     {
-        nr = cells.candidateRanges(xi, b, e);
+        nr = cells.supportRanges(xi, b, e);
         if (markedOnly)
         {
             int kept = 0;
