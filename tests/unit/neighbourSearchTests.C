@@ -242,14 +242,33 @@ TEST(cellList, supportRangesCutTheCandidates3D)
     cells.build(x, n, R);
     label b[cellList<3>::maxRanges], e[cellList<3>::maxRanges];
     double all = 0, cut = 0;
+    label lost = 0;
+    // The neighbours within R in a set of ranges (sorted positions)
+    const auto within = [&](const label i, const int nr)
+    {
+        std::vector<label> in;
+        for (int r = 0; r < nr; ++r)
+        {
+            for (label k = b[r]; k < e[r]; ++k)
+            {
+                const label j = cells.order()[k];
+                if (magSqr(x[j] - x[i]) < R*R) in.push_back(j);
+            }
+        }
+        return in;
+    };
     for (label i = 0; i < n; ++i)
     {
         const int nAll = cells.candidateRanges(x[i], b, e);
         for (int r = 0; r < nAll; ++r) all += e[r] - b[r];
+        const std::vector<label> want = within(i, nAll);
         const int nCut = cells.supportRanges(x[i], b, e);
         EXPECT_LE(nCut, nAll);
         for (int r = 0; r < nCut; ++r) cut += e[r] - b[r];
+        // (the same neighbours in the same order)
+        lost += within(i, nCut) != want;
     }
+    EXPECT_EQ(lost, 0) << "points whose cut ranges lose neighbours";
     EXPECT_LT(cut, 0.8*all) << cut/n << " candidates per point, against " << all/n;
 
     const auto y = randomPoints<2>(n, filled<2>(0.0), filled<2>(1.0), 780u);
