@@ -178,6 +178,25 @@ SPH_LANE_INLINE void reduceLanesAll
     (terms.reduceLanes(sums.template at<I>(), std::get<I>(lanes)), ...);
 }
 
+//- The lanes of a and b (0-7: a's, 8-15: b's) picked by the first eight
+//  indices plus those picked by the last eight: one level of the joint
+//  reduction below
+template<int... Pick>
+SPH_LANE_INLINE lanePack laneAddPicked(const lanePack a, const lanePack b)
+{
+    static_assert(sizeof...(Pick) == 2*pairLanes, "two picks of 8 lanes");
+    constexpr int p[] = {Pick...};
+    return
+        __builtin_shufflevector
+        (
+            a, b, p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]
+        )
+      + __builtin_shufflevector
+        (
+            a, b, p[8], p[9], p[10], p[11], p[12], p[13], p[14], p[15]
+        );
+}
+
 //- The packs of a lane accumulator (all its members are packs P)
 template<class Term, class P>
 constexpr int lanePacksOf()
@@ -252,37 +271,22 @@ SPH_LANE_INLINE void reduceDoubleLanesAll
             lanePack h[4], q[2];
             for (int t = 0; t < 4; ++t)
             {
-                h[t] =
-                    __builtin_shufflevector
-                    (
-                        v[2*t], v[2*t + 1], 0, 1, 2, 3, 8, 9, 10, 11
-                    )
-                  + __builtin_shufflevector
-                    (
-                        v[2*t], v[2*t + 1], 4, 5, 6, 7, 12, 13, 14, 15
-                    );
+                h[t] = laneAddPicked
+                <
+                    0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7, 12, 13, 14, 15
+                >(v[2*t], v[2*t + 1]);
             }
             for (int t = 0; t < 2; ++t)
             {
-                q[t] =
-                    __builtin_shufflevector
-                    (
-                        h[2*t], h[2*t + 1], 0, 1, 4, 5, 8, 9, 12, 13
-                    )
-                  + __builtin_shufflevector
-                    (
-                        h[2*t], h[2*t + 1], 2, 3, 6, 7, 10, 11, 14, 15
-                    );
+                q[t] = laneAddPicked
+                <
+                    0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15
+                >(h[2*t], h[2*t + 1]);
             }
-            const lanePack s =
-                __builtin_shufflevector
-                (
-                    q[0], q[1], 0, 2, 4, 6, 8, 10, 12, 14
-                )
-              + __builtin_shufflevector
-                (
-                    q[0], q[1], 1, 3, 5, 7, 9, 11, 13, 15
-                );
+            const lanePack s = laneAddPicked
+            <
+                0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15
+            >(q[0], q[1]);
             std::memcpy(total + k, &s, sizeof(s));
         }
 
