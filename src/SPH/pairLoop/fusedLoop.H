@@ -290,7 +290,8 @@ SPH_LANE_INLINE void reduceDoubleLanesAll
             std::memcpy(total + k, &s, sizeof(s));
         }
 
-        std::tuple<typename Terms::template laneAccumulator<double>...> reduced{};
+        std::tuple<typename Terms::template laneAccumulator<double>...>
+            reduced{};
         (
             (
                 counts[I] > 0
@@ -401,30 +402,30 @@ void particleRowLanes
     label b[cellList<D>::maxRanges], e[cellList<D>::maxRanges];
     const int nr = cells.candidateRanges(xi, b, e);
 
+    // The slots and their count (a block per rowStart entry but the last)
     double* __restrict__ rb[D];
     double* __restrict__ r2b;
     label* __restrict__ sb;
-    label slots = 0;
-    // The slots grown where a row could overrun them (rarely: the buffer
-    // is kept between particles), checked row by row: no pass over the
-    // rows before (the ranges' stores are then read back as scalars)
+    label slots;
+    const auto view = [&]()
+    {
+        slots = buf.rowStart.empty() ? 0 : label(buf.rowStart.size() - 1)*w;
+        for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
+        r2b = buf.r2.data();
+        sb = buf.rowStart.data();
+    };
+    view();
+    // Grown where a row could overrun them (rarely: the buffer is kept
+    // between particles), checked row by row: no pass over the rows
+    // before (the ranges' stores are then read back as scalars)
     const auto grow = [&](const label need)
     {
         if (need > slots)
         {
             buf.reserve(need);
-            slots = label(buf.rowStart.size() - 1)*w;
-            for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
-            r2b = buf.r2.data();
-            sb = buf.rowStart.data();
+            view();
         }
     };
-    slots = label(buf.rowStart.size()) > 0
-        ? std::min<label>(label(buf.rowStart.size() - 1)*w, label(buf.r2.size()))
-        : 0;
-    for (int d = 0; d < D; ++d) rb[d] = buf.rij[d].data();
-    r2b = buf.r2.data();
-    sb = buf.rowStart.data();
     const lanePack lane = {0, 1, 2, 3, 4, 5, 6, 7};
     lanePack xiv[D];
     for (int d = 0; d < D; ++d) xiv[d] = laneSplat(xi[d]);

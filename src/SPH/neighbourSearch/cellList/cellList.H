@@ -438,7 +438,8 @@ public:
             {
                 for (int cy = c0[1]; cy <= c1[1]; ++cy)
                 {
-                    const double r2 = g2[1][cy - c[1] + o] + g2[2][cz - c[2] + o];
+                    const double r2 =
+                        g2[1][cy - c[1] + o] + g2[2][cz - c[2] + o];
                     if (r2 >= R2) continue;
                     // (the gaps grow away from x: the cells cut from each
                     // end are counted)
